@@ -1,0 +1,30 @@
+# Two entry points (see README): `make run` and `make test`.
+# Both create .venv on first use and install pamflow with its pinned dependencies.
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+SMK    := $(VENV)/bin/snakemake
+CORES  ?= 2
+CONFIG ?= config/config.yaml
+
+.PHONY: run test lint install clean-results
+
+run: install
+	$(SMK) --cores $(CORES) --configfile $(CONFIG)
+
+test: install
+	$(PY) -m pytest -q
+
+lint: install
+	$(VENV)/bin/ruff check pamflow scripts tests
+	$(SMK) --lint --configfile $(CONFIG)
+
+install: $(VENV)/.installed
+
+$(VENV)/.installed: pyproject.toml
+	test -x $(PY) || python3 -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[test]'
+	touch $@
+
+clean-results:
+	rm -rf results logs

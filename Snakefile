@@ -1,0 +1,21 @@
+# pamflow: polycatenated architected materials in LAMMPS.
+# lattice -> equilibrate -> [charge] -> compression | shear ; see README.md and config/README.md.
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/lattice.smk"
+include: "workflow/rules/equilibrate.smk"
+include: "workflow/rules/charge.smk"
+include: "workflow/rules/mechanics.smk"
+
+
+rule all:
+    input:
+        get_final_output(),
+    default_target: True

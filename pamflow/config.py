@@ -1,0 +1,270 @@
+"""Read, validate and convert the workflow config into `Scene` objects.
+
+Two layers, both run before any job starts:
+1. the JSON schema (workflow/schemas/config.schema.yaml) checks structure, types and fills
+   defaults, naming the key that is wrong;
+2. `scene_from_config` parses units (pint) and checks physics: sizes > 0, strain < 1,
+   timestep > 0 and well below the damping time, d/R within the net's limit.
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+import yaml
+
+from pamflow.errors import ConfigError
+from pamflow.scene import (
+    ChargeSpec,
+    ChargingSpec,
+    CompressionSpec,
+    ContactSpec,
+    Dynamics,
+    GravitySpec,
+    LatticeSpec,
+    Scene,
+    SettleSpec,
+    ShearSpec,
+)
+from pamflow.units import to_si
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
+SCHEMA_PATH = REPO_ROOT / "workflow" / "schemas" / "config.schema.yaml"
+
+# Langevin damping is unstable when TDAMP approaches the timestep (DESIGN.md §9).
+MIN_DAMPING_OVER_TIMESTEP = 10.0
+
+
+def load_yaml(path: str | Path) -> dict[str, Any]:
+    """Read a YAML config, turning a syntax error into a ConfigError with the line."""
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
+        raise ConfigError(str(path), f"malformed YAML{where}: {exc}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(str(path), "the config must be a mapping with a 'scenes' key")
+    return data
+
+
+def load_schema() -> dict[str, Any]:
+    return yaml.safe_load(SCHEMA_PATH.read_text())
+
+
+def _default_setting_validator() -> type:
+    """A Draft 2020-12 validator that fills `default`s (copied, never shared)."""
+    base = jsonschema.Draft202012Validator
+    validate_properties = base.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, schema):  # type: ignore[no-untyped-def]
+        if isinstance(instance, dict):
+            for prop, sub in properties.items():
+                if isinstance(sub, dict) and "default" in sub:
+                    instance.setdefault(prop, copy.deepcopy(sub["default"]))
+        yield from validate_properties(validator, properties, instance, schema)
+
+    return jsonschema.validators.extend(base, {"properties": set_defaults})
+
+
+def validate(config: Mapping[str, Any]) -> dict[str, Any]:
+    """Return a validated deep copy of `config` with defaults filled in."""
+    data = copy.deepcopy(dict(config))
+    validator = _default_setting_validator()(load_schema())
+    errors = sorted(validator.iter_errors(data), key=lambda e: list(e.absolute_path))
+    if errors:
+        err = min(errors, key=lambda e: len(e.absolute_path))
+        err = _deepest(err)
+        key = ".".join(str(p) for p in err.absolute_path) or "<top level>"
+        raise ConfigError(key, err.message)
+    return data
+
+
+def _deepest(err: jsonschema.ValidationError) -> jsonschema.ValidationError:
+    """For oneOf/anyOf-style errors, the most specific cause is the useful one."""
+    while err.context:
+        err = max(err.context, key=lambda e: len(e.absolute_path))
+    return err
+
+
+def _check_positive(value: float, key: str) -> float:
+    if not value > 0:
+        raise ConfigError(key, f"must be > 0, got {value:g} (SI)")
+    return value
+
+
+def _q(section: Mapping[str, Any], name: str, dimension: str, prefix: str) -> float:
+    return to_si(section[name], dimension, f"{prefix}.{name}")
+
+
+def _qpos(section: Mapping[str, Any], name: str, dimension: str, prefix: str) -> float:
+    return _check_positive(_q(section, name, dimension, prefix), f"{prefix}.{name}")
+
+
+def _lattice(raw: Mapping[str, Any], p: str) -> LatticeSpec:
+    shape_keys = [k for k in ("cells", "boxes", "trim") if k in raw]
+    if not shape_keys:
+        raise ConfigError(p, "give the shape: 'cells', 'boxes' or 'trim'")
+    if "cells" in raw and "boxes" in raw:
+        raise ConfigError(f"{p}.boxes", "give either 'cells' or 'boxes', not both")
+    boxes = None
+    if "boxes" in raw:
+        boxes = []
+        for i, (lo, hi) in enumerate(raw["boxes"]):
+            if any(h <= lo_ for lo_, h in zip(lo, hi, strict=True)):
+                raise ConfigError(f"{p}.boxes.{i}", f"empty box {lo} .. {hi} (need hi > lo)")
+            boxes.append((tuple(lo), tuple(hi)))
+        boxes = tuple(boxes)
+    trim = None
+    if "trim" in raw:
+        lo = tuple(to_si(v, "length", f"{p}.trim.lo.{i}") for i, v in enumerate(raw["trim"]["lo"]))
+        hi = tuple(to_si(v, "length", f"{p}.trim.hi.{i}") for i, v in enumerate(raw["trim"]["hi"]))
+        if any(h <= lo_ for lo_, h in zip(lo, hi, strict=True)):
+            raise ConfigError(f"{p}.trim", "need hi > lo in every direction")
+        trim = (lo, hi)
+    edge = raw.get("edge_length", "auto")
+    edge_length = None if edge == "auto" else _qpos(raw, "edge_length", "length", p)
+    floor_gap = _qpos(raw, "floor_gap", "length", p) if "floor_gap" in raw else None
+    return LatticeSpec(
+        topology=raw["topology"],
+        R=_qpos(raw, "R", "length", p),
+        d=_qpos(raw, "d", "length", p),
+        points=int(raw["points"]),
+        mass=_qpos(raw, "mass", "mass", p),
+        cells=tuple(raw["cells"]) if "cells" in raw else None,
+        boxes=boxes,
+        trim=trim,
+        edge_length=edge_length,
+        floor_gap=floor_gap,
+    )
+
+
+def _check_geometry(lat: LatticeSpec, contact: ContactSpec, p: str) -> None:
+    """Refuse geometries the builder would refuse, but now, before any job runs."""
+    from pamflow.geometry import max_d_over_R, mean_point_spacing
+
+    limit = max_d_over_R(lat.topology)
+    if lat.edge_length is None and lat.d / lat.R >= limit:
+        raise ConfigError(
+            f"{p}.d",
+            f"d/R = {lat.d / lat.R:.3f} exceeds the {lat.topology} limit {limit:.3f}: "
+            "neighbouring tubes would overlap",
+        )
+    spacing = mean_point_spacing(lat.R, lat.d, lat.points)
+    if spacing > 2.0 * contact.sigma:
+        raise ConfigError(
+            f"{p}.points",
+            f"{lat.points} points per ring are {spacing * 1e3:.3g} mm apart, more than twice "
+            f"the contact sigma ({contact.sigma * 1e3:.3g} mm): rings could pass through "
+            "each other; use more points or a larger sigma",
+        )
+
+
+def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
+    """Build one Scene from its validated, default-filled config section."""
+    p = f"scenes.{name}"
+    effects = raw["effects"]
+    if "contact" not in effects:
+        raise ConfigError(f"{p}.effects", "every scene needs 'contact' (rings must not interpenetrate)")
+    c = effects["contact"]
+    cp = f"{p}.effects.contact"
+    contact = ContactSpec(
+        law=c["law"],
+        epsilon=_qpos(c, "epsilon", "energy", cp),
+        sigma=_qpos(c, "sigma", "length", cp),
+        wall_epsilon=_qpos(c, "wall_epsilon", "energy", cp),
+        wall_sigma=_qpos(c, "wall_sigma", "length", cp),
+    )
+    gravity = None
+    if "gravity" in effects:
+        g = _q(effects["gravity"], "g", "acceleration", f"{p}.effects.gravity")
+        if g < 0:
+            raise ConfigError(f"{p}.effects.gravity.g", "must be >= 0 (it points down, -z)")
+        gravity = GravitySpec(g=g) if g > 0 else None
+    charge = None
+    if "charge" in effects:
+        q = effects["charge"]
+        qp = f"{p}.effects.charge"
+        amount = _q(q, "amount", "charge", qp)
+        if amount == 0:
+            raise ConfigError(f"{qp}.amount", "is zero: remove the charge effect instead")
+        ring_map = {}
+        for k, v in q.get("ring_map", {}).items():
+            try:
+                ring_map[int(k)] = float(v)
+            except ValueError:
+                raise ConfigError(f"{qp}.ring_map.{k}", "ring ids are integers (1-based)") from None
+        charge = ChargeSpec(
+            model=q["model"], amount=amount, per=q["per"],
+            cutoff=_qpos(q, "cutoff", "length", qp), ring_map=ring_map,
+        )
+    dp = f"{p}.dynamics"
+    dyn = raw["dynamics"]
+    dynamics = Dynamics(
+        timestep=_qpos(dyn, "timestep", "time", dp),
+        damping=_qpos(dyn, "damping", "time", dp),
+        seed=int(dyn["seed"]),
+        neighbor_skin=_qpos(dyn, "neighbor_skin", "length", dp),
+    )
+    s = raw["settle"]
+    sp = f"{p}.settle"
+    settle = SettleSpec(
+        damping=_qpos(s, "damping", "time", sp),
+        ke_per_ring=_qpos(s, "ke_per_ring", "energy", sp),
+        check_every=s["check_every"], calm_checks=s["calm_checks"],
+        min_steps=s["min_steps"], max_steps=s["max_steps"], dump_every=s["dump_every"],
+    )
+    if settle.max_steps <= settle.min_steps:
+        raise ConfigError(f"{sp}.max_steps", "must exceed settle.min_steps")
+    protocols: dict[str, CompressionSpec | ShearSpec] = {}
+    for proto, spec in raw.get("protocols", {}).items():
+        pp = f"{p}.protocols.{proto}"
+        if spec["strain"] >= 1:
+            raise ConfigError(f"{pp}.strain", f"must be < 1 (a fraction), got {spec['strain']}")
+        dt = _qpos(spec, "timestep", "time", pp) if "timestep" in spec else None
+        common = dict(
+            strain=float(spec["strain"]), rate=_qpos(spec, "rate", "speed", pp), timestep=dt,
+            output_every=spec["output_every"], dump_every=spec["dump_every"],
+        )
+        if proto == "compression":
+            protocols[proto] = CompressionSpec(**common)
+        else:
+            protocols[proto] = ShearSpec(direction=spec["direction"], layer=spec["layer"], **common)
+    lattice = _lattice(raw["lattice"], f"{p}.lattice")
+    _check_geometry(lattice, contact, f"{p}.lattice")
+    scene = Scene(
+        name=name, lattice=lattice, contact=contact, gravity=gravity, charge=charge,
+        dynamics=dynamics, settle=settle,
+        charging=ChargingSpec(steps=raw["charging"]["steps"], max_steps=raw["charging"]["max_steps"]),
+        protocols=protocols, description=raw.get("description", ""),
+    )
+    _check_timesteps(scene, p)
+    return scene
+
+
+def _check_timesteps(scene: Scene, p: str) -> None:
+    for stage in scene.stages:
+        dt = scene.timestep(stage)
+        damping = scene.settle.damping if stage == "equilibrate" else scene.dynamics.damping
+        if damping < MIN_DAMPING_OVER_TIMESTEP * dt:
+            key = f"{p}.settle.damping" if stage == "equilibrate" else f"{p}.dynamics.damping"
+            raise ConfigError(
+                key,
+                f"damping time {damping:.3g} s is less than {MIN_DAMPING_OVER_TIMESTEP:g} x the "
+                f"{stage} timestep {dt:.3g} s: the Langevin term is unstable there",
+            )
+
+
+def load_scenes(config: Mapping[str, Any]) -> dict[str, Scene]:
+    """Validate the whole config and return its scenes by name (fails on the first error)."""
+    data = validate(config)
+    return {name: scene_from_config(name, raw) for name, raw in data["scenes"].items()}
+
+
+def load_config_file(path: str | Path) -> dict[str, Scene]:
+    return load_scenes(load_yaml(path))

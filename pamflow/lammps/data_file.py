@@ -1,0 +1,71 @@
+"""LAMMPS data files (atom_style full): one molecule per ring, its points consecutive.
+
+Ring i (1-based) owns atom ids (i-1)*Np+1 ... i*Np; each point carries 1/Np of its ring's
+mass (one atom type per distinct point mass) and its charge (zero until the charge stage).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from pamflow.lammps.deck import num
+
+
+def write_data_file(path: Path, points: np.ndarray, points_per_ring: int,
+                    ring_masses: np.ndarray, title: str, margin: float,
+                    charges: np.ndarray | None = None) -> None:
+    """Write `points` (N*Np, 3) as a data file with a box `margin` beyond the points.
+
+    The box is only the starting box: the decks use shrink-wrapped boundaries."""
+    n_atoms = len(points)
+    if n_atoms % points_per_ring:
+        raise ValueError("point count is not a multiple of points per ring")
+    n_rings = n_atoms // points_per_ring
+    ring_masses = np.broadcast_to(np.asarray(ring_masses, float), (n_rings,))
+    point_masses = ring_masses / points_per_ring
+    kinds, ring_type = np.unique(np.round(point_masses, 15), return_inverse=True)
+    q = np.zeros(n_atoms) if charges is None else np.asarray(charges, float)
+    lo = points.min(axis=0) - margin
+    hi = points.max(axis=0) + margin
+    lo[2] = min(lo[2], -margin)  # the floor (z = 0) stays inside the starting box
+    out = [
+        f"LAMMPS data file: {title}",
+        "",
+        f"{n_atoms} atoms",
+        f"{len(kinds)} atom types",
+        "",
+        f"{num(lo[0])} {num(hi[0])} xlo xhi",
+        f"{num(lo[1])} {num(hi[1])} ylo yhi",
+        f"{num(lo[2])} {num(hi[2])} zlo zhi",
+        "",
+        "Masses",
+        "",
+    ]
+    out += [f"{t + 1} {m:.12g}" for t, m in enumerate(kinds)]
+    out += ["", "Atoms # full", ""]
+    mol = np.repeat(np.arange(1, n_rings + 1), points_per_ring)
+    types = np.repeat(ring_type + 1, points_per_ring)
+    out += [
+        f"{i + 1} {mol[i]} {types[i]} {q[i]:.12g} {p[0]:.12g} {p[1]:.12g} {p[2]:.12g}"
+        for i, p in enumerate(points)
+    ]
+    path.write_text("\n".join(out) + "\n")
+
+
+def read_data_atoms(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Atom ids, molecule ids, charges and positions (sorted by id) from a full-style data file."""
+    lines = Path(path).read_text().splitlines()
+    start = next(i for i, ln in enumerate(lines) if ln.startswith("Atoms"))
+    rows = []
+    for ln in lines[start + 2:]:
+        if not ln.strip():
+            if rows:
+                break
+            continue
+        rows.append(ln.split()[:7])
+    a = np.array(rows, dtype=float)
+    order = np.argsort(a[:, 0])
+    a = a[order]
+    return a[:, 0].astype(int), a[:, 1].astype(int), a[:, 3], a[:, 4:7]

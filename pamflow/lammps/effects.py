@@ -1,0 +1,145 @@
+"""Deck blocks, one per physical effect; a stage adds only the blocks its scene needs.
+
+This module is where "simulate only what the scene calls for" is enforced: no Coulomb block
+without a charge effect, no gravity fix without gravity, no walls outside a compression.
+"""
+
+from __future__ import annotations
+
+from pamflow.lammps.deck import Deck, num
+from pamflow.scene import Scene
+
+WALL_TABLE = "walls.table"
+WCA_SIGMA_FACTOR = 2.0 ** (-1.0 / 6.0)  # LJ sigma whose minimum sits at the contact sigma
+
+
+def system_block(deck: Deck, source: str, restart: bool) -> None:
+    """Units, atom style and the starting configuration (data file or previous restart)."""
+    if restart:
+        deck.add(
+            "System: continue from the previous stage's restart (positions, velocities, charges)",
+            "units           si",
+            f"read_restart    {source}",
+        )
+    else:
+        deck.add(
+            "System: one molecule per ring, its surface points consecutive (atom_style full)",
+            "units           si",
+            "atom_style      full",
+            "atom_modify     map array",
+            "boundary        m m m",
+            f"read_data       {source}",
+        )
+
+
+def contact_block(deck: Deck, scene: Scene, ring_extent: float) -> None:
+    """Ring-ring contacts (and Coulomb if charged) between points of distinct rings only."""
+    c = scene.contact
+    if c.law == "wca":
+        pair_contact = f"lj/cut {num(c.sigma)}"
+        coeff = f"{num(c.epsilon)} {num(c.sigma * WCA_SIGMA_FACTOR)}"
+        law_note = ("contact law wca: eps*[(s/r)^12 - 2(s/r)^6 + 1] for r < s "
+                    "(lj/cut with sigma_LJ = s/2^(1/6), cut and shifted at its minimum s)")
+    else:
+        pair_contact = f"lepton {num(c.sigma)}"
+        coeff = f'"eps*(sig/r)^12; eps={num(c.epsilon)}; sig={num(c.sigma)}"'
+        law_note = ("contact law eq1 (the paper's Eq. 1): eps*(s/r)^12 for r < s, unshifted; "
+                    "the force jumps by 12 eps/s at r = s")
+    skin = scene.dynamics.neighbor_skin
+    if scene.charge is None:
+        lines = [f"pair_style      {pair_contact}", f"pair_coeff      * * {coeff}"]
+        if c.law == "wca":
+            lines.append("pair_modify     shift yes")
+        deck.add(law_note, *lines)
+    else:
+        q = scene.charge
+        lines = [
+            f"pair_style      hybrid/overlay {pair_contact} coul/cut {num(q.cutoff)}",
+            f"pair_coeff      * * {pair_contact.split()[0]} {coeff}",
+            "pair_coeff      * * coul/cut",
+        ]
+        if c.law == "wca":
+            lines.append("pair_modify     pair lj/cut shift yes")
+        deck.add(law_note + "\nCoulomb between every pair of charged points of distinct "
+                 f"rings, cut at {num(q.cutoff)} m (the paper's model)", *lines)
+    # Rigid bodies need ghost atoms out to the full ring extent, or LAMMPS stops with
+    # "Rigid body extent > ghost atom cutoff".
+    ghost = ring_extent + max(c.sigma, scene.charge.cutoff if scene.charge else 0.0) + skin
+    deck.add(
+        "Neighbours: points of one ring never interact (the ring is rigid)",
+        f"neighbor        {num(skin)} bin",
+        "neigh_modify    exclude molecule/intra all every 1 delay 0 check yes"
+        + (" one 20000 page 400000" if scene.charge else ""),
+        f"comm_modify     cutoff {num(ghost)}",
+    )
+
+
+def gravity_block(deck: Deck, scene: Scene, group: str = "all") -> None:
+    if scene.gravity is None:
+        return
+    deck.add(
+        "Gravity: a constant downward acceleration on every point",
+        f"fix             gravity {group} gravity {num(scene.gravity.g)} vector 0 0 -1",
+    )
+
+
+def floor_block(deck: Deck, scene: Scene, top_variable: str | None = None) -> str | None:
+    """The floor at z = 0 (with gravity), and the moving top wall during a compression.
+
+    Returns the fix ID, whose f_ID[k] is the force on face k."""
+    if scene.gravity is None and top_variable is None:
+        return None
+    c = scene.contact
+    faces = []
+    if scene.gravity is not None or top_variable is not None:
+        faces.append(f"zlo 0.0 {WALL_TABLE} WALL {num(c.wall_sigma)}")
+    if top_variable is not None:
+        faces.append(f"zhi v_{top_variable} {WALL_TABLE} WALL {num(c.wall_sigma)}")
+    comment = (f"Walls: law {c.law}, eps = {num(c.wall_epsilon)} J, sigma = {num(c.wall_sigma)} m, "
+               f"tabulated in {WALL_TABLE}")
+    if top_variable is not None:
+        comment += "\nbottom wall fixed at z = 0 (the floor), top wall driven by v_" + top_variable
+    deck.add(comment, "fix             walls all wall/table linear 2000 " + " ".join(faces))
+    return "walls"
+
+
+def rigid_block(deck: Deck, scene: Scene, damping: float, seed: int, group: str = "all") -> None:
+    deck.add(
+        "Rigid rings, damped by a Langevin thermostat at 0 K (pure drag, time constant TDAMP)",
+        f"fix             rings {group} rigid/small molecule langevin 0 0 {num(damping)} {seed}",
+        "compute         ket all ke/rigid rings",
+        "compute         ker all erotate/rigid rings",
+    )
+
+
+def timestep_block(deck: Deck, dt: float) -> None:
+    deck.add("Integration", f"timestep        {num(dt)}", "reset_timestep  0")
+
+
+def trajectory_block(deck: Deck, every: int) -> None:
+    deck.add(
+        "Trajectory: DCD with unwrapped coordinates; topology is the lattice data file",
+        f"dump            traj all dcd {every} traj.dcd",
+        "dump_modify     traj unwrap yes",
+    )
+
+
+def series_block(deck: Deck, every: int, names: list[str]) -> None:
+    """The stage's time series (read into thermo.csv); thermo prints the same to the log."""
+    values = " ".join(names)
+    deck.add(
+        "Output: the series file is what pamflow reads; thermo repeats it in the log",
+        f"fix             series all ave/time {every} 1 {every} {values} file series.txt",
+        f"thermo_style    custom step {values}",
+        f"thermo          {every}",
+        "thermo_modify   norm no lost error flush yes",
+    )
+
+
+def finish_block(deck: Deck) -> None:
+    deck.add(
+        "Final state: restart for the next stage, data file for analysis",
+        "write_restart   final.restart",
+        "write_data      final.data nocoeff",
+        'print           "PAMFLOW_DONE"',
+    )

@@ -1,0 +1,102 @@
+"""Run a deck with the PyPI LAMMPS (`lmp` launcher) and judge the outcome.
+
+A stage succeeds only if LAMMPS exits 0, printed PAMFLOW_DONE, and its series holds no NaN
+or inf. Anything else (ERROR lines, lost atoms, a failed settle, NaN) becomes a StageError
+that names the scene, the stage and the cause; nothing is reported as a result.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from pamflow.errors import StageError
+
+FAIL_MARK = "PAMFLOW_FAIL"
+DONE_MARK = "PAMFLOW_DONE"
+
+
+def lmp_executable() -> str:
+    """The `lmp` launcher of the environment running pamflow (it sets the MPICH loader path)."""
+    local = Path(sys.executable).with_name("lmp")
+    if local.exists():
+        return str(local)
+    found = shutil.which("lmp")
+    if found is None:
+        raise FileNotFoundError("LAMMPS 'lmp' not found: pip install 'lammps[mpi]'")
+    return found
+
+
+def lammps_version() -> str:
+    out = subprocess.run([lmp_executable(), "-h"], capture_output=True, text=True, timeout=60)
+    m = re.search(r"LAMMPS - (.+?)\n", out.stdout) or re.search(r"\((.+?)\)", out.stdout)
+    return m.group(1).strip() if m else "unknown"
+
+
+@dataclass
+class RunResult:
+    returncode: int
+    wall_time: float
+    log: str
+
+
+def run_deck(workdir: Path, deck: str = "deck.lmp", threads: int = 1,
+             scene: str = "?", stage: str = "?", timeout: float | None = None) -> RunResult:
+    """Run `lmp -in deck` inside `workdir`; raise StageError with the cause on any failure."""
+    env = dict(os.environ)
+    env["OMP_NUM_THREADS"] = str(threads)
+    cmd = [lmp_executable(), "-in", deck, "-log", "log.lammps", "-nocite"]
+    if threads > 1:
+        cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
+    start = time.perf_counter()
+    with open(workdir / "lammps.out", "w") as out:
+        try:
+            proc = subprocess.run(cmd, cwd=workdir, stdout=out, stderr=subprocess.STDOUT,
+                                  env=env, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            raise StageError(scene, stage, f"LAMMPS exceeded the time limit of {timeout} s") from None
+    wall = time.perf_counter() - start
+    log_path = workdir / "log.lammps"
+    log = log_path.read_text(errors="replace") if log_path.exists() else ""
+    screen = (workdir / "lammps.out").read_text(errors="replace")
+    cause = failure_cause(proc.returncode, log + "\n" + screen)
+    if cause:
+        raise StageError(scene, stage, f"{cause} (see {workdir / 'log.lammps'})")
+    return RunResult(proc.returncode, wall, log)
+
+
+def failure_cause(returncode: int, text: str) -> str | None:
+    """The first reason a LAMMPS run must not count, or None if it completed cleanly."""
+    for line in text.splitlines():
+        if line.startswith(FAIL_MARK):
+            return line[len(FAIL_MARK):].strip()
+    for line in text.splitlines():
+        if line.startswith("ERROR"):
+            return "LAMMPS " + line.strip()
+    if re.search(r"Lost atoms", text):
+        return "LAMMPS lost atoms (a ring left the box: the run blew up)"
+    if returncode != 0:
+        return f"LAMMPS exited with code {returncode}"
+    if DONE_MARK not in text:
+        return "LAMMPS stopped before the end of the deck"
+    if re.search(r"(?<![A-Za-z])(nan|-?inf)(?![A-Za-z])", _thermo_lines(text), re.IGNORECASE):
+        return "NaN or inf in the thermo output (the run blew up)"
+    return None
+
+
+def _thermo_lines(text: str) -> str:
+    """Numeric thermo rows of a log (lines made only of numbers, nan or inf)."""
+    keep = []
+    for line in text.splitlines():
+        parts = line.split()
+        if parts and parts[0].isdigit() and all(
+            re.fullmatch(r"[-+0-9.eE]+|[-+]?(nan|inf)", p, re.IGNORECASE) for p in parts
+        ):
+            keep.append(line)
+    return "\n".join(keep)

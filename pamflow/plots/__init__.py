@@ -1,0 +1,1 @@
+"""Figures, each drawn from a table or a lattice (matplotlib, Agg backend)."""

@@ -1,0 +1,135 @@
+"""A scene is one physical experiment: geometry, the effects it switches on, its protocols.
+
+Everything here is in SI units (floats), already validated; `pamflow.config` builds scenes
+from the YAML config. The stage chain and the generated LAMMPS decks read only these objects,
+so what a scene does not list is never simulated.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+# Stage order of the chain; protocols run from the last preparation stage's restart.
+PREPARATION_STAGES = ("equilibrate", "charge")
+PROTOCOLS = ("compression", "shear")
+
+
+@dataclass(frozen=True)
+class LatticeSpec:
+    topology: str
+    R: float  # inner (hole) radius, m
+    d: float  # tube thickness, m
+    points: int  # surface points per ring
+    mass: float  # mass of one ring, kg
+    cells: tuple[int, int, int] | None = None
+    boxes: tuple[tuple[tuple[int, int, int], tuple[int, int, int]], ...] | None = None
+    trim: tuple[tuple[float, float, float], tuple[float, float, float]] | None = None
+    edge_length: float | None = None  # None: clearance-maximising
+    floor_gap: float | None = None  # None: the wall sigma
+
+
+@dataclass(frozen=True)
+class ContactSpec:
+    law: str  # "wca" (force-continuous) or "eq1" (the paper's)
+    epsilon: float  # J
+    sigma: float  # m
+    wall_epsilon: float  # J
+    wall_sigma: float  # m
+
+
+@dataclass(frozen=True)
+class GravitySpec:
+    g: float  # m/s^2, > 0
+
+
+@dataclass(frozen=True)
+class ChargeSpec:
+    model: str  # "points"
+    amount: float  # C, per `per`
+    per: str  # "point", "ring" or "total"
+    cutoff: float  # m
+    ring_map: dict[int, float] = field(default_factory=dict)  # 1-based ring id -> factor
+
+
+@dataclass(frozen=True)
+class Dynamics:
+    timestep: float  # s
+    damping: float  # Langevin TDAMP during loading, s
+    seed: int
+    neighbor_skin: float  # m
+
+
+@dataclass(frozen=True)
+class SettleSpec:
+    damping: float  # Langevin TDAMP while settling, s
+    ke_per_ring: float  # J
+    check_every: int
+    calm_checks: int
+    min_steps: int
+    max_steps: int
+    dump_every: int
+
+
+@dataclass(frozen=True)
+class ChargingSpec:
+    steps: int
+    max_steps: int
+
+
+@dataclass(frozen=True)
+class CompressionSpec:
+    strain: float
+    rate: float  # m/s
+    timestep: float | None
+    output_every: int
+    dump_every: int
+
+
+@dataclass(frozen=True)
+class ShearSpec:
+    strain: float
+    rate: float  # m/s
+    direction: str
+    layer: float  # fraction of the height held rigid at top and bottom
+    timestep: float | None
+    output_every: int
+    dump_every: int
+
+
+@dataclass(frozen=True)
+class Scene:
+    name: str
+    lattice: LatticeSpec
+    contact: ContactSpec
+    gravity: GravitySpec | None
+    charge: ChargeSpec | None
+    dynamics: Dynamics
+    settle: SettleSpec
+    charging: ChargingSpec
+    protocols: dict[str, CompressionSpec | ShearSpec]
+    description: str = ""
+
+    @property
+    def charged(self) -> bool:
+        return self.charge is not None
+
+    @property
+    def preparation_stages(self) -> list[str]:
+        """Stages before the protocols: equilibrate, then charge if the scene is charged."""
+        return ["equilibrate", "charge"] if self.charged else ["equilibrate"]
+
+    @property
+    def stages(self) -> list[str]:
+        return self.preparation_stages + [p for p in PROTOCOLS if p in self.protocols]
+
+    def previous_stage(self, stage: str) -> str:
+        """The stage whose restart `stage` starts from ('lattice' for the first one)."""
+        if stage in PROTOCOLS:
+            return self.preparation_stages[-1]
+        i = self.preparation_stages.index(stage)
+        return "lattice" if i == 0 else self.preparation_stages[i - 1]
+
+    def timestep(self, stage: str) -> float:
+        spec = self.protocols.get(stage)
+        dt = getattr(spec, "timestep", None) if spec is not None else None
+        return dt if dt is not None else self.dynamics.timestep

@@ -1,0 +1,1 @@
+"""The stage chain: equilibrate -> [charge] -> compression | shear, one LAMMPS run each."""

@@ -1,0 +1,301 @@
+"""One deck per stage, composed from the effect blocks of `pamflow.lammps.effects`.
+
+Every deck runs with the stage folder as working directory, so `lmp -in deck.lmp` inside
+results/<scene>/<stage>/ reproduces the stage by hand.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from pamflow import __version__
+from pamflow.lammps import effects as fx
+from pamflow.lammps.deck import Deck, num
+from pamflow.scene import CompressionSpec, Scene, ShearSpec
+
+FAIL_MARK = "PAMFLOW_FAIL"
+
+
+@dataclass(frozen=True)
+class StageInputs:
+    """What a deck needs to know beyond the scene."""
+
+    source: str  # relative path of the data file (first stage) or previous restart
+    n_rings: int
+    ring_extent: float  # largest distance between two points of one ring, m
+    top_rings: tuple[int, ...] = ()  # shear: molecule ids held rigid at the top
+    bottom_rings: tuple[int, ...] = ()  # shear: molecule ids held rigid at the bottom
+
+
+def _header(scene: Scene, stage: str, purpose: str) -> list[str]:
+    lat = scene.lattice
+    lines = [
+        f"pamflow {__version__} | scene '{scene.name}' | stage '{stage}'",
+        purpose,
+        f"lattice {lat.topology}, R = {num(lat.R)} m, d = {num(lat.d)} m, "
+        f"{lat.points} points/ring, ring mass {num(lat.mass)} kg",
+        f"contact {scene.contact.law}: eps = {num(scene.contact.epsilon)} J, "
+        f"sigma = {num(scene.contact.sigma)} m",
+        "effects: " + ", ".join(effect_names(scene)),
+        "Run by hand from this folder: lmp -in deck.lmp",
+    ]
+    return lines
+
+
+def effect_names(scene: Scene) -> list[str]:
+    names = ["contact"]
+    if scene.gravity is not None:
+        names.append(f"gravity {num(scene.gravity.g)} m/s^2")
+    if scene.charge is not None:
+        names.append(f"charge {num(scene.charge.amount)} C per {scene.charge.per}")
+    return names
+
+
+def _common(deck: Deck, scene: Scene, inp: StageInputs, restart: bool) -> None:
+    fx.system_block(deck, inp.source, restart)
+    fx.contact_block(deck, scene, inp.ring_extent)
+
+
+def _settle_loop(deck: Deck, scene: Scene, inp: StageInputs, min_steps: int,
+                 max_steps: int, what: str) -> None:
+    """Run in chunks until the kinetic energy per ring stays below the threshold.
+
+    Stops the stage with FAIL_MARK and exit code 3 if max_steps pass without settling."""
+    s = scene.settle
+    chunks = max(1, -(-max_steps // s.check_every))
+    deck.add(
+        f"{what}: run in chunks of {s.check_every} steps until KE per ring < "
+        f"{num(s.ke_per_ring)} J for {s.calm_checks} checks in a row (after >= {min_steps} "
+        f"steps); fail after {max_steps} steps",
+        "variable        calm equal 0",
+        "label           settle_loop",
+        f"variable        chunk loop {chunks}",
+        f"  run           {s.check_every} post no",
+        f'  if "${{ke_ring}} < {num(s.ke_per_ring)}" then '
+        '"variable calm equal $(v_calm+1)" else "variable calm equal 0"',
+        f'  if "${{calm}} >= {s.calm_checks} && $(step) >= {min_steps}" then '
+        '"jump SELF settled"',
+        "next            chunk",
+        f'print           "{FAIL_MARK} not settled after $(step) steps: KE per ring '
+        f'${{ke_ring}} J > {num(s.ke_per_ring)} J"',
+        "quit            3",
+        "label           settled",
+        'print           "PAMFLOW_SETTLED step $(step) ke_ring ${ke_ring}"',
+    )
+
+
+def _ke_variable(deck: Deck, n_rings: int) -> None:
+    deck.add(
+        "Kinetic energy per ring: translational + rotational, over all rigid rings",
+        f"variable        ke_ring equal (c_ket+c_ker)/{n_rings}",
+    )
+
+
+def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
+    deck = Deck(_header(scene, "equilibrate",
+                        "Settle the lattice under its effects until it is at rest."))
+    _common(deck, scene, inp, restart=False)
+    fx.gravity_block(deck, scene)
+    wall = fx.floor_block(deck, scene)
+    fx.rigid_block(deck, scene, scene.settle.damping, scene.dynamics.seed)
+    _ke_variable(deck, inp.n_rings)
+    fx.timestep_block(deck, scene.timestep("equilibrate"))
+    deck.add(
+        "Sample extent, for the series",
+        "variable        zmax equal bound(all,zmax)",
+        "variable        zmin equal bound(all,zmin)",
+    )
+    names = ["v_t", "v_ke_ring", "v_zmin", "v_zmax", "v_pe"]
+    deck.add("", "variable        t equal time", "variable        pe equal pe")
+    if wall:
+        names.append(f"f_{wall}[1]")
+    fx.series_block(deck, scene.settle.check_every // 10 or 1, names)
+    fx.trajectory_block(deck, scene.settle.dump_every)
+    _settle_loop(deck, scene, inp, scene.settle.min_steps, scene.settle.max_steps, "Settle")
+    fx.finish_block(deck)
+    return deck
+
+
+def point_charge(scene: Scene, n_rings: int) -> float:
+    """Charge on one point before any per-ring factor (C)."""
+    q = scene.charge
+    assert q is not None
+    npts = scene.lattice.points
+    return {"point": q.amount, "ring": q.amount / npts,
+            "total": q.amount / (npts * n_rings)}[q.per]
+
+
+def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
+    q = scene.charge
+    assert q is not None, "charge stage of an uncharged scene"
+    deck = Deck(_header(scene, "charge",
+                        "Insert the charges on the settled structure and relax again."))
+    _common(deck, scene, inp, restart=True)
+    qp = point_charge(scene, inp.n_rings)
+    lines = [f"set             group all charge {num(qp)}"]
+    for ring, factor in sorted(q.ring_map.items()):
+        lines.append(f"set             mol {ring} charge {num(qp * factor)}")
+    deck.add(f"Charges: {num(q.amount)} C per {q.per}, uniform over each ring's points"
+             + (" with per-ring factors" if q.ring_map else ""), *lines)
+    fx.gravity_block(deck, scene)
+    wall = fx.floor_block(deck, scene)
+    fx.rigid_block(deck, scene, scene.settle.damping, scene.dynamics.seed + 1)
+    _ke_variable(deck, inp.n_rings)
+    fx.timestep_block(deck, scene.timestep("charge"))
+    deck.add(
+        "Sample extent, for the series",
+        "variable        zmax equal bound(all,zmax)",
+        "variable        zmin equal bound(all,zmin)",
+        "variable        t equal time",
+        "variable        pe equal pe",
+    )
+    names = ["v_t", "v_ke_ring", "v_zmin", "v_zmax", "v_pe"] + ([f"f_{wall}[1]"] if wall else [])
+    fx.series_block(deck, scene.settle.check_every // 10 or 1, names)
+    fx.trajectory_block(deck, scene.settle.dump_every)
+    _settle_loop(deck, scene, inp, scene.charging.steps, scene.charging.max_steps, "Relax")
+    fx.finish_block(deck)
+    return deck
+
+
+def _protocol_measure(deck: Deck) -> None:
+    deck.add(
+        "Sample at protocol start (frozen now with $(...), not re-evaluated later)",
+        "variable        h0 equal $(bound(all,zmax)-bound(all,zmin))",
+        "variable        zmin0 equal $(bound(all,zmin))",
+        "variable        zmax0 equal $(bound(all,zmax))",
+        "variable        area0 equal "
+        "$((bound(all,xmax)-bound(all,xmin))*(bound(all,ymax)-bound(all,ymin)))",
+    )
+
+
+def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
+    spec = scene.protocols["compression"]
+    assert isinstance(spec, CompressionSpec)
+    c = scene.contact
+    dt = scene.timestep("compression")
+    deck = Deck(_header(scene, "compression",
+                        f"One loading-unloading cycle to strain {spec.strain:g} at "
+                        f"{num(spec.rate)} m/s between two walls."))
+    _common(deck, scene, inp, restart=True)
+    fx.timestep_block(deck, dt)
+    _protocol_measure(deck)
+    deck.add(
+        "Top wall: starts one wall sigma above the highest point (no first-step kick), moves\n"
+        "down by strain*h0 at constant speed, then back up; the bottom wall stays at z = 0",
+        f"variable        rate equal {num(spec.rate)}",
+        f"variable        ztop0 equal $(v_zmax0+{num(c.wall_sigma)})",
+        f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)))",
+        "variable        s0 equal 0",
+        "variable        ztop equal v_ztop0-v_rate*dt*(step-v_s0)",
+        "variable        disp equal v_ztop0-v_ztop",
+        "variable        strain equal v_disp/v_h0",
+    )
+    fx.gravity_block(deck, scene)
+    wall = fx.floor_block(deck, scene, top_variable="ztop")
+    fx.rigid_block(deck, scene, scene.dynamics.damping, scene.dynamics.seed + 2)
+    _ke_variable(deck, inp.n_rings)
+    deck.add(
+        "Stress on the top wall: compressive force / footprint at protocol start (Pa)",
+        "variable        t equal time",
+        f"variable        fwall equal -f_{wall}[2]",
+        "variable        stress equal v_fwall/v_area0",
+        "variable        leg equal 1",
+    )
+    fx.series_block(deck, spec.output_every,
+                    ["v_t", "v_leg", "v_ztop", "v_strain", "v_fwall", "v_stress",
+                     f"f_{wall}[1]", "v_ke_ring"])
+    fx.trajectory_block(deck, spec.dump_every)
+    deck.add(
+        "Protocol geometry, for the analysis",
+        'print           """{"h0": ${h0}, "area0": ${area0}, "zmin0": ${zmin0}, '
+        '"ztop0": ${ztop0}, "steps_per_leg": ${nleg}, "timestep": $(dt)}""" '
+        "file protocol.json",
+    )
+    deck.add("Loading: top wall down", "run             ${nleg}")
+    deck.add(
+        "Unloading: top wall back up at the same speed",
+        "variable        zlow equal $(v_ztop)",
+        "variable        s1 equal $(step)",
+        "variable        ztop equal v_zlow+v_rate*dt*(step-v_s1)",
+        "variable        leg equal -1",
+        "run             ${nleg}",
+    )
+    fx.finish_block(deck)
+    return deck
+
+
+def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
+    spec = scene.protocols["shear"]
+    assert isinstance(spec, ShearSpec)
+    if not inp.top_rings or not inp.bottom_rings:
+        raise ValueError("shear needs top and bottom ring layers")
+    dt = scene.timestep("shear")
+    axis = spec.direction
+    deck = Deck(_header(scene, "shear",
+                        f"Simple shear along {axis} to strain {spec.strain:g} and back at "
+                        f"{num(spec.rate)} m/s; top and bottom ring layers held rigid."))
+    _common(deck, scene, inp, restart=True)
+    fx.timestep_block(deck, dt)
+    deck.add(
+        f"Layers held rigid: the {len(inp.top_rings)} top and {len(inp.bottom_rings)} bottom "
+        f"rings (centres within {spec.layer:g} of the height from each face)",
+        "group           top molecule " + " ".join(map(str, inp.top_rings)),
+        "group           bottom molecule " + " ".join(map(str, inp.bottom_rings)),
+        "group           held union top bottom",
+        "group           mobile subtract all held",
+        "velocity        held set 0 0 0",
+    )
+    _protocol_measure(deck)
+    vel = {"x": f"{num(spec.rate)} 0 0", "y": f"0 {num(spec.rate)} 0"}[axis]
+    back = {"x": f"{num(-spec.rate)} 0 0", "y": f"0 {num(-spec.rate)} 0"}[axis]
+    deck.add(
+        "Shear: the top layer translates at constant speed; strain = displacement / h0",
+        f"variable        rate equal {num(spec.rate)}",
+        f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)))",
+        "variable        s0 equal 0",
+        "variable        disp equal v_rate*dt*(step-v_s0)",
+        "variable        strain equal v_disp/v_h0",
+    )
+    fx.gravity_block(deck, scene, group="mobile")
+    fx.floor_block(deck, scene)
+    fx.rigid_block(deck, scene, scene.dynamics.damping, scene.dynamics.seed + 3, group="mobile")
+    _ke_variable(deck, inp.n_rings - len(inp.top_rings) - len(inp.bottom_rings))
+    deck.add(
+        "Force of the sample on the top layer (pair forces only: gravity acts on 'mobile')",
+        f"compute         ftop top reduce sum f{axis} fz",
+        "variable        t equal time",
+        "variable        ftop equal c_ftop[1]",
+        "variable        fnorm equal c_ftop[2]",
+        "variable        stress equal v_ftop/v_area0",
+        "variable        leg equal 1",
+    )
+    fx.series_block(deck, spec.output_every,
+                    ["v_t", "v_leg", "v_disp", "v_strain", "v_ftop", "v_fnorm", "v_stress",
+                     "v_ke_ring"])
+    fx.trajectory_block(deck, spec.dump_every)
+    deck.add(
+        "Protocol geometry, for the analysis",
+        'print           """{"h0": ${h0}, "area0": ${area0}, "zmin0": ${zmin0}, '
+        '"steps_per_leg": ${nleg}, "timestep": $(dt)}""" file protocol.json',
+    )
+    deck.add("Loading", f"fix             drive top move linear {vel}", "run             ${nleg}")
+    deck.add(
+        "Unloading: back to the start at the same speed",
+        "unfix           drive",
+        f"fix             drive top move linear {back}",
+        "variable        dmax equal $(v_disp)",
+        "variable        s1 equal $(step)",
+        "variable        disp equal v_dmax-v_rate*dt*(step-v_s1)",
+        "variable        leg equal -1",
+        "run             ${nleg}",
+    )
+    fx.finish_block(deck)
+    return deck
+
+
+DECK_BUILDERS = {
+    "equilibrate": equilibrate_deck,
+    "charge": charge_deck,
+    "compression": compression_deck,
+    "shear": shear_deck,
+}

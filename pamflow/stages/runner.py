@@ -1,0 +1,125 @@
+"""Run one stage of a scene: write its deck and tables into results/<scene>/<stage>/.
+
+The stage folder is the LAMMPS working directory; the deck refers to the previous stage's
+restart by a relative path, so the folder tree can be moved and rerun by hand.
+"""
+
+from __future__ import annotations
+
+import json
+import platform
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from pamflow import __version__
+from pamflow.errors import StageError
+from pamflow.geometry.torus import centreline_radius
+from pamflow.lammps.data_file import read_data_atoms
+from pamflow.lammps.effects import WALL_TABLE
+from pamflow.lammps.run import lammps_version, run_deck
+from pamflow.lammps.tables import write_wall_table
+from pamflow.scene import Scene, ShearSpec
+from pamflow.stages.decks import DECK_BUILDERS, StageInputs
+from pamflow.stages.series import read_series
+
+# What every stage folder holds, by the names the Snakemake rules give them.
+STAGE_FILES = {
+    "deck": "deck.lmp",
+    "lammps_log": "log.lammps",
+    "thermo": "thermo.csv",
+    "traj": "traj.dcd",
+    "restart": "final.restart",
+    "state": "final.data",
+    "run": "run.json",
+}
+
+
+def stage_dir(results: Path, scene: str, stage: str) -> Path:
+    return Path(results) / scene / stage
+
+
+def ring_extent(scene: Scene) -> float:
+    """Largest distance between two points of one ring (outer diameter of the torus)."""
+    return 2.0 * centreline_radius(scene.lattice.R, scene.lattice.d) + scene.lattice.d
+
+
+def shear_layers(data_file: Path, points_per_ring: int, layer: float) -> tuple[list[int], list[int]]:
+    """Ring (molecule) ids whose centres lie within `layer`*height of the top and bottom."""
+    _, mol, _, xyz = read_data_atoms(data_file)
+    rings = np.unique(mol)
+    centres = np.array([xyz[mol == m].mean(axis=0) for m in rings])
+    zmin, zmax = xyz[:, 2].min(), xyz[:, 2].max()
+    h = zmax - zmin
+    top = [int(m) for m, c in zip(rings, centres, strict=True) if c[2] > zmax - layer * h]
+    bottom = [int(m) for m, c in zip(rings, centres, strict=True) if c[2] < zmin + layer * h]
+    return top, bottom
+
+
+def build_inputs(scene: Scene, stage: str, results: Path) -> StageInputs:
+    lattice_dir = stage_dir(results, scene.name, "lattice")
+    n_rings = len(pd.read_csv(lattice_dir / "rings.csv"))
+    prev = scene.previous_stage(stage)
+    source = ("../lattice/lattice.data" if prev == "lattice" else f"../{prev}/final.restart")
+    top: list[int] = []
+    bottom: list[int] = []
+    if stage == "shear":
+        spec = scene.protocols["shear"]
+        assert isinstance(spec, ShearSpec)
+        top, bottom = shear_layers(stage_dir(results, scene.name, prev) / "final.data",
+                                   scene.lattice.points, spec.layer)
+        if not top or not bottom or len(top) + len(bottom) >= n_rings:
+            raise StageError(scene.name, stage,
+                             f"shear layer {spec.layer:g} leaves top={len(top)}, "
+                             f"bottom={len(bottom)} of {n_rings} rings: choose another layer")
+    return StageInputs(source=source, n_rings=n_rings, ring_extent=ring_extent(scene),
+                       top_rings=tuple(top), bottom_rings=tuple(bottom))
+
+
+def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict:
+    """Write the deck, run LAMMPS, convert the series, write run.json; return run.json."""
+    if stage not in scene.stages:
+        raise StageError(scene.name, stage, f"not a stage of this scene ({scene.stages})")
+    out = stage_dir(results, scene.name, stage)
+    out.mkdir(parents=True, exist_ok=True)
+    inputs = build_inputs(scene, stage, results)
+    deck = DECK_BUILDERS[stage](scene, inputs)
+    (out / "deck.lmp").write_text(deck.render())
+    c = scene.contact
+    write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
+    started = time.time()
+    result = run_deck(out, threads=threads, scene=scene.name, stage=stage)
+    series = read_series(out / "series.txt")
+    series.to_csv(out / "thermo.csv", index=False)
+    info = {
+        "scene": scene.name,
+        "stage": stage,
+        "pamflow": __version__,
+        "lammps": lammps_version(),
+        "python": platform.python_version(),
+        "seed": scene.dynamics.seed,
+        "threads": threads,
+        "timestep_s": scene.timestep(stage),
+        "steps": int(series["step"].iloc[-1]),
+        "simulated_time_s": float(series["time_s"].iloc[-1]),
+        "wall_time_s": round(result.wall_time, 3),
+        "started": time.strftime("%Y-%m-%dT%H:%M:%S", time.localtime(started)),
+        "exit_state": "completed",
+        "n_rings": inputs.n_rings,
+        "source": inputs.source,
+        "final_ke_per_ring_J": float(series["ke_per_ring_J"].iloc[-1]),
+    }
+    if stage in ("equilibrate", "charge"):
+        info["ke_threshold_J"] = scene.settle.ke_per_ring
+        info["settled"] = info["final_ke_per_ring_J"] < scene.settle.ke_per_ring
+        info["height_m"] = float(series["zmax_m"].iloc[-1] - series["zmin_m"].iloc[-1])
+        info["initial_height_m"] = float(series["zmax_m"].iloc[0] - series["zmin_m"].iloc[0])
+    if (out / "protocol.json").exists():
+        info["protocol"] = json.loads((out / "protocol.json").read_text())
+    if stage == "shear":
+        info["top_rings"] = list(inputs.top_rings)
+        info["bottom_rings"] = list(inputs.bottom_rings)
+    (out / "run.json").write_text(json.dumps(info, indent=2) + "\n")
+    return info

@@ -1,0 +1,65 @@
+"""What the Snakemake scripts call: set up the rule's log, find the scene, do the job.
+
+Rules stay thin; everything here is plain Python that tests can call without Snakemake.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+import traceback
+from pathlib import Path
+from typing import Any
+
+from pamflow.config import load_scenes
+from pamflow.errors import PamflowError
+
+log = logging.getLogger("pamflow")
+
+
+def _setup_logging(logfile: str | None) -> None:
+    handlers: list[logging.Handler] = [logging.StreamHandler(sys.stderr)]
+    if logfile:
+        Path(logfile).parent.mkdir(parents=True, exist_ok=True)
+        handlers.append(logging.FileHandler(logfile, mode="w"))
+    logging.basicConfig(level=logging.INFO, handlers=handlers, force=True,
+                        format="%(asctime)s %(levelname)s %(message)s")
+
+
+def _run(smk: Any, job) -> None:  # type: ignore[no-untyped-def]
+    _setup_logging(smk.log[0] if smk.log else None)
+    try:
+        scene = load_scenes(smk.config)[smk.wildcards.scene]
+        job(scene, smk)
+    except PamflowError as exc:
+        log.error("%s", exc)
+        raise SystemExit(1) from None
+    except Exception:
+        log.error("unexpected failure:\n%s", traceback.format_exc())
+        raise
+
+
+def lattice_job(smk: Any) -> None:
+    from pamflow.lattice_files import build_lattice_files
+
+    def job(scene, smk):  # type: ignore[no-untyped-def]
+        out = Path(smk.output.data).parent
+        report = build_lattice_files(scene, out)
+        log.info("lattice of %s: %d rings, %d links, written to %s", scene.name,
+                 report["rings"], report["edges"], out)
+
+    _run(smk, job)
+
+
+def stage_job(smk: Any) -> None:
+    from pamflow.stages.runner import run_stage
+
+    def job(scene, smk):  # type: ignore[no-untyped-def]
+        stage = smk.params.stage
+        results = Path(smk.output.run).parent.parent.parent
+        log.info("scene %s: running stage %s with %d thread(s)", scene.name, stage, smk.threads)
+        info = run_stage(scene, stage, results, threads=smk.threads)
+        log.info("scene %s, stage %s: %d steps, %.4g s simulated, %.1f s wall", scene.name,
+                 stage, info["steps"], info["simulated_time_s"], info["wall_time_s"])
+
+    _run(smk, job)

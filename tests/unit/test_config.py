@@ -1,0 +1,98 @@
+"""Bad input is refused before any job, with the key's path and the reason."""
+
+from __future__ import annotations
+
+import pytest
+
+from pamflow.config import load_scenes, load_yaml
+from pamflow.errors import ConfigError
+from tests.conftest import make_config
+
+
+def refuse(config, key: str, reason: str) -> None:
+    with pytest.raises(ConfigError) as err:
+        load_scenes(config)
+    assert err.value.key == key, err.value
+    assert reason in str(err.value)
+
+
+def test_defaults_are_filled_and_units_parsed(tiny_config):
+    scene = load_scenes(tiny_config)["tiny"]
+    assert scene.lattice.R == pytest.approx(2.68e-3)
+    assert scene.lattice.mass == pytest.approx(0.01)
+    assert scene.contact.wall_epsilon == pytest.approx(1.0)  # schema default "1 J"
+    assert scene.settle.damping == pytest.approx(1e-3)  # schema default "1 ms"
+    assert scene.charge is None
+    assert scene.stages == ["equilibrate", "compression", "shear"]
+
+
+def test_charged_scene_has_charge_stage():
+    cfg = make_config(**{"effects.charge": {"amount": "1 nC"}})
+    scene = load_scenes(cfg)["tiny"]
+    assert scene.stages == ["equilibrate", "charge", "compression", "shear"]
+    assert scene.previous_stage("compression") == "charge"
+    assert scene.charge.cutoff == pytest.approx(0.2)
+
+
+def test_unknown_topology():
+    refuse(make_config(**{"lattice.topology": "K7"}), "scenes.tiny.lattice.topology", "K7")
+
+
+@pytest.mark.parametrize("key", ["R", "d"])
+def test_zero_or_negative_size(key):
+    refuse(make_config(**{f"lattice.{key}": "0 mm"}), f"scenes.tiny.lattice.{key}", "> 0")
+    refuse(make_config(**{f"lattice.{key}": "-1 mm"}), f"scenes.tiny.lattice.{key}", "")
+
+
+def test_d_over_R_beyond_limit():
+    refuse(make_config(**{"lattice.d": "2.5 mm"}), "scenes.tiny.lattice.d", "J4 limit")
+
+
+def test_wrong_dimension():
+    refuse(make_config(**{"lattice.mass": "10 mm"}), "scenes.tiny.lattice.mass", "not a mass")
+
+
+def test_missing_units():
+    refuse(make_config(**{"lattice.R": 2.68}), "scenes.tiny.lattice.R", "")
+
+
+def test_strain_at_or_above_one():
+    refuse(make_config(**{"protocols.compression.strain": 1.0}),
+           "scenes.tiny.protocols.compression.strain", "< 1")
+
+
+def test_timestep_not_positive():
+    refuse(make_config(**{"dynamics.timestep": "0 us"}), "scenes.tiny.dynamics.timestep", "> 0")
+
+
+def test_timestep_too_close_to_damping():
+    refuse(make_config(**{"dynamics.timestep": "20 us"}), "scenes.tiny.dynamics.damping",
+           "unstable")
+
+
+def test_unknown_effect():
+    refuse(make_config(**{"effects.magnetism": {"B": "1 T"}}), "scenes.tiny.effects",
+           "magnetism")
+
+
+def test_unknown_protocol():
+    refuse(make_config(**{"protocols.torsion": {"strain": 0.1}}), "scenes.tiny.protocols",
+           "torsion")
+
+
+def test_too_few_points_for_sigma():
+    refuse(make_config(**{"lattice.points": 6}), "scenes.tiny.lattice.points", "pass through")
+
+
+def test_malformed_yaml(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("scenes:\n  a: {lattice: [1, 2\n")
+    with pytest.raises(ConfigError) as err:
+        load_yaml(bad)
+    assert "malformed YAML" in str(err.value) and "line" in str(err.value)
+
+
+def test_missing_scenes():
+    with pytest.raises(ConfigError) as err:
+        load_scenes({})
+    assert "scenes" in str(err.value)

@@ -1,0 +1,17 @@
+# Only charged scenes ask for this rule's outputs (uncharged scenes have no charge stage).
+rule charge:
+    input:
+        unpack(stage_inputs("charge")),
+    output:
+        **stage_outputs("charge"),
+    log:
+        "logs/{scene}/charge.log",
+    params:
+        stage="charge",
+    threads: stage_threads("charge")
+    resources:
+        mem_mb=4000,
+    conda:
+        "../../envs/pamflow.yaml"
+    script:
+        "../../scripts/run_stage.py"

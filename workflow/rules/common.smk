@@ -1,0 +1,60 @@
+# Helpers only: config validation, scene lookup and the file lists rules ask for.
+from snakemake.utils import validate
+
+from pamflow.config import load_scenes
+from pamflow.stages.runner import STAGE_FILES
+
+# Structure, types and defaults (the same schema pamflow.config uses), then units and
+# physics, both before any job is scheduled: a bad value stops here with its key path.
+validate(config, schema="../schemas/config.schema.yaml")
+SCENES = load_scenes(config)
+RESULTS = config.get("results", "results")
+
+
+wildcard_constraints:
+    scene="|".join(sorted(SCENES)) or "NONE",
+
+
+def scene_of(wildcards):
+    return SCENES[wildcards.scene]
+
+
+def stage_path(scene, stage, name):
+    return f"{RESULTS}/{scene}/{stage}/{name}"
+
+
+def stage_outputs(stage):
+    """The files every stage folder holds (with the {scene} wildcard)."""
+    return {key: f"{RESULTS}/{{scene}}/{stage}/{name}" for key, name in STAGE_FILES.items()}
+
+
+def stage_inputs(stage):
+    """Input function: the lattice, and the restart of the stage this one starts from."""
+
+    def inputs(wildcards):
+        scene = SCENES[wildcards.scene]
+        files = {
+            "data": stage_path(wildcards.scene, "lattice", "lattice.data"),
+            "rings": stage_path(wildcards.scene, "lattice", "rings.csv"),
+        }
+        prev = scene.previous_stage(stage)
+        if prev != "lattice":
+            files["restart"] = stage_path(wildcards.scene, prev, "final.restart")
+            files["state"] = stage_path(wildcards.scene, prev, "final.data")
+        return files
+
+    return inputs
+
+
+def stage_threads(stage):
+    """LAMMPS OpenMP threads: 2 for the loading stages (OpenMP 2 threads gave ~1.25x)."""
+    return 2 if stage in ("compression", "shear", "charge") else 1
+
+
+def get_final_output():
+    """Every stage folder of every scene, and each scene's lattice picture."""
+    out = []
+    for name, scene in SCENES.items():
+        out.append(stage_path(name, "lattice", "lattice.png"))
+        out += [stage_path(name, stage, "run.json") for stage in scene.stages]
+    return out

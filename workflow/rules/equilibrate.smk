@@ -1,0 +1,16 @@
+rule equilibrate:
+    input:
+        unpack(stage_inputs("equilibrate")),
+    output:
+        **stage_outputs("equilibrate"),
+    log:
+        "logs/{scene}/equilibrate.log",
+    params:
+        stage="equilibrate",
+    threads: stage_threads("equilibrate")
+    resources:
+        mem_mb=4000,
+    conda:
+        "../../envs/pamflow.yaml"
+    script:
+        "../../scripts/run_stage.py"

@@ -1,0 +1,34 @@
+rule compression:
+    input:
+        unpack(stage_inputs("compression")),
+    output:
+        **stage_outputs("compression"),
+    log:
+        "logs/{scene}/compression.log",
+    params:
+        stage="compression",
+    threads: stage_threads("compression")
+    resources:
+        mem_mb=4000,
+    conda:
+        "../../envs/pamflow.yaml"
+    script:
+        "../../scripts/run_stage.py"
+
+
+rule shear:
+    input:
+        unpack(stage_inputs("shear")),
+    output:
+        **stage_outputs("shear"),
+    log:
+        "logs/{scene}/shear.log",
+    params:
+        stage="shear",
+    threads: stage_threads("shear")
+    resources:
+        mem_mb=4000,
+    conda:
+        "../../envs/pamflow.yaml"
+    script:
+        "../../scripts/run_stage.py"

@@ -1,0 +1,182 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  pamflow configuration. Every quantity is a string with units ("2.68 mm", "10 g", "1 us");
+  dimensions are checked by pamflow.config after this schema has filled in the defaults.
+  config/README.md documents every key.
+type: object
+additionalProperties: false
+
+$defs:
+  quantity:
+    type: string
+    pattern: "^\\s*[-+]?[0-9.]+([eE][-+]?[0-9]+)?\\s*[A-Za-z].*$"
+    description: a number followed by its unit, e.g. "2.68 mm"
+  cell_box:
+    type: array
+    description: half-open range of cells [[x0, y0, z0], [x1, y1, z1]]
+    items: {type: array, items: {type: integer}, minItems: 3, maxItems: 3}
+    minItems: 2
+    maxItems: 2
+  length_box:
+    type: object
+    additionalProperties: false
+    required: [lo, hi]
+    properties:
+      lo: {type: array, items: {$ref: "#/$defs/quantity"}, minItems: 3, maxItems: 3}
+      hi: {type: array, items: {$ref: "#/$defs/quantity"}, minItems: 3, maxItems: 3}
+
+  lattice:
+    type: object
+    additionalProperties: false
+    required: [topology, R, d, points, mass]
+    properties:
+      topology: {type: string, enum: [J4, T6], description: crystal net of the ring centres}
+      cells:
+        type: array
+        items: {type: integer, minimum: 1}
+        minItems: 3
+        maxItems: 3
+        description: cuboid of nx x ny x nz cubic cells
+      boxes:
+        type: array
+        items: {$ref: "#/$defs/cell_box"}
+        minItems: 1
+        description: union of cell boxes (T-shape, ladder)
+      trim: {$ref: "#/$defs/length_box"}
+      R: {$ref: "#/$defs/quantity", description: inner (hole) radius of a ring}
+      d: {$ref: "#/$defs/quantity", description: tube thickness of a ring}
+      points: {type: integer, minimum: 4, description: surface points per ring}
+      mass: {$ref: "#/$defs/quantity", description: mass of one ring}
+      edge_length:
+        type: string
+        default: auto
+        description: ring-centre distance of linked rings; "auto" maximises clearance
+      floor_gap:
+        $ref: "#/$defs/quantity"
+        description: >
+          height of the lowest surface point above the floor at build time; default is the
+          wall sigma (walls closer than sigma give huge first-step forces)
+
+  contact:
+    type: object
+    additionalProperties: false
+    properties:
+      law:
+        type: string
+        enum: [wca, eq1]
+        default: wca
+        description: >
+          eq1 = the paper's eps*(sigma/r)^12 cut at sigma (force jumps by 12 eps/sigma at r = sigma);
+          wca = eps*[(sigma/r)^12 - 2 (sigma/r)^6 + 1] cut at sigma (force-continuous, default)
+      epsilon: {$ref: "#/$defs/quantity", default: "0.01 J"}
+      sigma: {$ref: "#/$defs/quantity", default: "1.12 mm"}
+      wall_epsilon: {$ref: "#/$defs/quantity", default: "1 J"}
+      wall_sigma: {$ref: "#/$defs/quantity", default: "0.89 mm"}
+
+  gravity:
+    type: object
+    additionalProperties: false
+    properties:
+      g: {$ref: "#/$defs/quantity", default: "9.81 m/s^2"}
+
+  charge:
+    type: object
+    additionalProperties: false
+    required: [amount]
+    properties:
+      model: {type: string, enum: [points], default: points}
+      amount: {$ref: "#/$defs/quantity", description: charge per 'per' unit}
+      per: {type: string, enum: [point, ring, total], default: point}
+      cutoff: {$ref: "#/$defs/quantity", default: "20 cm"}
+      ring_map:
+        type: object
+        additionalProperties: {type: number}
+        description: "optional per-ring factors {ring id (1-based): factor}; unlisted rings get 1"
+
+  effects:
+    type: object
+    additionalProperties: false
+    description: the physics a scene switches on; an effect that is absent is not simulated
+    properties:
+      contact: {$ref: "#/$defs/contact", default: {}}
+      gravity: {$ref: "#/$defs/gravity"}
+      charge: {$ref: "#/$defs/charge"}
+
+  dynamics:
+    type: object
+    additionalProperties: false
+    properties:
+      timestep: {$ref: "#/$defs/quantity", default: "1 us"}
+      damping: {$ref: "#/$defs/quantity", default: "10 us", description: Langevin TDAMP during loading}
+      seed: {type: integer, minimum: 1, default: 12345}
+      neighbor_skin: {$ref: "#/$defs/quantity", default: "0.2 mm"}
+
+  settle:
+    type: object
+    additionalProperties: false
+    properties:
+      damping: {$ref: "#/$defs/quantity", default: "1 ms", description: Langevin TDAMP while settling}
+      ke_per_ring: {$ref: "#/$defs/quantity", default: "1e-12 J"}
+      check_every: {type: integer, minimum: 1, default: 1000}
+      calm_checks: {type: integer, minimum: 1, default: 3, description: consecutive checks below threshold}
+      min_steps: {type: integer, minimum: 0, default: 5000}
+      max_steps: {type: integer, minimum: 1, default: 400000}
+      dump_every: {type: integer, minimum: 1, default: 2000}
+
+  compression:
+    type: object
+    additionalProperties: false
+    properties:
+      strain: {type: number, exclusiveMinimum: 0, default: 0.1}
+      rate: {$ref: "#/$defs/quantity", default: "1 cm/s", description: top wall speed}
+      timestep: {$ref: "#/$defs/quantity", description: overrides dynamics.timestep}
+      output_every: {type: integer, minimum: 1, default: 100}
+      dump_every: {type: integer, minimum: 1, default: 2000}
+
+  shear:
+    type: object
+    additionalProperties: false
+    properties:
+      strain: {type: number, exclusiveMinimum: 0, default: 0.3}
+      rate: {$ref: "#/$defs/quantity", default: "1 cm/s", description: top layer speed}
+      direction: {type: string, enum: [x, y], default: x}
+      layer: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.2,
+              description: fraction of the sample height held rigid at top and at bottom}
+      timestep: {$ref: "#/$defs/quantity", description: overrides dynamics.timestep}
+      output_every: {type: integer, minimum: 1, default: 100}
+      dump_every: {type: integer, minimum: 1, default: 2000}
+
+  charging:
+    type: object
+    additionalProperties: false
+    properties:
+      steps: {type: integer, minimum: 0, default: 5000, description: minimum relaxation steps}
+      max_steps: {type: integer, minimum: 1, default: 200000}
+
+  scene:
+    type: object
+    additionalProperties: false
+    required: [lattice]
+    properties:
+      description: {type: string}
+      lattice: {$ref: "#/$defs/lattice"}
+      effects: {$ref: "#/$defs/effects", default: {contact: {}, gravity: {}}}
+      dynamics: {$ref: "#/$defs/dynamics", default: {}}
+      settle: {$ref: "#/$defs/settle", default: {}}
+      charging: {$ref: "#/$defs/charging", default: {}}
+      protocols:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          compression: {$ref: "#/$defs/compression"}
+          shear: {$ref: "#/$defs/shear"}
+
+properties:
+  scenes:
+    type: object
+    minProperties: 1
+    additionalProperties: {$ref: "#/$defs/scene"}
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+  results: {type: string, default: results}
+required: [scenes]
