@@ -12,6 +12,8 @@ run: install
 	$(SMK) --cores $(CORES) --configfile $(CONFIG)
 
 test: install
+	$(VENV)/bin/ruff check pamflow scripts tests
+	$(SMK) --lint
 	$(PY) -m pytest -q
 
 lint: install

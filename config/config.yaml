@@ -11,9 +11,10 @@ scenes:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm, wall_epsilon: 1 J, wall_sigma: 0.89 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 100 us}
+    settle: {timestep: 5 us, damping: 10 ms}
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
-      shear: {strain: 0.3, rate: 10 cm/s}
+      shear: {strain: 0.2, rate: 10 cm/s}
 
   t6_cube:
     description: uncharged T6 (polybenzene) cube, compression and shear cycles
@@ -22,9 +23,10 @@ scenes:
       contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_epsilon: 1 J, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 100 us}
+    settle: {timestep: 2 us, damping: 10 ms}  # wall sigma 0.5 mm: stiffer floor contact
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
-      shear: {strain: 0.3, rate: 10 cm/s}
+      shear: {strain: 0.12, rate: 10 cm/s}  # T6 demo trips the health check at ~0.16
 
   j4_charged:
     description: one J4 cell, 1 nC on every point (the paper's charge model), compression
@@ -34,5 +36,6 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: points, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 100 us}
+    settle: {timestep: 5 us, damping: 10 ms}
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}

@@ -22,16 +22,28 @@ def _build_lattice(args: argparse.Namespace) -> int:
     if args.trim:
         vals = [to_si(v, "length", "--trim") for v in args.trim]
         trim = (tuple(vals[:3]), tuple(vals[3:]))
-    edge = None if args.edge_length in (None, "auto") else to_si(args.edge_length, "length",
-                                                                 "--edge-length")
+    edge = (
+        None
+        if args.edge_length in (None, "auto")
+        else to_si(args.edge_length, "length", "--edge-length")
+    )
     lattice = build_lattice(
-        args.topology, to_si(args.R, "length", "--R"), to_si(args.d, "length", "--d"),
-        cells=tuple(args.cells) if args.cells else None, boxes=boxes, trim=trim,
+        args.topology,
+        to_si(args.R, "length", "--R"),
+        to_si(args.d, "length", "--d"),
+        cells=tuple(args.cells) if args.cells else None,
+        boxes=boxes,
+        trim=trim,
         edge_length=edge,
     )
-    report = write_lattice(lattice, args.points, to_si(args.mass, "mass", "--mass"),
-                           Path(args.out), to_si(args.floor_gap, "length", "--floor-gap"),
-                           title=f"{args.topology} lattice")
+    report = write_lattice(
+        lattice,
+        args.points,
+        to_si(args.mass, "mass", "--mass"),
+        Path(args.out),
+        to_si(args.floor_gap, "length", "--floor-gap"),
+        title=f"{args.topology} lattice",
+    )
     print(json.dumps({k: report[k] for k in ("rings", "edges", "links_per_ring")}, indent=1))
     print(f"wrote {args.out}/lattice.data, rings.csv, topology.json, lattice.png")
     return 0
@@ -52,18 +64,30 @@ def parser() -> argparse.ArgumentParser:
     b = sub.add_parser("build-lattice", help="build and verify a ring lattice")
     b.add_argument("--topology", required=True, choices=["J4", "T6"])
     b.add_argument("--cells", type=int, nargs=3, metavar=("NX", "NY", "NZ"))
-    b.add_argument("--box", type=int, nargs=6, action="append",
-                   metavar=("X0", "Y0", "Z0", "X1", "Y1", "Z1"),
-                   help="a cell box (half-open); repeat for a union (T-shape, ladder)")
-    b.add_argument("--trim", nargs=6, metavar=("XLO", "YLO", "ZLO", "XHI", "YHI", "ZHI"),
-                   help="keep rings whose centres lie in this box (lengths with units)")
+    b.add_argument(
+        "--box",
+        type=int,
+        nargs=6,
+        action="append",
+        metavar=("X0", "Y0", "Z0", "X1", "Y1", "Z1"),
+        help="a cell box (half-open); repeat for a union (T-shape, ladder)",
+    )
+    b.add_argument(
+        "--trim",
+        nargs=6,
+        metavar=("XLO", "YLO", "ZLO", "XHI", "YHI", "ZHI"),
+        help="keep rings whose centres lie in this box (lengths with units)",
+    )
     b.add_argument("--R", required=True, help="inner ring radius, e.g. 2.68mm")
     b.add_argument("--d", required=True, help="tube thickness, e.g. 0.80mm")
     b.add_argument("--points", type=int, required=True, help="surface points per ring")
     b.add_argument("--mass", default="10 g", help="mass of one ring (default 10 g)")
     b.add_argument("--edge-length", default="auto", help="linked-centre distance or 'auto'")
-    b.add_argument("--floor-gap", default="0.89 mm",
-                   help="lowest point above z = 0 (default 0.89 mm, the paper's wall sigma)")
+    b.add_argument(
+        "--floor-gap",
+        default="0.89 mm",
+        help="lowest point above z = 0 (default 0.89 mm, the paper's wall sigma)",
+    )
     b.add_argument("--out", required=True, help="output folder")
     b.set_defaults(func=_build_lattice)
     c = sub.add_parser("check-config", help="validate a config and list its scenes' stages")

@@ -19,12 +19,14 @@ import yaml
 
 from pamflow.errors import ConfigError
 from pamflow.scene import (
+    PREPARATION_STAGES,
     ChargeSpec,
     ChargingSpec,
     CompressionSpec,
     ContactSpec,
     Dynamics,
     GravitySpec,
+    HealthSpec,
     LatticeSpec,
     Scene,
     SettleSpec,
@@ -170,7 +172,9 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
     p = f"scenes.{name}"
     effects = raw["effects"]
     if "contact" not in effects:
-        raise ConfigError(f"{p}.effects", "every scene needs 'contact' (rings must not interpenetrate)")
+        raise ConfigError(
+            f"{p}.effects", "every scene needs 'contact' (rings must not interpenetrate)"
+        )
     c = effects["contact"]
     cp = f"{p}.effects.contact"
     contact = ContactSpec(
@@ -200,8 +204,11 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
             except ValueError:
                 raise ConfigError(f"{qp}.ring_map.{k}", "ring ids are integers (1-based)") from None
         charge = ChargeSpec(
-            model=q["model"], amount=amount, per=q["per"],
-            cutoff=_qpos(q, "cutoff", "length", qp), ring_map=ring_map,
+            model=q["model"],
+            amount=amount,
+            per=q["per"],
+            cutoff=_qpos(q, "cutoff", "length", qp),
+            ring_map=ring_map,
         )
     dp = f"{p}.dynamics"
     dyn = raw["dynamics"]
@@ -215,9 +222,13 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
     sp = f"{p}.settle"
     settle = SettleSpec(
         damping=_qpos(s, "damping", "time", sp),
+        timestep=_qpos(s, "timestep", "time", sp) if "timestep" in s else None,
         ke_per_ring=_qpos(s, "ke_per_ring", "energy", sp),
-        check_every=s["check_every"], calm_checks=s["calm_checks"],
-        min_steps=s["min_steps"], max_steps=s["max_steps"], dump_every=s["dump_every"],
+        check_every=s["check_every"],
+        calm_checks=s["calm_checks"],
+        min_steps=s["min_steps"],
+        max_steps=s["max_steps"],
+        dump_every=s["dump_every"],
     )
     if settle.max_steps <= settle.min_steps:
         raise ConfigError(f"{sp}.max_steps", "must exceed settle.min_steps")
@@ -228,8 +239,11 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
             raise ConfigError(f"{pp}.strain", f"must be < 1 (a fraction), got {spec['strain']}")
         dt = _qpos(spec, "timestep", "time", pp) if "timestep" in spec else None
         common = dict(
-            strain=float(spec["strain"]), rate=_qpos(spec, "rate", "speed", pp), timestep=dt,
-            output_every=spec["output_every"], dump_every=spec["dump_every"],
+            strain=float(spec["strain"]),
+            rate=_qpos(spec, "rate", "speed", pp),
+            timestep=dt,
+            output_every=spec["output_every"],
+            dump_every=spec["dump_every"],
         )
         if proto == "compression":
             protocols[proto] = CompressionSpec(**common)
@@ -238,10 +252,19 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
     lattice = _lattice(raw["lattice"], f"{p}.lattice")
     _check_geometry(lattice, contact, f"{p}.lattice")
     scene = Scene(
-        name=name, lattice=lattice, contact=contact, gravity=gravity, charge=charge,
-        dynamics=dynamics, settle=settle,
-        charging=ChargingSpec(steps=raw["charging"]["steps"], max_steps=raw["charging"]["max_steps"]),
-        protocols=protocols, description=raw.get("description", ""),
+        name=name,
+        lattice=lattice,
+        contact=contact,
+        gravity=gravity,
+        charge=charge,
+        dynamics=dynamics,
+        settle=settle,
+        charging=ChargingSpec(
+            steps=raw["charging"]["steps"], max_steps=raw["charging"]["max_steps"]
+        ),
+        protocols=protocols,
+        health=HealthSpec(min_distance=float(raw["health"]["min_distance"])),
+        description=raw.get("description", ""),
     )
     _check_timesteps(scene, p)
     return scene
@@ -250,9 +273,9 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
 def _check_timesteps(scene: Scene, p: str) -> None:
     for stage in scene.stages:
         dt = scene.timestep(stage)
-        damping = scene.settle.damping if stage == "equilibrate" else scene.dynamics.damping
+        damping = scene.settle.damping if stage in PREPARATION_STAGES else scene.dynamics.damping
         if damping < MIN_DAMPING_OVER_TIMESTEP * dt:
-            key = f"{p}.settle.damping" if stage == "equilibrate" else f"{p}.dynamics.damping"
+            key = f"{p}.settle.damping" if stage in PREPARATION_STAGES else f"{p}.dynamics.damping"
             raise ConfigError(
                 key,
                 f"damping time {damping:.3g} s is less than {MIN_DAMPING_OVER_TIMESTEP:g} x the "

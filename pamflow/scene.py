@@ -62,6 +62,7 @@ class Dynamics:
 @dataclass(frozen=True)
 class SettleSpec:
     damping: float  # Langevin TDAMP while settling, s
+    timestep: float | None  # None: dynamics.timestep
     ke_per_ring: float  # J
     check_every: int
     calm_checks: int
@@ -97,6 +98,11 @@ class ShearSpec:
 
 
 @dataclass(frozen=True)
+class HealthSpec:
+    min_distance: float  # fraction of the contact sigma
+
+
+@dataclass(frozen=True)
 class Scene:
     name: str
     lattice: LatticeSpec
@@ -107,6 +113,7 @@ class Scene:
     settle: SettleSpec
     charging: ChargingSpec
     protocols: dict[str, CompressionSpec | ShearSpec]
+    health: HealthSpec = HealthSpec(min_distance=0.5)
     description: str = ""
 
     @property
@@ -130,6 +137,8 @@ class Scene:
         return "lattice" if i == 0 else self.preparation_stages[i - 1]
 
     def timestep(self, stage: str) -> float:
+        if stage in PREPARATION_STAGES and self.settle.timestep is not None:
+            return self.settle.timestep
         spec = self.protocols.get(stage)
         dt = getattr(spec, "timestep", None) if spec is not None else None
         return dt if dt is not None else self.dynamics.timestep

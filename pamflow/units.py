@@ -44,8 +44,10 @@ def to_si(value: object, dimension: str, key: str) -> float:
     if isinstance(value, (int, float)):
         if dimension == "dimensionless":
             return float(value)
-        raise ConfigError(key, f"{value!r} has no units; give a {dimension}, e.g. '{value} "
-                               f"{example_unit(dimension)}'")
+        raise ConfigError(
+            key,
+            f"{value!r} has no units; give a {dimension}, e.g. '{value} {example_unit(dimension)}'",
+        )
     try:
         quantity = ureg.Quantity(value)
     except Exception as exc:  # pint raises several unrelated types for bad strings
@@ -59,18 +61,29 @@ def to_si(value: object, dimension: str, key: str) -> float:
     wanted = ureg.get_dimensionality(DIMENSIONS[dimension])
     if quantity.dimensionality != wanted:
         if quantity.dimensionless:
-            raise ConfigError(key, f"{value!r} has no units; give a {dimension}, e.g. "
-                                   f"'{quantity.magnitude} {example_unit(dimension)}'")
-        raise ConfigError(key, f"{value!r} is not a {dimension} (it has dimension "
-                               f"{quantity.dimensionality})")
+            raise ConfigError(
+                key,
+                f"{value!r} has no units; give a {dimension}, e.g. "
+                f"'{quantity.magnitude} {example_unit(dimension)}'",
+            )
+        raise ConfigError(
+            key, f"{value!r} is not a {dimension} (it has dimension {quantity.dimensionality})"
+        )
     return float(quantity.to_base_units().magnitude)
 
 
 def example_unit(dimension: str) -> str:
     """A unit to suggest in error messages."""
     return {
-        "length": "mm", "mass": "g", "time": "us", "energy": "J", "charge": "nC",
-        "speed": "cm/s", "acceleration": "m/s^2", "force": "N", "pressure": "Pa",
+        "length": "mm",
+        "mass": "g",
+        "time": "us",
+        "energy": "J",
+        "charge": "nC",
+        "speed": "cm/s",
+        "acceleration": "m/s^2",
+        "force": "N",
+        "pressure": "Pa",
     }.get(dimension, "")
 
 

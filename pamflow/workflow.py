@@ -22,8 +22,12 @@ def _setup_logging(logfile: str | None) -> None:
     if logfile:
         Path(logfile).parent.mkdir(parents=True, exist_ok=True)
         handlers.append(logging.FileHandler(logfile, mode="w"))
-    logging.basicConfig(level=logging.INFO, handlers=handlers, force=True,
-                        format="%(asctime)s %(levelname)s %(message)s")
+    logging.basicConfig(
+        level=logging.INFO,
+        handlers=handlers,
+        force=True,
+        format="%(asctime)s %(levelname)s %(message)s",
+    )
 
 
 def _run(smk: Any, job) -> None:  # type: ignore[no-untyped-def]
@@ -45,8 +49,13 @@ def lattice_job(smk: Any) -> None:
     def job(scene, smk):  # type: ignore[no-untyped-def]
         out = Path(smk.output.data).parent
         report = build_lattice_files(scene, out)
-        log.info("lattice of %s: %d rings, %d links, written to %s", scene.name,
-                 report["rings"], report["edges"], out)
+        log.info(
+            "lattice of %s: %d rings, %d links, written to %s",
+            scene.name,
+            report["rings"],
+            report["edges"],
+            out,
+        )
 
     _run(smk, job)
 
@@ -59,7 +68,13 @@ def stage_job(smk: Any) -> None:
         results = Path(smk.output.run).parent.parent.parent
         log.info("scene %s: running stage %s with %d thread(s)", scene.name, stage, smk.threads)
         info = run_stage(scene, stage, results, threads=smk.threads)
-        log.info("scene %s, stage %s: %d steps, %.4g s simulated, %.1f s wall", scene.name,
-                 stage, info["steps"], info["simulated_time_s"], info["wall_time_s"])
+        log.info(
+            "scene %s, stage %s: %d steps, %.4g s simulated, %.1f s wall",
+            scene.name,
+            stage,
+            info["steps"],
+            info["simulated_time_s"],
+            info["wall_time_s"],
+        )
 
     _run(smk, job)

@@ -8,16 +8,31 @@ from typing import Any
 import pytest
 
 TINY_SCENE: dict[str, Any] = {
-    "lattice": {"topology": "J4", "cells": [1, 1, 1], "R": "2.68 mm", "d": "0.80 mm",
-                "points": 40, "mass": "10 g"},
-    "effects": {"contact": {"law": "wca", "epsilon": "0.01 J", "sigma": "1.12 mm"},
-                "gravity": {"g": "9.81 m/s^2"}},
+    "lattice": {
+        "topology": "J4",
+        "cells": [1, 1, 1],
+        "R": "2.68 mm",
+        "d": "0.80 mm",
+        "points": 40,
+        "mass": "10 g",
+    },
+    "effects": {
+        "contact": {"law": "wca", "epsilon": "0.01 J", "sigma": "1.12 mm"},
+        "gravity": {"g": "9.81 m/s^2"},
+    },
     "dynamics": {"timestep": "1 us", "damping": "100 us"},
-    "settle": {"check_every": 500, "min_steps": 1000, "max_steps": 60000,
-               "ke_per_ring": "1e-9 J", "calm_checks": 2},
-    "protocols": {"compression": {"strain": 0.05, "rate": "20 cm/s", "output_every": 50},
-                  "shear": {"strain": 0.05, "rate": "20 cm/s", "layer": 0.3,
-                            "output_every": 50}},
+    "settle": {
+        "timestep": "5 us",
+        "check_every": 1000,
+        "min_steps": 2000,
+        "max_steps": 200000,
+        "ke_per_ring": "1e-9 J",
+        "calm_checks": 2,
+    },
+    "protocols": {
+        "compression": {"strain": 0.05, "rate": "20 cm/s", "output_every": 50},
+        "shear": {"strain": 0.05, "rate": "20 cm/s", "layer": 0.3, "output_every": 50},
+    },
 }
 
 

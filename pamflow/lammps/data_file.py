@@ -13,12 +13,22 @@ import numpy as np
 from pamflow.lammps.deck import num
 
 
-def write_data_file(path: Path, points: np.ndarray, points_per_ring: int,
-                    ring_masses: np.ndarray, title: str, margin: float,
-                    charges: np.ndarray | None = None) -> None:
-    """Write `points` (N*Np, 3) as a data file with a box `margin` beyond the points.
+def write_data_file(
+    path: Path,
+    points: np.ndarray,
+    points_per_ring: int,
+    ring_masses: np.ndarray,
+    title: str,
+    margin: float,
+    charges: np.ndarray | None = None,
+) -> None:
+    """Write `points` (N*Np, 3) as a data file inside a fixed box.
 
-    The box is only the starting box: the decks use shrink-wrapped boundaries."""
+    The box reaches one sample width beyond the points sideways, one sample height above
+    them, and `margin` below the floor (z = 0): room for a lattice to spread as it settles.
+    A ring that leaves it is lost and the stage fails ("lost atoms"), which is what a blown-up
+    run should do. (Shrink-wrapped x/y boundaries crash this LAMMPS build at random with
+    "Too many neighbor bins" when a wall fix and fix ave/time are both defined.)"""
     n_atoms = len(points)
     if n_atoms % points_per_ring:
         raise ValueError("point count is not a multiple of points per ring")
@@ -27,9 +37,11 @@ def write_data_file(path: Path, points: np.ndarray, points_per_ring: int,
     point_masses = ring_masses / points_per_ring
     kinds, ring_type = np.unique(np.round(point_masses, 15), return_inverse=True)
     q = np.zeros(n_atoms) if charges is None else np.asarray(charges, float)
-    lo = points.min(axis=0) - margin
-    hi = points.max(axis=0) + margin
-    lo[2] = min(lo[2], -margin)  # the floor (z = 0) stays inside the starting box
+    pmin, pmax = points.min(axis=0), points.max(axis=0)
+    size = pmax - pmin
+    side = max(size[0], size[1]) + margin
+    lo = np.array([pmin[0] - side, pmin[1] - side, min(0.0, pmin[2]) - margin])
+    hi = np.array([pmax[0] + side, pmax[1] + side, pmax[2] + size[2] + margin])
     out = [
         f"LAMMPS data file: {title}",
         "",
@@ -59,7 +71,7 @@ def read_data_atoms(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.
     lines = Path(path).read_text().splitlines()
     start = next(i for i, ln in enumerate(lines) if ln.startswith("Atoms"))
     rows = []
-    for ln in lines[start + 2:]:
+    for ln in lines[start + 2 :]:
         if not ln.strip():
             if rows:
                 break

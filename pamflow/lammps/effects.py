@@ -27,32 +27,37 @@ def system_block(deck: Deck, source: str, restart: bool) -> None:
             "units           si",
             "atom_style      full",
             "atom_modify     map array",
-            "boundary        m m m",
+            "boundary        f f f",  # fixed box with room to settle (see lattice.data)
             f"read_data       {source}",
         )
 
 
-def contact_block(deck: Deck, scene: Scene, ring_extent: float) -> None:
-    """Ring-ring contacts (and Coulomb if charged) between points of distinct rings only."""
+def contact_block(deck: Deck, scene: Scene, ring_extent: float, coulomb: bool) -> None:
+    """Ring-ring contacts (and Coulomb once charges are on) between distinct rings only."""
     c = scene.contact
+    charge = scene.charge if coulomb else None
     if c.law == "wca":
         pair_contact = f"lj/cut {num(c.sigma)}"
         coeff = f"{num(c.epsilon)} {num(c.sigma * WCA_SIGMA_FACTOR)}"
-        law_note = ("contact law wca: eps*[(s/r)^12 - 2(s/r)^6 + 1] for r < s "
-                    "(lj/cut with sigma_LJ = s/2^(1/6), cut and shifted at its minimum s)")
+        law_note = (
+            "contact law wca: eps*[(s/r)^12 - 2(s/r)^6 + 1] for r < s "
+            "(lj/cut with sigma_LJ = s/2^(1/6), cut and shifted at its minimum s)"
+        )
     else:
         pair_contact = f"lepton {num(c.sigma)}"
         coeff = f'"eps*(sig/r)^12; eps={num(c.epsilon)}; sig={num(c.sigma)}"'
-        law_note = ("contact law eq1 (the paper's Eq. 1): eps*(s/r)^12 for r < s, unshifted; "
-                    "the force jumps by 12 eps/s at r = s")
+        law_note = (
+            "contact law eq1 (the paper's Eq. 1): eps*(s/r)^12 for r < s, unshifted; "
+            "the force jumps by 12 eps/s at r = s"
+        )
     skin = scene.dynamics.neighbor_skin
-    if scene.charge is None:
+    if charge is None:
         lines = [f"pair_style      {pair_contact}", f"pair_coeff      * * {coeff}"]
         if c.law == "wca":
             lines.append("pair_modify     shift yes")
         deck.add(law_note, *lines)
     else:
-        q = scene.charge
+        q = charge
         lines = [
             f"pair_style      hybrid/overlay {pair_contact} coul/cut {num(q.cutoff)}",
             f"pair_coeff      * * {pair_contact.split()[0]} {coeff}",
@@ -60,16 +65,19 @@ def contact_block(deck: Deck, scene: Scene, ring_extent: float) -> None:
         ]
         if c.law == "wca":
             lines.append("pair_modify     pair lj/cut shift yes")
-        deck.add(law_note + "\nCoulomb between every pair of charged points of distinct "
-                 f"rings, cut at {num(q.cutoff)} m (the paper's model)", *lines)
+        deck.add(
+            law_note + "\nCoulomb between every pair of charged points of distinct "
+            f"rings, cut at {num(q.cutoff)} m (the paper's model)",
+            *lines,
+        )
     # Rigid bodies need ghost atoms out to the full ring extent, or LAMMPS stops with
     # "Rigid body extent > ghost atom cutoff".
-    ghost = ring_extent + max(c.sigma, scene.charge.cutoff if scene.charge else 0.0) + skin
+    ghost = ring_extent + max(c.sigma, charge.cutoff if charge else 0.0) + skin
     deck.add(
         "Neighbours: points of one ring never interact (the ring is rigid)",
         f"neighbor        {num(skin)} bin",
         "neigh_modify    exclude molecule/intra all every 1 delay 0 check yes"
-        + (" one 20000 page 400000" if scene.charge else ""),
+        + (" one 20000 page 400000" if charge else ""),
         f"comm_modify     cutoff {num(ghost)}",
     )
 
@@ -95,8 +103,10 @@ def floor_block(deck: Deck, scene: Scene, top_variable: str | None = None) -> st
         faces.append(f"zlo 0.0 {WALL_TABLE} WALL {num(c.wall_sigma)}")
     if top_variable is not None:
         faces.append(f"zhi v_{top_variable} {WALL_TABLE} WALL {num(c.wall_sigma)}")
-    comment = (f"Walls: law {c.law}, eps = {num(c.wall_epsilon)} J, sigma = {num(c.wall_sigma)} m, "
-               f"tabulated in {WALL_TABLE}")
+    comment = (
+        f"Walls: law {c.law}, eps = {num(c.wall_epsilon)} J, sigma = {num(c.wall_sigma)} m, "
+        f"tabulated in {WALL_TABLE}"
+    )
     if top_variable is not None:
         comment += "\nbottom wall fixed at z = 0 (the floor), top wall driven by v_" + top_variable
     deck.add(comment, "fix             walls all wall/table linear 2000 " + " ".join(faces))
@@ -133,6 +143,21 @@ def series_block(deck: Deck, every: int, names: list[str]) -> None:
         f"thermo_style    custom step {values}",
         f"thermo          {every}",
         "thermo_modify   norm no lost error flush yes",
+    )
+
+
+def health_block(deck: Deck, scene: Scene, every: int) -> None:
+    """Stop the run (LAMMPS ERROR via fix halt) when two rings' points come closer than
+    health.min_distance * sigma: past that the stiff contact has been overrun and rings may
+    pass through each other, so nothing after it is a result."""
+    limit = scene.health.min_distance * scene.contact.sigma
+    deck.add(
+        f"Health: closest pair of points of distinct rings must stay above {num(limit)} m "
+        f"({scene.health.min_distance:g} sigma), checked every {every} steps",
+        "compute         pairdist all pair/local dist",
+        "compute         rmin all reduce min c_pairdist inputs local",
+        "variable        rmin equal c_rmin",
+        f"fix             health all halt {every} v_rmin < {num(limit)} error hard message yes",
     )
 
 

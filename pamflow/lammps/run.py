@@ -35,7 +35,7 @@ def lmp_executable() -> str:
 
 def lammps_version() -> str:
     out = subprocess.run([lmp_executable(), "-h"], capture_output=True, text=True, timeout=60)
-    m = re.search(r"LAMMPS - (.+?)\n", out.stdout) or re.search(r"\((.+?)\)", out.stdout)
+    m = re.search(r"Simulator - (.+?)\n", out.stdout)
     return m.group(1).strip() if m else "unknown"
 
 
@@ -46,8 +46,14 @@ class RunResult:
     log: str
 
 
-def run_deck(workdir: Path, deck: str = "deck.lmp", threads: int = 1,
-             scene: str = "?", stage: str = "?", timeout: float | None = None) -> RunResult:
+def run_deck(
+    workdir: Path,
+    deck: str = "deck.lmp",
+    threads: int = 1,
+    scene: str = "?",
+    stage: str = "?",
+    timeout: float | None = None,
+) -> RunResult:
     """Run `lmp -in deck` inside `workdir`; raise StageError with the cause on any failure."""
     env = dict(os.environ)
     env["OMP_NUM_THREADS"] = str(threads)
@@ -57,10 +63,13 @@ def run_deck(workdir: Path, deck: str = "deck.lmp", threads: int = 1,
     start = time.perf_counter()
     with open(workdir / "lammps.out", "w") as out:
         try:
-            proc = subprocess.run(cmd, cwd=workdir, stdout=out, stderr=subprocess.STDOUT,
-                                  env=env, timeout=timeout)
+            proc = subprocess.run(
+                cmd, cwd=workdir, stdout=out, stderr=subprocess.STDOUT, env=env, timeout=timeout
+            )
         except subprocess.TimeoutExpired:
-            raise StageError(scene, stage, f"LAMMPS exceeded the time limit of {timeout} s") from None
+            raise StageError(
+                scene, stage, f"LAMMPS exceeded the time limit of {timeout} s"
+            ) from None
     wall = time.perf_counter() - start
     log_path = workdir / "log.lammps"
     log = log_path.read_text(errors="replace") if log_path.exists() else ""
@@ -75,8 +84,12 @@ def failure_cause(returncode: int, text: str) -> str | None:
     """The first reason a LAMMPS run must not count, or None if it completed cleanly."""
     for line in text.splitlines():
         if line.startswith(FAIL_MARK):
-            return line[len(FAIL_MARK):].strip()
+            return line[len(FAIL_MARK) :].strip()
     for line in text.splitlines():
+        if line.startswith("ERROR") and "halt condition" in line:
+            return ("health check tripped: points of two rings came closer than the "
+                    "health.min_distance limit (contacts overrun, rings may pass through "
+                    "each other) — LAMMPS: " + line.strip())
         if line.startswith("ERROR"):
             return "LAMMPS " + line.strip()
     if re.search(r"Lost atoms", text):
@@ -95,8 +108,10 @@ def _thermo_lines(text: str) -> str:
     keep = []
     for line in text.splitlines():
         parts = line.split()
-        if parts and parts[0].isdigit() and all(
-            re.fullmatch(r"[-+0-9.eE]+|[-+]?(nan|inf)", p, re.IGNORECASE) for p in parts
+        if (
+            parts
+            and parts[0].isdigit()
+            and all(re.fullmatch(r"[-+0-9.eE]+|[-+]?(nan|inf)", p, re.IGNORECASE) for p in parts)
         ):
             keep.append(line)
     return "\n".join(keep)

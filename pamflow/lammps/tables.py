@@ -15,7 +15,9 @@ WALL_TABLE_POINTS = 2000
 WALL_TABLE_INNER = 0.3
 
 
-def wall_law(law: str, epsilon: float, sigma: float, r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def wall_law(
+    law: str, epsilon: float, sigma: float, r: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """Energy and force (−dU/dr) of the contact law at distances r < sigma.
 
     eq1: U = eps (sigma/r)^12                      (the paper's Eq. 1; F jumps at sigma)
@@ -29,8 +31,14 @@ def wall_law(law: str, epsilon: float, sigma: float, r: np.ndarray) -> tuple[np.
     raise ValueError(f"unknown contact law {law!r}")
 
 
-def write_wall_table(path: Path, law: str, epsilon: float, sigma: float,
-                     keyword: str = "WALL", n: int = WALL_TABLE_POINTS) -> None:
+def write_wall_table(
+    path: Path,
+    law: str,
+    epsilon: float,
+    sigma: float,
+    keyword: str = "WALL",
+    n: int = WALL_TABLE_POINTS,
+) -> None:
     """Write a `fix wall/table` file with n points from WALL_TABLE_INNER*sigma to sigma."""
     r = np.linspace(WALL_TABLE_INNER * sigma, sigma, n)
     energy, force = wall_law(law, epsilon, sigma, r)
@@ -41,6 +49,8 @@ def write_wall_table(path: Path, law: str, epsilon: float, sigma: float,
         f"N {n}",
         "",
     ]
-    lines += [f"{i + 1} {num(ri)} {ei:.12e} {fi:.12e}"
-              for i, (ri, ei, fi) in enumerate(zip(r, energy, force, strict=True))]
+    lines += [
+        f"{i + 1} {num(ri)} {ei:.12e} {fi:.12e}"
+        for i, (ri, ei, fi) in enumerate(zip(r, energy, force, strict=True))
+    ]
     path.write_text("\n".join(lines) + "\n")

@@ -33,8 +33,9 @@ def orientation_classes(normals: np.ndarray) -> tuple[np.ndarray, list[str]]:
     return cls, labels
 
 
-def plot_lattice(centres: np.ndarray, normals: np.ndarray, R: float, d: float,
-                 path: Path, title: str) -> None:
+def plot_lattice(
+    centres: np.ndarray, normals: np.ndarray, R: float, d: float, path: Path, title: str
+) -> None:
     """Draw every ring as a thick centreline loop in 3D; colour = normal direction."""
     rm = centreline_radius(R, d)
     cls, labels = orientation_classes(normals)

@@ -51,13 +51,17 @@ def effect_names(scene: Scene) -> list[str]:
     return names
 
 
-def _common(deck: Deck, scene: Scene, inp: StageInputs, restart: bool) -> None:
+def _common(
+    deck: Deck, scene: Scene, inp: StageInputs, restart: bool, coulomb: bool = True
+) -> None:
+    """System and pair blocks; Coulomb only where the scene is charged and charges are on."""
     fx.system_block(deck, inp.source, restart)
-    fx.contact_block(deck, scene, inp.ring_extent)
+    fx.contact_block(deck, scene, inp.ring_extent, coulomb=coulomb and scene.charged)
 
 
-def _settle_loop(deck: Deck, scene: Scene, inp: StageInputs, min_steps: int,
-                 max_steps: int, what: str) -> None:
+def _settle_loop(
+    deck: Deck, scene: Scene, inp: StageInputs, min_steps: int, max_steps: int, what: str
+) -> None:
     """Run in chunks until the kinetic energy per ring stays below the threshold.
 
     Stops the stage with FAIL_MARK and exit code 3 if max_steps pass without settling."""
@@ -73,9 +77,9 @@ def _settle_loop(deck: Deck, scene: Scene, inp: StageInputs, min_steps: int,
         f"  run           {s.check_every} post no",
         f'  if "${{ke_ring}} < {num(s.ke_per_ring)}" then '
         '"variable calm equal $(v_calm+1)" else "variable calm equal 0"',
-        f'  if "${{calm}} >= {s.calm_checks} && $(step) >= {min_steps}" then '
-        '"jump SELF settled"',
+        f'  if "${{calm}} >= {s.calm_checks} && $(step) >= {min_steps}" then "jump SELF settled"',
         "next            chunk",
+        "jump            SELF settle_loop",
         f'print           "{FAIL_MARK} not settled after $(step) steps: KE per ring '
         f'${{ke_ring}} J > {num(s.ke_per_ring)} J"',
         "quit            3",
@@ -92,9 +96,15 @@ def _ke_variable(deck: Deck, n_rings: int) -> None:
 
 
 def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
-    deck = Deck(_header(scene, "equilibrate",
-                        "Settle the lattice under its effects until it is at rest."))
-    _common(deck, scene, inp, restart=False)
+    deck = Deck(
+        _header(
+            scene,
+            "equilibrate",
+            "Settle the lattice under its effects until it is at rest "
+            "(charges, if any, come in the charge stage).",
+        )
+    )
+    _common(deck, scene, inp, restart=False, coulomb=False)
     fx.gravity_block(deck, scene)
     wall = fx.floor_block(deck, scene)
     fx.rigid_block(deck, scene, scene.settle.damping, scene.dynamics.seed)
@@ -106,10 +116,16 @@ def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
         "variable        zmin equal bound(all,zmin)",
     )
     names = ["v_t", "v_ke_ring", "v_zmin", "v_zmax", "v_pe"]
-    deck.add("", "variable        t equal time", "variable        pe equal pe")
+    deck.add(
+        "Time and potential energy, for the series",
+        "variable        t equal time",
+        "compute         epot all pe",
+        "variable        pe equal c_epot",
+    )
     if wall:
         names.append(f"f_{wall}[1]")
     fx.series_block(deck, scene.settle.check_every // 10 or 1, names)
+    fx.health_block(deck, scene, scene.settle.check_every)
     fx.trajectory_block(deck, scene.settle.dump_every)
     _settle_loop(deck, scene, inp, scene.settle.min_steps, scene.settle.max_steps, "Settle")
     fx.finish_block(deck)
@@ -121,22 +137,25 @@ def point_charge(scene: Scene, n_rings: int) -> float:
     q = scene.charge
     assert q is not None
     npts = scene.lattice.points
-    return {"point": q.amount, "ring": q.amount / npts,
-            "total": q.amount / (npts * n_rings)}[q.per]
+    return {"point": q.amount, "ring": q.amount / npts, "total": q.amount / (npts * n_rings)}[q.per]
 
 
 def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
     q = scene.charge
     assert q is not None, "charge stage of an uncharged scene"
-    deck = Deck(_header(scene, "charge",
-                        "Insert the charges on the settled structure and relax again."))
+    deck = Deck(
+        _header(scene, "charge", "Insert the charges on the settled structure and relax again.")
+    )
     _common(deck, scene, inp, restart=True)
     qp = point_charge(scene, inp.n_rings)
     lines = [f"set             group all charge {num(qp)}"]
     for ring, factor in sorted(q.ring_map.items()):
         lines.append(f"set             mol {ring} charge {num(qp * factor)}")
-    deck.add(f"Charges: {num(q.amount)} C per {q.per}, uniform over each ring's points"
-             + (" with per-ring factors" if q.ring_map else ""), *lines)
+    deck.add(
+        f"Charges: {num(q.amount)} C per {q.per}, uniform over each ring's points"
+        + (" with per-ring factors" if q.ring_map else ""),
+        *lines,
+    )
     fx.gravity_block(deck, scene)
     wall = fx.floor_block(deck, scene)
     fx.rigid_block(deck, scene, scene.settle.damping, scene.dynamics.seed + 1)
@@ -147,10 +166,12 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
         "variable        zmax equal bound(all,zmax)",
         "variable        zmin equal bound(all,zmin)",
         "variable        t equal time",
-        "variable        pe equal pe",
+        "compute         epot all pe",
+        "variable        pe equal c_epot",
     )
     names = ["v_t", "v_ke_ring", "v_zmin", "v_zmax", "v_pe"] + ([f"f_{wall}[1]"] if wall else [])
     fx.series_block(deck, scene.settle.check_every // 10 or 1, names)
+    fx.health_block(deck, scene, scene.settle.check_every)
     fx.trajectory_block(deck, scene.settle.dump_every)
     _settle_loop(deck, scene, inp, scene.charging.steps, scene.charging.max_steps, "Relax")
     fx.finish_block(deck)
@@ -173,9 +194,14 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     assert isinstance(spec, CompressionSpec)
     c = scene.contact
     dt = scene.timestep("compression")
-    deck = Deck(_header(scene, "compression",
-                        f"One loading-unloading cycle to strain {spec.strain:g} at "
-                        f"{num(spec.rate)} m/s between two walls."))
+    deck = Deck(
+        _header(
+            scene,
+            "compression",
+            f"One loading-unloading cycle to strain {spec.strain:g} at "
+            f"{num(spec.rate)} m/s between two walls.",
+        )
+    )
     _common(deck, scene, inp, restart=True)
     fx.timestep_block(deck, dt)
     _protocol_measure(deck)
@@ -184,7 +210,10 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         "down by strain*h0 at constant speed, then back up; the bottom wall stays at z = 0",
         f"variable        rate equal {num(spec.rate)}",
         f"variable        ztop0 equal $(v_zmax0+{num(c.wall_sigma)})",
-        f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)))",
+        # steps per leg, rounded up to whole output intervals so the peak and the return
+        # to zero are both sampled
+        f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)/"
+        f"{spec.output_every})*{spec.output_every})",
         "variable        s0 equal 0",
         "variable        ztop equal v_ztop0-v_rate*dt*(step-v_s0)",
         "variable        disp equal v_ztop0-v_ztop",
@@ -197,13 +226,16 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     deck.add(
         "Stress on the top wall: compressive force / footprint at protocol start (Pa)",
         "variable        t equal time",
-        f"variable        fwall equal -f_{wall}[2]",
+        f"variable        fwall equal f_{wall}[2]  # force of the sample on the top wall, up",
         "variable        stress equal v_fwall/v_area0",
         "variable        leg equal 1",
     )
-    fx.series_block(deck, spec.output_every,
-                    ["v_t", "v_leg", "v_ztop", "v_strain", "v_fwall", "v_stress",
-                     f"f_{wall}[1]", "v_ke_ring"])
+    fx.series_block(
+        deck,
+        spec.output_every,
+        ["v_t", "v_leg", "v_ztop", "v_strain", "v_fwall", "v_stress", f"f_{wall}[1]", "v_ke_ring"],
+    )
+    fx.health_block(deck, scene, spec.output_every)
     fx.trajectory_block(deck, spec.dump_every)
     deck.add(
         "Protocol geometry, for the analysis",
@@ -231,14 +263,19 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
         raise ValueError("shear needs top and bottom ring layers")
     dt = scene.timestep("shear")
     axis = spec.direction
-    deck = Deck(_header(scene, "shear",
-                        f"Simple shear along {axis} to strain {spec.strain:g} and back at "
-                        f"{num(spec.rate)} m/s; top and bottom ring layers held rigid."))
+    deck = Deck(
+        _header(
+            scene,
+            "shear",
+            f"Simple shear along {axis} to strain {spec.strain:g} and back at "
+            f"{num(spec.rate)} m/s; top and bottom ring layers held rigid.",
+        )
+    )
     _common(deck, scene, inp, restart=True)
     fx.timestep_block(deck, dt)
     deck.add(
         f"Layers held rigid: the {len(inp.top_rings)} top and {len(inp.bottom_rings)} bottom "
-        f"rings (centres within {spec.layer:g} of the height from each face)",
+        f"rings (centres in the top and bottom {spec.layer:g} of the centre-height span)",
         "group           top molecule " + " ".join(map(str, inp.top_rings)),
         "group           bottom molecule " + " ".join(map(str, inp.bottom_rings)),
         "group           held union top bottom",
@@ -251,7 +288,10 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
     deck.add(
         "Shear: the top layer translates at constant speed; strain = displacement / h0",
         f"variable        rate equal {num(spec.rate)}",
-        f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)))",
+        # steps per leg, rounded up to whole output intervals so the peak and the return
+        # to zero are both sampled
+        f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)/"
+        f"{spec.output_every})*{spec.output_every})",
         "variable        s0 equal 0",
         "variable        disp equal v_rate*dt*(step-v_s0)",
         "variable        strain equal v_disp/v_h0",
@@ -266,12 +306,15 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
         "variable        t equal time",
         "variable        ftop equal c_ftop[1]",
         "variable        fnorm equal c_ftop[2]",
-        "variable        stress equal v_ftop/v_area0",
+        "variable        stress equal -v_ftop/v_area0  # stress needed to drive the top layer",
         "variable        leg equal 1",
     )
-    fx.series_block(deck, spec.output_every,
-                    ["v_t", "v_leg", "v_disp", "v_strain", "v_ftop", "v_fnorm", "v_stress",
-                     "v_ke_ring"])
+    fx.series_block(
+        deck,
+        spec.output_every,
+        ["v_t", "v_leg", "v_disp", "v_strain", "v_ftop", "v_fnorm", "v_stress", "v_ke_ring"],
+    )
+    fx.health_block(deck, scene, spec.output_every)
     fx.trajectory_block(deck, spec.dump_every)
     deck.add(
         "Protocol geometry, for the analysis",

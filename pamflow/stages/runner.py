@@ -46,15 +46,18 @@ def ring_extent(scene: Scene) -> float:
     return 2.0 * centreline_radius(scene.lattice.R, scene.lattice.d) + scene.lattice.d
 
 
-def shear_layers(data_file: Path, points_per_ring: int, layer: float) -> tuple[list[int], list[int]]:
-    """Ring (molecule) ids whose centres lie within `layer`*height of the top and bottom."""
+def shear_layers(
+    data_file: Path, points_per_ring: int, layer: float
+) -> tuple[list[int], list[int]]:
+    """Ring (molecule) ids held rigid in a shear: those whose centres lie in the top and the
+    bottom `layer` fraction of the span of ring-centre heights."""
     _, mol, _, xyz = read_data_atoms(data_file)
     rings = np.unique(mol)
-    centres = np.array([xyz[mol == m].mean(axis=0) for m in rings])
-    zmin, zmax = xyz[:, 2].min(), xyz[:, 2].max()
-    h = zmax - zmin
-    top = [int(m) for m, c in zip(rings, centres, strict=True) if c[2] > zmax - layer * h]
-    bottom = [int(m) for m, c in zip(rings, centres, strict=True) if c[2] < zmin + layer * h]
+    cz = np.array([xyz[mol == m, 2].mean() for m in rings])
+    lo, hi = cz.min(), cz.max()
+    span = hi - lo
+    top = [int(m) for m, z in zip(rings, cz, strict=True) if z >= hi - layer * span]
+    bottom = [int(m) for m, z in zip(rings, cz, strict=True) if z <= lo + layer * span]
     return top, bottom
 
 
@@ -62,20 +65,41 @@ def build_inputs(scene: Scene, stage: str, results: Path) -> StageInputs:
     lattice_dir = stage_dir(results, scene.name, "lattice")
     n_rings = len(pd.read_csv(lattice_dir / "rings.csv"))
     prev = scene.previous_stage(stage)
-    source = ("../lattice/lattice.data" if prev == "lattice" else f"../{prev}/final.restart")
+    source = "../lattice/lattice.data" if prev == "lattice" else f"../{prev}/final.restart"
     top: list[int] = []
     bottom: list[int] = []
     if stage == "shear":
         spec = scene.protocols["shear"]
         assert isinstance(spec, ShearSpec)
-        top, bottom = shear_layers(stage_dir(results, scene.name, prev) / "final.data",
-                                   scene.lattice.points, spec.layer)
+        top, bottom = shear_layers(
+            stage_dir(results, scene.name, prev) / "final.data", scene.lattice.points, spec.layer
+        )
         if not top or not bottom or len(top) + len(bottom) >= n_rings:
-            raise StageError(scene.name, stage,
-                             f"shear layer {spec.layer:g} leaves top={len(top)}, "
-                             f"bottom={len(bottom)} of {n_rings} rings: choose another layer")
-    return StageInputs(source=source, n_rings=n_rings, ring_extent=ring_extent(scene),
-                       top_rings=tuple(top), bottom_rings=tuple(bottom))
+            raise StageError(
+                scene.name,
+                stage,
+                f"shear layer {spec.layer:g} leaves top={len(top)}, "
+                f"bottom={len(bottom)} of {n_rings} rings: choose another layer",
+            )
+    return StageInputs(
+        source=source,
+        n_rings=n_rings,
+        ring_extent=ring_extent(scene),
+        top_rings=tuple(top),
+        bottom_rings=tuple(bottom),
+    )
+
+
+def _last_state(out: Path) -> str:
+    """Where a failed stage got to, from its series (step, and strain in a protocol)."""
+    try:
+        last = read_series(out / "series.txt").iloc[-1]
+    except Exception:  # no series yet: the failure came before the first output
+        return ""
+    where = f"; last recorded step {int(last['step'])}"
+    if "strain" in last:
+        where += f", strain {last['strain']:.4g}"
+    return where
 
 
 def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict:
@@ -90,7 +114,10 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict
     c = scene.contact
     write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
     started = time.time()
-    result = run_deck(out, threads=threads, scene=scene.name, stage=stage)
+    try:
+        result = run_deck(out, threads=threads, scene=scene.name, stage=stage)
+    except StageError as err:
+        raise StageError(scene.name, stage, err.cause + _last_state(out)) from None
     series = read_series(out / "series.txt")
     series.to_csv(out / "thermo.csv", index=False)
     info = {

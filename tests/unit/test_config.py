@@ -21,7 +21,7 @@ def test_defaults_are_filled_and_units_parsed(tiny_config):
     assert scene.lattice.R == pytest.approx(2.68e-3)
     assert scene.lattice.mass == pytest.approx(0.01)
     assert scene.contact.wall_epsilon == pytest.approx(1.0)  # schema default "1 J"
-    assert scene.settle.damping == pytest.approx(1e-3)  # schema default "1 ms"
+    assert scene.settle.damping == pytest.approx(20e-3)  # schema default "20 ms"
     assert scene.charge is None
     assert scene.stages == ["equilibrate", "compression", "shear"]
 
@@ -57,8 +57,11 @@ def test_missing_units():
 
 
 def test_strain_at_or_above_one():
-    refuse(make_config(**{"protocols.compression.strain": 1.0}),
-           "scenes.tiny.protocols.compression.strain", "< 1")
+    refuse(
+        make_config(**{"protocols.compression.strain": 1.0}),
+        "scenes.tiny.protocols.compression.strain",
+        "< 1",
+    )
 
 
 def test_timestep_not_positive():
@@ -66,18 +69,19 @@ def test_timestep_not_positive():
 
 
 def test_timestep_too_close_to_damping():
-    refuse(make_config(**{"dynamics.timestep": "20 us"}), "scenes.tiny.dynamics.damping",
-           "unstable")
+    refuse(
+        make_config(**{"dynamics.timestep": "20 us"}), "scenes.tiny.dynamics.damping", "unstable"
+    )
 
 
 def test_unknown_effect():
-    refuse(make_config(**{"effects.magnetism": {"B": "1 T"}}), "scenes.tiny.effects",
-           "magnetism")
+    refuse(make_config(**{"effects.magnetism": {"B": "1 T"}}), "scenes.tiny.effects", "magnetism")
 
 
 def test_unknown_protocol():
-    refuse(make_config(**{"protocols.torsion": {"strain": 0.1}}), "scenes.tiny.protocols",
-           "torsion")
+    refuse(
+        make_config(**{"protocols.torsion": {"strain": 0.1}}), "scenes.tiny.protocols", "torsion"
+    )
 
 
 def test_too_few_points_for_sigma():

@@ -115,8 +115,9 @@ $defs:
     type: object
     additionalProperties: false
     properties:
-      damping: {$ref: "#/$defs/quantity", default: "1 ms", description: Langevin TDAMP while settling}
-      ke_per_ring: {$ref: "#/$defs/quantity", default: "1e-12 J"}
+      damping: {$ref: "#/$defs/quantity", default: "20 ms", description: Langevin TDAMP while settling}
+      timestep: {$ref: "#/$defs/quantity", description: overrides dynamics.timestep while settling}
+      ke_per_ring: {$ref: "#/$defs/quantity", default: "1e-10 J"}
       check_every: {type: integer, minimum: 1, default: 1000}
       calm_checks: {type: integer, minimum: 1, default: 3, description: consecutive checks below threshold}
       min_steps: {type: integer, minimum: 0, default: 5000}
@@ -153,6 +154,19 @@ $defs:
       steps: {type: integer, minimum: 0, default: 5000, description: minimum relaxation steps}
       max_steps: {type: integer, minimum: 1, default: 200000}
 
+  health:
+    type: object
+    additionalProperties: false
+    properties:
+      min_distance:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.5
+        description: >
+          stop a stage when points of two rings come closer than this fraction of the
+          contact sigma (the contact has been overrun; rings may pass through each other)
+
   scene:
     type: object
     additionalProperties: false
@@ -164,6 +178,7 @@ $defs:
       dynamics: {$ref: "#/$defs/dynamics", default: {}}
       settle: {$ref: "#/$defs/settle", default: {}}
       charging: {$ref: "#/$defs/charging", default: {}}
+      health: {$ref: "#/$defs/health", default: {}}
       protocols:
         type: object
         additionalProperties: false

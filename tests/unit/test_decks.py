@@ -1,0 +1,124 @@
+"""The generated decks hold exactly the commands of the effects a scene asks for."""
+
+from __future__ import annotations
+
+import pytest
+
+from pamflow.config import load_scenes
+from pamflow.stages.decks import DECK_BUILDERS, StageInputs
+from tests.conftest import make_config
+
+INPUTS = StageInputs(
+    source="SOURCE", n_rings=6, ring_extent=7e-3, top_rings=(5, 6), bottom_rings=(1, 2)
+)
+
+
+def decks(config) -> dict[str, list[str]]:
+    scene = load_scenes(config)["tiny"]
+    return {stage: DECK_BUILDERS[stage](scene, INPUTS).commands() for stage in scene.stages}
+
+
+def has(commands: list[str], prefix: str) -> bool:
+    return any(c.startswith(prefix) for c in commands)
+
+
+def test_uncharged_scene_has_no_coulomb_and_no_charge_stage():
+    d = decks(make_config())
+    assert "charge" not in d
+    for stage, cmds in d.items():
+        assert not any("coul" in c for c in cmds), stage
+        assert not has(cmds, "set "), stage
+
+
+def test_charged_scene_adds_coulomb_after_the_charges_go_on():
+    d = decks(make_config(**{"effects.charge": {"amount": "1 nC", "cutoff": "20 cm"}}))
+    assert list(d) == ["equilibrate", "charge", "compression", "shear"]
+    assert not any("coul" in c for c in d["equilibrate"])  # charges come in the charge stage
+    for stage in ("charge", "compression", "shear"):
+        assert any(c.startswith("pair_style") and "coul/cut 0.2" in c for c in d[stage]), stage
+    assert (
+        "set             group all charge 1e-09".split()
+        == next(c for c in d["charge"] if c.startswith("set")).split()
+    )
+
+
+@pytest.mark.parametrize(
+    "per, expected", [("point", 1e-9), ("ring", 1e-9 / 40), ("total", 1e-9 / (40 * 6))]
+)
+def test_charge_per_point_ring_or_total(per, expected):
+    d = decks(make_config(**{"effects.charge": {"amount": "1 nC", "per": per}}))
+    line = next(c for c in d["charge"] if c.startswith("set"))
+    assert float(line.split()[-1]) == pytest.approx(expected)
+
+
+def test_ring_map_sets_per_ring_charges():
+    d = decks(make_config(**{"effects.charge": {"amount": "1 nC", "ring_map": {"3": 2.0}}}))
+    assert "set mol 3 charge 2e-09" in [" ".join(c.split()) for c in d["charge"]]
+
+
+@pytest.mark.parametrize("gravity", [None, {"g": "0 m/s^2"}])
+def test_no_gravity_means_no_gravity_fix_and_no_floor(gravity):
+    d = decks(make_config(**{"effects.gravity": gravity}))
+    for stage, cmds in d.items():
+        assert not any("gravity" in c.split()[2:3] for c in cmds if c.startswith("fix")), stage
+    assert not any("wall/table" in c for c in d["equilibrate"])
+    assert not any("wall/table" in c for c in d["shear"])
+    # the compression still has its two walls
+    walls = next(c for c in d["compression"] if "wall/table" in c)
+    assert "zlo" in walls and "zhi v_ztop" in walls
+
+
+def test_gravity_fix_and_floor_when_gravity_is_on():
+    d = decks(make_config())
+    assert has(d["equilibrate"], "fix             gravity all gravity 9.81 vector 0 0 -1")
+    floor = next(c for c in d["equilibrate"] if "wall/table" in c)
+    assert "zlo 0.0" in floor and "zhi" not in floor
+
+
+def test_compression_only_scene_has_no_shear_groups():
+    d = decks(make_config(**{"protocols.shear": None}))
+    assert list(d) == ["equilibrate", "compression"]
+    for cmds in d.values():
+        assert not has(cmds, "group") and not any(" move " in c for c in cmds)
+
+
+def test_shear_has_held_layers_and_no_top_wall():
+    d = decks(make_config())["shear"]
+    assert "group top molecule 5 6" in [" ".join(c.split()) for c in d]
+    assert "group bottom molecule 1 2" in [" ".join(c.split()) for c in d]
+    assert any("rigid/small" in c and c.split()[2] == "mobile" for c in d)
+    assert not any("zhi" in c for c in d)
+
+
+def test_stages_chain_through_restarts():
+    scene = load_scenes(make_config(**{"effects.charge": {"amount": "1 nC"}}))["tiny"]
+    assert scene.previous_stage("equilibrate") == "lattice"
+    assert scene.previous_stage("charge") == "equilibrate"
+    assert scene.previous_stage("compression") == "charge"
+    assert scene.previous_stage("shear") == "charge"
+    d = DECK_BUILDERS["compression"](scene, INPUTS).commands()
+    assert d[1].split() == ["read_restart", "SOURCE"]
+    eq = DECK_BUILDERS["equilibrate"](scene, INPUTS).commands()
+    assert "read_data" in eq[4] and not has(eq, "read_restart")
+
+
+def test_contact_laws():
+    wca = decks(make_config())["equilibrate"]
+    assert has(wca, "pair_style      lj/cut 0.00112") and has(wca, "pair_modify     shift yes")
+    eq1 = decks(make_config(**{"effects.contact.law": "eq1"}))["equilibrate"]
+    style = next(c for c in eq1 if c.startswith("pair_style"))
+    coeff = next(c for c in eq1 if c.startswith("pair_coeff"))
+    assert "lepton 0.00112" in style and "eps*(sig/r)^12" in coeff
+    assert not has(eq1, "pair_modify")  # the paper's law is not shifted
+
+
+def test_rigid_rings_without_intra_ring_pairs():
+    for cmds in decks(make_config()).values():
+        assert has(cmds, "neigh_modify    exclude molecule/intra all")
+        assert any("rigid/small molecule langevin 0 0" in c for c in cmds)
+
+
+def test_settle_loop_fails_loudly_at_the_step_cap():
+    eq = decks(make_config())["equilibrate"]
+    assert any(c.startswith("print") and "PAMFLOW_FAIL" in c for c in eq)
+    assert "quit            3" in eq

@@ -1,0 +1,85 @@
+"""Snakemake end to end on a tiny config: every stage folder, then nothing left to do."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.workflow
+
+TINY = """
+scenes:
+  tiny_j4:
+    lattice: {topology: J4, cells: [1, 1, 2], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
+    dynamics: {timestep: 1 us, damping: 100 us}
+    settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J}
+    protocols:
+      compression: {strain: 0.05, rate: 20 cm/s, output_every: 50}
+      shear: {strain: 0.05, rate: 20 cm/s, layer: 0.3, output_every: 50}
+"""
+
+
+def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "-s",
+        str(REPO / "Snakefile"),
+        "--directory",
+        str(workdir),
+        "--cores",
+        "2",
+        *args,
+    ]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+
+
+@pytest.fixture(scope="module")
+def workflow_run(tmp_path_factory):
+    wd = tmp_path_factory.mktemp("wf")
+    (wd / "tiny.yaml").write_text(TINY)
+    proc = snakemake(wd, "--configfile", str(wd / "tiny.yaml"))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return wd
+
+
+def test_every_stage_folder_and_log(workflow_run):
+    wd = workflow_run
+    for stage in ("equilibrate", "compression", "shear"):
+        folder = wd / "results" / "tiny_j4" / stage
+        for name in (
+            "deck.lmp",
+            "log.lammps",
+            "thermo.csv",
+            "traj.dcd",
+            "final.restart",
+            "run.json",
+        ):
+            assert (folder / name).exists(), (stage, name)
+        assert (wd / "logs" / "tiny_j4" / f"{stage}.log").exists()
+    assert not (wd / "results" / "tiny_j4" / "charge").exists()  # uncharged: no charge stage
+    info = json.loads((wd / "results" / "tiny_j4" / "equilibrate" / "run.json").read_text())
+    assert info["settled"] is True
+    for name in ("lattice.data", "rings.csv", "topology.json", "lattice.png"):
+        assert (wd / "results" / "tiny_j4" / "lattice" / name).exists()
+
+
+def test_second_run_has_nothing_to_do(workflow_run):
+    proc = snakemake(workflow_run, "--configfile", str(workflow_run / "tiny.yaml"), "-n")
+    assert proc.returncode == 0
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+
+
+def test_bad_config_fails_before_any_job(tmp_path):
+    (tmp_path / "bad.yaml").write_text(TINY.replace("mass: 10 g", "mass: 10 mm"))
+    proc = snakemake(tmp_path, "--configfile", str(tmp_path / "bad.yaml"))
+    assert proc.returncode != 0
+    out = proc.stdout + proc.stderr
+    assert "scenes.tiny_j4.lattice.mass" in out and "not a mass" in out
+    assert not (tmp_path / "results").exists()
