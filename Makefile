@@ -6,7 +6,7 @@ SMK    := $(VENV)/bin/snakemake
 CORES  ?= 2
 CONFIG ?= config/config.yaml
 
-.PHONY: run test lint install clean-results
+.PHONY: run test lint install clean-results regression-reference
 
 run: install
 	$(SMK) --cores $(CORES) --configfile $(CONFIG)
@@ -30,3 +30,7 @@ $(VENV)/.installed: pyproject.toml
 
 clean-results:
 	rm -rf results logs
+
+# Regenerate the CI regression reference on purpose (after a deliberate physics change).
+regression-reference: install
+	$(PY) -m pamflow.regression --write tests/regression/reference_moduli.csv

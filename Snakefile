@@ -5,6 +5,9 @@ from snakemake.utils import min_version
 min_version("9.0")
 
 
+report: "workflow/report/workflow.rst"
+
+
 # The demo config, unless the command line gives one (--configfile replaces it, never merges).
 if not config:
 
@@ -17,6 +20,8 @@ include: "workflow/rules/lattice.smk"
 include: "workflow/rules/equilibrate.smk"
 include: "workflow/rules/charge.smk"
 include: "workflow/rules/mechanics.smk"
+include: "workflow/rules/analysis.smk"
+include: "workflow/rules/figures.smk"
 
 
 rule all:

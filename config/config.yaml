@@ -26,10 +26,23 @@ scenes:
     settle: {timestep: 2 us, damping: 10 ms}  # wall sigma 0.5 mm: stiffer floor contact
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
-      shear: {strain: 0.12, rate: 10 cm/s}  # T6 demo trips the health check at ~0.16
+      shear: {strain: 0.08, rate: 10 cm/s}  # T6 demo trips the health check at ~0.16
+
+  j4_cell:
+    description: one J4 cell, uncharged twin of j4_charged (stiffening reference)
+    paper: figure3
+    lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 60, mass: 10 g}
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm, wall_epsilon: 1 J, wall_sigma: 0.89 mm}
+      gravity: {g: 9.81 m/s^2}
+    dynamics: {timestep: 1 us, damping: 100 us}
+    settle: {timestep: 5 us, damping: 10 ms}
+    protocols:
+      compression: {strain: 0.1, rate: 5 cm/s}
 
   j4_charged:
     description: one J4 cell, 1 nC on every point (the paper's charge model), compression
+    paper: figure3
     lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 60, mass: 10 g}
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm, wall_epsilon: 1 J, wall_sigma: 0.89 mm}
@@ -39,3 +52,35 @@ scenes:
     settle: {timestep: 5 us, damping: 10 ms}
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
+
+  t6_layer:
+    description: T6 2x2x1 cells (12 rings), uncharged twin of t6_charged
+    paper: figure3
+    lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 60, mass: 10 g}
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_epsilon: 1 J, wall_sigma: 0.50 mm}
+      gravity: {g: 9.81 m/s^2}
+    dynamics: {timestep: 1 us, damping: 100 us}
+    settle: {timestep: 2 us, damping: 10 ms}
+    protocols:
+      compression: {strain: 0.1, rate: 5 cm/s}
+
+  t6_charged:
+    description: T6 2x2x1 cells, 0.3 nC on every point (1 nC blows this small sample apart), compression
+    paper: figure3
+    lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 60, mass: 10 g}
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_epsilon: 1 J, wall_sigma: 0.50 mm}
+      gravity: {g: 9.81 m/s^2}
+      charge: {model: points, amount: 0.3 nC, per: point, cutoff: 20 cm}
+    dynamics: {timestep: 1 us, damping: 100 us}
+    settle: {timestep: 2 us, damping: 10 ms}
+    protocols:
+      compression: {strain: 0.1, rate: 5 cm/s}
+
+# Composite figures (and stiffening.csv) from the scenes above.
+figures:
+  figure2: {J4: j4_cube, T6: t6_cube}
+  figure3:
+    J4: {uncharged: j4_cell, charged: j4_charged}
+    T6: {uncharged: t6_layer, charged: t6_charged}

@@ -263,6 +263,7 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
             steps=raw["charging"]["steps"], max_steps=raw["charging"]["max_steps"]
         ),
         protocols=protocols,
+        paper=raw.get("paper"),
         health=HealthSpec(min_distance=float(raw["health"]["min_distance"])),
         description=raw.get("description", ""),
     )
@@ -286,8 +287,36 @@ def _check_timesteps(scene: Scene, p: str) -> None:
 def load_scenes(config: Mapping[str, Any]) -> dict[str, Scene]:
     """Validate the whole config and return its scenes by name (fails on the first error)."""
     data = validate(config)
-    return {name: scene_from_config(name, raw) for name, raw in data["scenes"].items()}
+    scenes = {name: scene_from_config(name, raw) for name, raw in data["scenes"].items()}
+    check_figures(data, scenes)
+    return scenes
 
 
 def load_config_file(path: str | Path) -> dict[str, Scene]:
     return load_scenes(load_yaml(path))
+
+
+def check_figures(data: Mapping[str, Any], scenes: Mapping[str, Scene]) -> dict[str, Any]:
+    """The composite figures may only name scenes that exist and run what the figure shows."""
+    figures = data.get("figures", {})
+    needs = {"figure2": ("compression", "shear"), "figure3": ("compression",)}
+    for fig, spec in figures.items():
+        for topology, ref in spec.items():
+            names = ref.items() if isinstance(ref, dict) else [("", ref)]
+            for role, name in names:
+                key = ".".join(k for k in ("figures", fig, topology, role) if k)
+                if name not in scenes:
+                    raise ConfigError(key, f"no scene named '{name}' (scenes: "
+                                           f"{', '.join(sorted(scenes))})")
+                scene = scenes[name]
+                if scene.lattice.topology != topology:
+                    raise ConfigError(key, f"scene '{name}' is {scene.lattice.topology}, "
+                                           f"not {topology}")
+                for proto in needs[fig]:
+                    if proto not in scene.protocols:
+                        raise ConfigError(key, f"scene '{name}' has no {proto} protocol, "
+                                               f"which {fig} shows")
+                if role and scene.charged != (role == "charged"):
+                    raise ConfigError(key, f"scene '{name}' is "
+                                           f"{'charged' if scene.charged else 'uncharged'}")
+    return figures

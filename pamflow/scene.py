@@ -114,6 +114,7 @@ class Scene:
     charging: ChargingSpec
     protocols: dict[str, CompressionSpec | ShearSpec]
     health: HealthSpec = HealthSpec(min_distance=0.5)
+    paper: str | None = None  # the paper figure this scene reproduces
     description: str = ""
 
     @property

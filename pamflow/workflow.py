@@ -78,3 +78,55 @@ def stage_job(smk: Any) -> None:
         )
 
     _run(smk, job)
+
+
+def analysis_job(smk: Any) -> None:
+    from pamflow.analysis.protocol import analyse_protocol
+
+    def job(scene, smk):  # type: ignore[no-untyped-def]
+        protocol = smk.wildcards.protocol
+        results = Path(smk.output.summary).parent.parent.parent
+        a = smk.params.analysis
+        out = analyse_protocol(scene, protocol, results, strain_max=a["fit_strain_max"],
+                               onset_fraction=a["onset_fraction"],
+                               catenation_every=a["catenation_every"])
+        row = out["row"]
+        log.info("scene %s, %s: modulus %.4g MPa (R2 %.3f), peak %.4g MPa, hysteresis %.4g "
+                 "kJ/m3, catenation %s", scene.name, protocol, row["modulus_MPa"],
+                 row["modulus_r2"], row["peak_stress_MPa"], row["hysteresis_kJ_m3"],
+                 "intact" if row["catenation_intact"] else "BROKEN")
+
+    _run(smk, job)
+
+
+def figure_job(smk: Any) -> None:
+    """Per-scene figures (protocol curve, snapshots) and the composites (figure2, figure3)."""
+    from pamflow import figures
+
+    _setup_logging(smk.log[0] if smk.log else None)
+    try:
+        kind = smk.params.kind
+        results = Path(smk.params.results)
+        out = Path(smk.output[0])
+        out.parent.mkdir(parents=True, exist_ok=True)
+        if kind in ("figure2", "figure3"):
+            getattr(figures, kind)(smk.params.selection, results, out)
+        else:
+            scene = load_scenes(smk.config)[smk.wildcards.scene]
+            fn = figures.protocol_figure if kind == "protocol" else figures.snapshots_figure
+            fn(scene, smk.wildcards.protocol, results, out)
+        log.info("wrote %s", out)
+    except PamflowError as exc:
+        log.error("%s", exc)
+        raise SystemExit(1) from None
+
+
+def tables_job(smk: Any) -> None:
+    from pamflow.analysis.tables import moduli_table, stiffening_table
+
+    _setup_logging(smk.log[0] if smk.log else None)
+    moduli = moduli_table([Path(f) for f in smk.input.summaries])
+    moduli.to_csv(smk.output.moduli, index=False)
+    stiff = stiffening_table(moduli, smk.params.figure3)
+    stiff.to_csv(smk.output.stiffening, index=False)
+    log.info("moduli.csv: %d rows; stiffening.csv: %d rows", len(moduli), len(stiff))

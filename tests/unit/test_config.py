@@ -100,3 +100,31 @@ def test_missing_scenes():
     with pytest.raises(ConfigError) as err:
         load_scenes({})
     assert "scenes" in str(err.value)
+
+
+def test_figure_must_name_an_existing_scene():
+    cfg = make_config()
+    cfg["figures"] = {"figure2": {"J4": "nope"}}
+    refuse(cfg, "figures.figure2.J4", "no scene named 'nope'")
+
+
+def test_figure_scene_must_run_the_protocol_it_shows():
+    cfg = make_config(**{"protocols.shear": None})
+    cfg["figures"] = {"figure2": {"J4": "tiny"}}
+    refuse(cfg, "figures.figure2.J4", "no shear protocol")
+
+
+def test_figure3_roles_must_match_the_charge():
+    cfg = make_config()
+    cfg["figures"] = {"figure3": {"J4": {"uncharged": "tiny", "charged": "tiny"}}}
+    refuse(cfg, "figures.figure3.J4.charged", "uncharged")
+
+
+def test_shipped_configs_are_valid():
+    from pathlib import Path
+
+    from pamflow.config import load_config_file
+
+    for name in ("config.yaml", "ci.yaml", "paper.yaml"):
+        scenes = load_config_file(Path(__file__).parents[2] / "config" / name)
+        assert scenes, name

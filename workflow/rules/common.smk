@@ -47,14 +47,38 @@ def stage_inputs(stage):
 
 
 def stage_threads(stage):
-    """LAMMPS OpenMP threads: 2 for the loading stages (OpenMP 2 threads gave ~1.25x)."""
-    return 2 if stage in ("compression", "shear", "charge") else 1
+    """LAMMPS OpenMP threads of a stage: config 'threads' for the loading stages, 1 for the
+    settle (short, and 1 thread keeps it reproducible)."""
+    return config["threads"] if stage in ("compression", "shear", "charge") else 1
+
+
+def all_summaries():
+    """summary.json of every protocol of every scene (the rows of moduli.csv)."""
+    return [
+        stage_path(name, protocol, "summary.json")
+        for name, scene in SCENES.items()
+        for protocol in scene.protocols
+    ]
+
+
+def composite_inputs(wildcards):
+    """The stress-strain tables a composite figure (figure2, figure3) is drawn from."""
+    selection = config["figures"][wildcards.figure]
+    names = [n for ref in selection.values()
+             for n in (ref.values() if isinstance(ref, dict) else [ref])]
+    protocols = ("compression", "shear") if wildcards.figure == "figure2" else ("compression",)
+    return [stage_path(n, p, f) for n in names for p in protocols
+            for f in ("stress_strain.csv", "summary.json")]
 
 
 def get_final_output():
-    """Every stage folder of every scene, and each scene's lattice picture."""
-    out = []
+    """Every stage folder, the lattice pictures, the tables and every figure."""
+    out = [f"{RESULTS}/tables/moduli.csv", f"{RESULTS}/tables/stiffening.csv"]
     for name, scene in SCENES.items():
         out.append(stage_path(name, "lattice", "lattice.png"))
         out += [stage_path(name, stage, "run.json") for stage in scene.stages]
+        for protocol in scene.protocols:
+            out.append(f"{RESULTS}/figures/{name}_{protocol}.png")
+            out.append(f"{RESULTS}/figures/{name}_{protocol}_snapshots.png")
+    out += [f"{RESULTS}/figures/{fig}.png" for fig in config["figures"]]
     return out

@@ -5,6 +5,8 @@ description: >
   config/README.md documents every key.
 type: object
 additionalProperties: false
+patternProperties:
+  "^x-": {description: "free blocks for YAML anchors (&name / <<: *name), ignored"}
 
 $defs:
   quantity:
@@ -167,12 +169,24 @@ $defs:
           stop a stage when points of two rings come closer than this fraction of the
           contact sigma (the contact has been overrun; rings may pass through each other)
 
+  charge_pair:
+    type: object
+    additionalProperties: false
+    required: [uncharged, charged]
+    properties:
+      uncharged: {type: string}
+      charged: {type: string}
+
   scene:
     type: object
     additionalProperties: false
     required: [lattice]
     properties:
       description: {type: string}
+      paper:
+        type: string
+        enum: [figure2, figure3]
+        description: the paper figure this scene reproduces (its reported values join moduli.csv)
       lattice: {$ref: "#/$defs/lattice"}
       effects: {$ref: "#/$defs/effects", default: {contact: {}, gravity: {}}}
       dynamics: {$ref: "#/$defs/dynamics", default: {}}
@@ -188,10 +202,48 @@ $defs:
           shear: {$ref: "#/$defs/shear"}
 
 properties:
+  analysis:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      fit_strain_max: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.02,
+                       description: the modulus is the loading-branch slope for strain <= this}
+      onset_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1,
+                       description: shear onset = first strain where |stress| > this x peak}
+      catenation_every: {type: integer, minimum: 1, default: 1,
+                         description: check the linking of every lattice edge in every n-th frame}
+  figures:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: which scenes make up the composite figures (scene names from 'scenes')
+    properties:
+      figure2:
+        type: object
+        additionalProperties: false
+        description: compression and shear of uncharged scenes, one column per topology
+        properties:
+          J4: {type: string}
+          T6: {type: string}
+      figure3:
+        type: object
+        additionalProperties: false
+        description: uncharged vs charged compression per topology (and stiffening.csv)
+        properties:
+          J4: {$ref: "#/$defs/charge_pair"}
+          T6: {$ref: "#/$defs/charge_pair"}
   scenes:
     type: object
     minProperties: 1
     additionalProperties: {$ref: "#/$defs/scene"}
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
   results: {type: string, default: results}
+  threads:
+    type: integer
+    minimum: 1
+    default: 2
+    description: >
+      OpenMP threads of the LAMMPS loading stages (charge, compression, shear); 1 makes runs
+      bit-reproducible (the summation order of 2 threads varies from run to run)
 required: [scenes]

@@ -1,0 +1,91 @@
+"""Measure LAMMPS ms/step of the paper's scenes (config/paper.yaml) and project full-run cost.
+
+For each scene: build its lattice, run a short piece of its equilibrate deck (contacts,
+gravity, floor, rigid rings) and, for charged scenes, of its charge deck (+ Coulomb on every
+point), time them with LAMMPS' own loop timer, and multiply by the protocol's step count
+(2 legs x strain x height / (rate x dt)). Prints a table; nothing is asserted.
+
+    python benchmarks/paper_cost.py [--steps 200] [--threads 2] [--scenes fig3_J4 ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from pamflow.config import load_config_file
+from pamflow.lammps.data_file import read_data_atoms
+from pamflow.lammps.effects import WALL_TABLE
+from pamflow.lammps.run import run_deck
+from pamflow.lammps.tables import write_wall_table
+from pamflow.lattice_files import build_lattice_files
+from pamflow.stages.decks import DECK_BUILDERS
+from pamflow.stages.runner import build_inputs
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def short_deck(text: str, steps: int) -> str:
+    """The stage deck with its settle loop / protocol runs replaced by one timed run."""
+    lines, out, skipping = text.splitlines(), [], False
+    for ln in lines:
+        if ln.startswith("variable        calm equal 0") or ln.startswith("# Protocol geometry"):
+            skipping = True
+            out.append(f"run {steps}")
+        if ln.startswith("# Final state"):
+            skipping = False
+        if not skipping:
+            out.append(ln)
+    return "\n".join(out) + "\n"
+
+
+def ms_per_step(log: str) -> float:
+    m = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", log)
+    t, n = m[-1]
+    return 1e3 * float(t) / int(n)
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--steps", type=int, default=200)
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--scenes", nargs="*")
+    args = p.parse_args()
+    scenes = load_config_file(REPO / "config" / "paper.yaml")
+    print(f"{'scene':18s} {'rings':>5s} {'points':>7s} {'stage':>11s} {'ms/step':>9s} "
+          f"{'protocol steps':>15s} {'projected h':>11s}")
+    for name, scene in scenes.items():
+        if args.scenes and name not in args.scenes:
+            continue
+        with tempfile.TemporaryDirectory() as tmp:
+            res = Path(tmp)
+            rep = build_lattice_files(scene, res / name / "lattice")
+            _, _, _, xyz = read_data_atoms(res / name / "lattice" / "lattice.data")
+            height = float(xyz[:, 2].max() - xyz[:, 2].min())
+            stages = ["equilibrate"] + (["charge"] if scene.charged else [])
+            for stage in stages:
+                out = res / name / stage
+                out.mkdir(parents=True)
+                inp = build_inputs(scene, stage, res)
+                steps = args.steps if stage == "equilibrate" else max(5, args.steps // 20)
+                deck = short_deck(DECK_BUILDERS[stage](scene, inp).render(), steps)
+                (out / "deck.lmp").write_text(deck)
+                c = scene.contact
+                write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
+                run_deck(out, threads=args.threads, scene=name, stage=stage)
+                ms = ms_per_step((out / "log.lammps").read_text())
+                total = 0
+                for proto, spec in scene.protocols.items():
+                    total += int(np.ceil(2 * spec.strain * height
+                                         / (spec.rate * scene.timestep(proto))))
+                hours = total * ms / 3.6e6
+                print(f"{name:18s} {rep['rings']:5d} {rep['points']:7d} {stage:>11s} "
+                      f"{ms:9.3f} {total:15.3g} {hours:11.3g}", flush=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,60 @@
+# CI regression scenes: tiny (a few rings, 40 points), seconds each, covering J4 and T6,
+# compression and shear, uncharged and charged. tests/regression compares their moduli and
+# hysteresis with tests/regression/reference_moduli.csv; `make regression-reference`
+# regenerates that file on purpose. One LAMMPS thread per stage: bit-reproducible runs.
+
+threads: 1
+
+x-common: &common
+  dynamics: {timestep: 1 us, damping: 100 us}
+  settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 200000}
+  charging: {steps: 2000}
+
+scenes:
+  ci_j4:
+    <<: *common
+    lattice: {topology: J4, cells: [1, 1, 2], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
+      gravity: {g: 9.81 m/s^2}
+    protocols:
+      compression: {strain: 0.05, rate: 20 cm/s, output_every: 20}
+      shear: {strain: 0.05, rate: 20 cm/s, layer: 0.3, output_every: 20}
+
+  ci_j4_charged:
+    <<: *common
+    lattice: {topology: J4, cells: [1, 1, 2], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
+      gravity: {g: 9.81 m/s^2}
+      charge: {amount: 0.3 nC, per: point}
+    protocols:
+      compression: {strain: 0.05, rate: 20 cm/s, output_every: 20}
+
+  ci_t6:
+    <<: *common
+    settle: {timestep: 2 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 200000}
+    lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 40, mass: 10 g}
+    effects:
+      contact: {law: eq1, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
+      gravity: {g: 9.81 m/s^2}
+    protocols:
+      compression: {strain: 0.05, rate: 20 cm/s, output_every: 20}
+      shear: {strain: 0.05, rate: 20 cm/s, layer: 0.3, output_every: 20}
+
+  ci_t6_charged:
+    <<: *common
+    settle: {timestep: 2 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 200000}
+    lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 40, mass: 10 g}
+    effects:
+      contact: {law: eq1, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
+      gravity: {g: 9.81 m/s^2}
+      charge: {amount: 0.3 nC, per: point}
+    protocols:
+      compression: {strain: 0.05, rate: 20 cm/s, output_every: 20}
+
+figures:
+  figure2: {J4: ci_j4, T6: ci_t6}
+  figure3:
+    J4: {uncharged: ci_j4, charged: ci_j4_charged}
+    T6: {uncharged: ci_t6, charged: ci_t6_charged}

@@ -1,0 +1,1 @@
+"""Post-processing of stage outputs: stress-strain curves, moduli, hysteresis, onsets."""

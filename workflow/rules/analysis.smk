@@ -1,0 +1,49 @@
+rule analyse:
+    input:
+        thermo=f"{RESULTS}/{{scene}}/{{protocol}}/thermo.csv",
+        run=f"{RESULTS}/{{scene}}/{{protocol}}/run.json",
+        traj=f"{RESULTS}/{{scene}}/{{protocol}}/traj.dcd",
+        data=f"{RESULTS}/{{scene}}/lattice/lattice.data",
+        rings=f"{RESULTS}/{{scene}}/lattice/rings.csv",
+    output:
+        curve=f"{RESULTS}/{{scene}}/{{protocol}}/stress_strain.csv",
+        shape=f"{RESULTS}/{{scene}}/{{protocol}}/shape.csv",
+        summary=f"{RESULTS}/{{scene}}/{{protocol}}/summary.json",
+    log:
+        "logs/{scene}/{protocol}_analysis.log",
+    wildcard_constraints:
+        protocol="compression|shear",
+    params:
+        analysis=config["analysis"],
+    threads: 1
+    resources:
+        mem_mb=2000,
+    conda:
+        "../../envs/pamflow.yaml"
+    script:
+        "../../scripts/analyse_protocol.py"
+
+
+rule tables:
+    input:
+        summaries=all_summaries(),
+    output:
+        moduli=report(
+            f"{RESULTS}/tables/moduli.csv",
+            caption="../report/moduli.rst",
+            category="Tables",
+        ),
+        stiffening=report(
+            f"{RESULTS}/tables/stiffening.csv",
+            caption="../report/stiffening.rst",
+            category="Tables",
+        ),
+    log:
+        "logs/tables.log",
+    params:
+        figure3=config["figures"].get("figure3", {}),
+    threads: 1
+    conda:
+        "../../envs/pamflow.yaml"
+    script:
+        "../../scripts/make_tables.py"
