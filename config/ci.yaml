@@ -36,7 +36,7 @@ scenes:
     settle: {timestep: 2 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 200000}
     lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 40, mass: 10 g}
     effects:
-      contact: {law: eq1, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
+      contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm, wall_epsilon: 0.05 J}
       gravity: {g: 9.81 m/s^2}
     protocols:
       compression: {strain: 0.05, rate: 20 cm/s, output_every: 20}
@@ -47,9 +47,9 @@ scenes:
     settle: {timestep: 2 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 200000}
     lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 40, mass: 10 g}
     effects:
-      contact: {law: eq1, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
+      contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm, wall_epsilon: 0.05 J}
       gravity: {g: 9.81 m/s^2}
-      charge: {amount: 0.3 nC, per: point}
+      charge: {amount: 0.1 nC, per: point}
     protocols:
       compression: {strain: 0.05, rate: 20 cm/s, output_every: 20}
 

@@ -2,7 +2,8 @@
 # Contact law: the paper's Eq. 1 (eq1). Plan with `snakemake -n --configfile config/paper.yaml`;
 # a full run is long (see README "Cost of the paper's scenes"). The T6 samples are trimmed to a
 # box as in the paper: 5a x 5a x 4a gives exactly 543 rings (Fig. 2); 3a x 3a x 3.5a gives 195
-# rings (Fig. 3 reports 198). Shear strains are upper bounds: the health guard stops a stage
+# rings (Fig. 3 reports 198). Each trim's upper bound sits ~0.4 % beyond the plane of ring centres
+# it keeps, so rounding cannot change the count (tests/unit/test_paper_config.py). Shear strains are upper bounds: the health guard stops a stage
 # where the rings' contacts are overrun (the paper found that limit by hand).
 
 analysis: {fit_strain_max: 0.02}
@@ -26,7 +27,7 @@ scenes:
     paper: figure2
     lattice:
       topology: T6
-      trim: {lo: [0 mm, 0 mm, 0 mm], hi: [56.05 mm, 56.05 mm, 44.84 mm]}
+      trim: {lo: [0 mm, 0 mm, 0 mm], hi: [56.3 mm, 56.3 mm, 45.05 mm]}
       R: 4.13 mm
       d: 1.79 mm
       points: 690
@@ -70,7 +71,7 @@ scenes:
     paper: figure3
     lattice:
       topology: T6
-      trim: {lo: [0 mm, 0 mm, 0 mm], hi: [16.96 mm, 16.96 mm, 19.79 mm]}
+      trim: {lo: [0 mm, 0 mm, 0 mm], hi: [17.0 mm, 17.0 mm, 19.85 mm]}
       R: 2.35 mm
       d: 0.37 mm
       points: 95
@@ -88,7 +89,7 @@ scenes:
     paper: figure3
     lattice:
       topology: T6
-      trim: {lo: [0 mm, 0 mm, 0 mm], hi: [16.96 mm, 16.96 mm, 19.79 mm]}
+      trim: {lo: [0 mm, 0 mm, 0 mm], hi: [17.0 mm, 17.0 mm, 19.85 mm]}
       R: 2.35 mm
       d: 0.37 mm
       points: 95

@@ -27,14 +27,14 @@ TOLERANCES = {"modulus_MPa": 1e-3, "peak_stress_MPa": 1e-3, "hysteresis_kJ_m3": 
               "max_strain": 1e-6}
 
 
-def run_ci_config(workdir: Path, cores: int = 2) -> pd.DataFrame:
-    """Run the whole workflow on config/ci.yaml inside `workdir`; return its moduli table."""
+def run_ci_config(workdir: Path, cores: int = 2, config: Path = CI_CONFIG) -> pd.DataFrame:
+    """Run the workflow on `config` (config/ci.yaml) inside `workdir`; return its moduli."""
     cmd = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"), "--directory",
-           str(workdir), "--configfile", str(CI_CONFIG), "--cores", str(cores),
+           str(workdir), "--configfile", str(config), "--cores", str(cores),
            "results/tables/moduli.csv"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
-        raise RuntimeError(f"snakemake on {CI_CONFIG} failed:\n{proc.stderr[-4000:]}")
+        raise RuntimeError(f"snakemake on {config} failed:\n{proc.stderr[-4000:]}")
     return pd.read_csv(workdir / "results" / "tables" / "moduli.csv")
 
 
@@ -60,9 +60,12 @@ def compare(result: pd.DataFrame, reference: pd.DataFrame) -> list[str]:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--write", type=Path, help="write the moduli table here (the reference)")
+    p.add_argument("--config", type=Path, default=CI_CONFIG,
+                   help="run this config instead of config/ci.yaml (e.g. to see that a "
+                        "deliberate 1 %% change in a parameter is caught)")
     args = p.parse_args(argv)
     with tempfile.TemporaryDirectory() as tmp:
-        table = run_ci_config(Path(tmp))
+        table = run_ci_config(Path(tmp), config=args.config)
     if args.write:
         cols = KEYS + ["topology", "charged", *TOLERANCES, "modulus_stderr_MPa",
                        "modulus_r2", "loss_ratio", "onset_strain", "catenation_intact"]

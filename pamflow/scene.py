@@ -7,7 +7,8 @@ so what a scene does not list is never simulated.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
+from typing import Any
 
 # Stage order of the chain; protocols run from the last preparation stage's restart.
 PREPARATION_STAGES = ("equilibrate", "charge")
@@ -143,3 +144,25 @@ class Scene:
         spec = self.protocols.get(stage)
         dt = getattr(spec, "timestep", None) if spec is not None else None
         return dt if dt is not None else self.dynamics.timestep
+
+    def stage_settings(self, stage: str) -> dict[str, Any]:
+        """The scene values a stage's run depends on, in SI (Snakemake `params`).
+
+        Snakemake reruns a job whose params changed, so editing a protocol's rate reruns
+        that protocol (and its analysis) but not the settle before it; a change of units
+        spelling (`1 cm/s` vs `10 mm/s`) changes nothing here and reruns nothing."""
+        settings: dict[str, Any] = {"lattice": asdict(self.lattice)}
+        if stage == "lattice":
+            return settings
+        settings |= {"contact": asdict(self.contact),
+                     "gravity": asdict(self.gravity) if self.gravity else None,
+                     "dynamics": asdict(self.dynamics), "settle": asdict(self.settle),
+                     "health": asdict(self.health)}
+        if stage == "equilibrate":
+            return settings
+        settings |= {"charge": asdict(self.charge) if self.charge else None,
+                     "charging": asdict(self.charging)}
+        if stage in PROTOCOLS:
+            settings[stage] = asdict(self.protocols[stage])
+        return settings
+

@@ -106,7 +106,7 @@ def figure_job(smk: Any) -> None:
     _setup_logging(smk.log[0] if smk.log else None)
     try:
         kind = smk.params.kind
-        results = Path(smk.params.results)
+        results = Path(smk.output[0]).parent.parent  # <results>/figures/<name>.png
         out = Path(smk.output[0])
         out.parent.mkdir(parents=True, exist_ok=True)
         if kind in ("figure2", "figure3"):

@@ -83,3 +83,31 @@ def test_bad_config_fails_before_any_job(tmp_path):
     out = proc.stdout + proc.stderr
     assert "scenes.tiny_j4.lattice.mass" in out and "not a mass" in out
     assert not (tmp_path / "results").exists()
+
+
+def planned_rules(proc: subprocess.CompletedProcess) -> set[str]:
+    """Rule names of the jobs a dry run (`-n`) plans."""
+    out = proc.stdout + proc.stderr
+    return {line.split()[1].rstrip(":") for line in out.splitlines()
+            if line.startswith(("rule ", "localrule "))}
+
+
+def test_editing_a_protocol_reruns_that_protocol_only(workflow_run):
+    """A changed rate must not be silently ignored, nor redo the settle before it."""
+    edited = workflow_run / "edited.yaml"
+    edited.write_text(TINY.replace("compression: {strain: 0.05, rate: 20 cm/s",
+                                   "compression: {strain: 0.05, rate: 10 cm/s"))
+    proc = snakemake(workflow_run, "--configfile", str(edited), "-n")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    rules = planned_rules(proc)
+    assert "compression" in rules and "analyse" in rules
+    assert not rules & {"lattice", "equilibrate", "shear"}, rules
+
+
+def test_respelling_a_unit_reruns_nothing(workflow_run):
+    respelled = workflow_run / "respelled.yaml"
+    respelled.write_text(TINY.replace("rate: 20 cm/s, output_every: 50}\n      shear",
+                                      "rate: 200 mm/s, output_every: 50}\n      shear"))
+    assert respelled.read_text() != TINY
+    proc = snakemake(workflow_run, "--configfile", str(respelled), "-n")
+    assert "Nothing to be done" in proc.stdout + proc.stderr, planned_rules(proc)

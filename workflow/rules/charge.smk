@@ -8,6 +8,7 @@ rule charge:
         "logs/{scene}/charge.log",
     params:
         stage="charge",
+        settings=stage_settings("charge"),
     threads: stage_threads("charge")
     resources:
         mem_mb=4000,

@@ -46,6 +46,12 @@ def stage_inputs(stage):
     return inputs
 
 
+def stage_settings(stage):
+    """Params of a stage rule: the scene values it depends on, so that editing one reruns
+    the stages that use it (Snakemake's params rerun trigger) and nothing else."""
+    return lambda wildcards: SCENES[wildcards.scene].stage_settings(stage)
+
+
 def stage_threads(stage):
     """LAMMPS OpenMP threads of a stage: config 'threads' for the loading stages, 1 for the
     settle (short, and 1 thread keeps it reproducible)."""

@@ -7,6 +7,7 @@ rule equilibrate:
         "logs/{scene}/equilibrate.log",
     params:
         stage="equilibrate",
+        settings=stage_settings("equilibrate"),
     threads: stage_threads("equilibrate")
     resources:
         mem_mb=4000,

@@ -15,7 +15,6 @@ rule protocol_figure:
         protocol="compression|shear",
     params:
         kind="protocol",
-        results=RESULTS,
     threads: 1
     conda:
         "../../envs/pamflow.yaml"
@@ -41,7 +40,6 @@ rule snapshots:
         protocol="compression|shear",
     params:
         kind="snapshots",
-        results=RESULTS,
     threads: 1
     conda:
         "../../envs/pamflow.yaml"
@@ -65,7 +63,6 @@ rule composite_figure:
     params:
         kind=lambda wc: wc.figure,
         selection=lambda wc: config["figures"][wc.figure],
-        results=RESULTS,
     threads: 1
     conda:
         "../../envs/pamflow.yaml"

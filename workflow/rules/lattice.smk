@@ -13,6 +13,7 @@ rule lattice:
         "logs/{scene}/lattice.log",
     params:
         stage="lattice",
+        settings=stage_settings("lattice"),
     threads: 1
     resources:
         mem_mb=2000,

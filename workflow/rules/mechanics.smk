@@ -7,6 +7,7 @@ rule compression:
         "logs/{scene}/compression.log",
     params:
         stage="compression",
+        settings=stage_settings("compression"),
     threads: stage_threads("compression")
     resources:
         mem_mb=4000,
@@ -25,6 +26,7 @@ rule shear:
         "logs/{scene}/shear.log",
     params:
         stage="shear",
+        settings=stage_settings("shear"),
     threads: stage_threads("shear")
     resources:
         mem_mb=4000,
