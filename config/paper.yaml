@@ -1,5 +1,8 @@
 # The paper's scenes (Vivaldi & Fonseca), parameters from paper_values.yaml (pamflow/data/).
-# Contact law: the paper's Eq. 1 (eq1). Plan with `snakemake -n --configfile config/paper.yaml`;
+# Contact law: the paper's Eq. 1 (eq1) for loading; settling and charging use wca with the same
+# eps and sigma (settle.contact_law), because eq1 has no rest state in discrete time: its force
+# jumps by 12 eps/sigma at r = sigma, resting contacts chatter and the KE never falls below the
+# threshold (measured on a 12-ring J4: 7e-3 J per ring at 5 us, 7e-4 J at 1 us). Plan with `snakemake -n --configfile config/paper.yaml`;
 # a full run is long (see README "Cost of the paper's scenes"). The T6 samples are trimmed to a
 # box as in the paper: 5a x 5a x 4a gives exactly 543 rings (Fig. 2); 3a x 3a x 3.5a gives 195
 # rings (Fig. 3 reports 198). Each trim's upper bound sits ~0.4 % beyond the plane of ring centres
@@ -17,7 +20,7 @@ scenes:
       contact: {law: eq1, epsilon: 1 mJ, sigma: 0.09 mm, wall_epsilon: 1 J, wall_sigma: 0.89 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 0.1 us, damping: 10 us}
-    settle: {timestep: 0.1 us, damping: 2 ms}
+    settle: {timestep: 0.1 us, damping: 2 ms, contact_law: wca}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 1000, dump_every: 20000}
       shear: {strain: 0.4, rate: 1 cm/s, output_every: 1000, dump_every: 20000}
@@ -36,7 +39,7 @@ scenes:
       contact: {law: eq1, epsilon: 100 mJ, sigma: 0.35 mm, wall_epsilon: 1 J, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 0.1 us, damping: 10 us}
-    settle: {timestep: 1 us, damping: 10 ms}
+    settle: {timestep: 1 us, damping: 10 ms, contact_law: wca}
     protocols:
       compression: {strain: 0.1, rate: 2 cm/s, timestep: 1 us, output_every: 200, dump_every: 5000}
       shear: {strain: 0.3, rate: 1 cm/s, output_every: 1000, dump_every: 20000}
@@ -49,7 +52,7 @@ scenes:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 5 us, damping: 10 ms}
+    settle: {timestep: 5 us, damping: 10 ms, contact_law: wca}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
@@ -62,7 +65,7 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: points, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 5 us, damping: 10 ms}
+    settle: {timestep: 5 us, damping: 10 ms, contact_law: wca}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
@@ -80,7 +83,7 @@ scenes:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 2 us, damping: 10 ms}
+    settle: {timestep: 2 us, damping: 10 ms, contact_law: wca}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
@@ -99,7 +102,7 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: points, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 2 us, damping: 10 ms}
+    settle: {timestep: 2 us, damping: 10 ms, contact_law: wca}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 

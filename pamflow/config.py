@@ -146,6 +146,9 @@ def _lattice(raw: Mapping[str, Any], p: str) -> LatticeSpec:
     )
 
 
+START_GAP = 0.8  # smallest initial surface gap between linked rings, in units of sigma
+
+
 def _check_geometry(lat: LatticeSpec, contact: ContactSpec, p: str) -> None:
     """Refuse geometries the builder would refuse, but now, before any job runs."""
     from pamflow.geometry import max_d_over_R, mean_point_spacing
@@ -164,6 +167,22 @@ def _check_geometry(lat: LatticeSpec, contact: ContactSpec, p: str) -> None:
             f"{lat.points} points per ring are {spacing * 1e3:.3g} mm apart, more than twice "
             f"the contact sigma ({contact.sigma * 1e3:.3g} mm): rings could pass through "
             "each other; use more points or a larger sigma",
+        )
+    # Points of distinct rings start at least the surface gap apart. Closer than
+    # START_GAP * sigma the overlap energy per point pair exceeds ~10 eps (wca), i.e. a ring
+    # starts with m/s speeds and the first steps blow the lattice apart.
+    from pamflow.geometry.spacing import best_edge_ratio, net_clearance
+    from pamflow.geometry.torus import centreline_radius
+
+    Rm = centreline_radius(lat.R, lat.d)
+    ratio = best_edge_ratio(lat.topology)[0] if lat.edge_length is None else lat.edge_length / Rm
+    gap = net_clearance(lat.topology, ratio) * Rm - lat.d
+    if gap < START_GAP * contact.sigma:
+        raise ConfigError(
+            f"{p}.d",
+            f"linked rings start with surfaces {gap * 1e3:.3g} mm apart, less than "
+            f"{START_GAP:g} x sigma = {START_GAP * contact.sigma * 1e3:.3g} mm: the contacts "
+            "would start deeply overlapped and blow the lattice apart; use a smaller d or sigma",
         )
 
 
@@ -223,6 +242,7 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
     settle = SettleSpec(
         damping=_qpos(s, "damping", "time", sp),
         timestep=_qpos(s, "timestep", "time", sp) if "timestep" in s else None,
+        contact_law=s.get("contact_law"),
         ke_per_ring=_qpos(s, "ke_per_ring", "energy", sp),
         check_every=s["check_every"],
         calm_checks=s["calm_checks"],
@@ -264,7 +284,9 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
         ),
         protocols=protocols,
         paper=raw.get("paper"),
-        health=HealthSpec(min_distance=float(raw["health"]["min_distance"])),
+        health=HealthSpec(min_distance=float(raw["health"]["min_distance"]),
+                          max_step=float(raw["health"]["max_step"]),
+                          checkpoint_every=int(raw["health"]["checkpoint_every"])),
         description=raw.get("description", ""),
     )
     _check_timesteps(scene, p)

@@ -7,7 +7,7 @@ so what a scene does not list is never simulated.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from typing import Any
 
 # Stage order of the chain; protocols run from the last preparation stage's restart.
@@ -70,6 +70,7 @@ class SettleSpec:
     min_steps: int
     max_steps: int
     dump_every: int
+    contact_law: str | None = None  # None: the scene's contact law
 
 
 @dataclass(frozen=True)
@@ -101,6 +102,8 @@ class ShearSpec:
 @dataclass(frozen=True)
 class HealthSpec:
     min_distance: float  # fraction of the contact sigma
+    max_step: float = 0.05  # fraction of sigma a point may move in one step
+    checkpoint_every: int = 20000  # steps between alternating checkpoint restarts
 
 
 @dataclass(frozen=True)
@@ -137,6 +140,14 @@ class Scene:
             return self.preparation_stages[-1]
         i = self.preparation_stages.index(stage)
         return "lattice" if i == 0 else self.preparation_stages[i - 1]
+
+    def for_stage(self, stage: str) -> Scene:
+        """The scene as a stage simulates it: settle.contact_law, if set, replaces the
+        contact law (pairs and walls) in the preparation stages."""
+        law = self.settle.contact_law
+        if stage in PREPARATION_STAGES and law is not None and law != self.contact.law:
+            return replace(self, contact=replace(self.contact, law=law))
+        return self
 
     def timestep(self, stage: str) -> float:
         if stage in PREPARATION_STAGES and self.settle.timestep is not None:

@@ -146,18 +146,49 @@ def series_block(deck: Deck, every: int, names: list[str]) -> None:
     )
 
 
-def health_block(deck: Deck, scene: Scene, every: int) -> None:
-    """Stop the run (LAMMPS ERROR via fix halt) when two rings' points come closer than
-    health.min_distance * sigma: past that the stiff contact has been overrun and rings may
-    pass through each other, so nothing after it is a result."""
-    limit = scene.health.min_distance * scene.contact.sigma
+def eq1_hint(scene: Scene, dt: float) -> str:
+    """Why an eq1 scene fails to settle or blows up (empty for other laws)."""
+    c = scene.contact
+    if c.law != "eq1":
+        return ""
+    return (f"(contact law eq1: its force jumps by 12 eps/sigma = {12 * c.epsilon / c.sigma:.3g}"
+            f" N at r = sigma at dt = {num(dt)} s, so resting contacts chatter across r = sigma"
+            " and pump energy in; settle with settle.contact_law: wca)")
+
+
+def health_block(deck: Deck, scene: Scene, every: int, dt: float) -> None:
+    """Stop the run (LAMMPS ERROR via fix halt) when the dynamics is no longer trustworthy,
+    and keep two alternating checkpoints so the last good state survives the stop.
+
+    - closest points of distinct rings below health.min_distance * sigma: the stiff contact
+      has been overrun and rings may pass through each other;
+    - any point faster than health.max_step * sigma / dt: it crosses a contact in a few
+      steps (a timestep past the stability limit, or an explosion).
+    Catenation is checked by pamflow on the final state (pamflow.stages.health)."""
+    h = scene.health
+    limit = h.min_distance * scene.contact.sigma
+    vmax = h.max_step * scene.contact.sigma / dt
     deck.add(
         f"Health: closest pair of points of distinct rings must stay above {num(limit)} m "
-        f"({scene.health.min_distance:g} sigma), checked every {every} steps",
+        f"({h.min_distance:g} sigma), checked every {every} steps",
         "compute         pairdist all pair/local dist",
         "compute         rmin all reduce min c_pairdist inputs local",
         "variable        rmin equal c_rmin",
-        f"fix             health all halt {every} v_rmin < {num(limit)} error hard message yes",
+        f"fix             health_distance all halt {every} v_rmin < {num(limit)} "
+        "error hard message yes",
+    )
+    deck.add(
+        f"Health: no point faster than {num(vmax)} m/s ({h.max_step:g} sigma per step)",
+        "variable        speed2 atom vx*vx+vy*vy+vz*vz",
+        "compute         speed2max all reduce max v_speed2",
+        "variable        vmax equal sqrt(c_speed2max)",
+        f"fix             health_speed all halt {every} v_vmax > {num(vmax)} "
+        "error hard message yes",
+    )
+    deck.add(
+        "Checkpoints: two alternating restart files; after a stop the newer one is the last "
+        "state that passed the health checks",
+        f"restart         {h.checkpoint_every} checkpoint.a.restart checkpoint.b.restart",
     )
 
 

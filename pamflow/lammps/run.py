@@ -87,13 +87,24 @@ def failure_cause(returncode: int, text: str) -> str | None:
             return line[len(FAIL_MARK) :].strip()
     for line in text.splitlines():
         if line.startswith("ERROR") and "halt condition" in line:
-            return ("health check tripped: points of two rings came closer than the "
-                    "health.min_distance limit (contacts overrun, rings may pass through "
-                    "each other) — LAMMPS: " + line.strip())
+            from pamflow.stages.health import tripped
+
+            what = tripped(line)
+            reason = what["reason"] if what else "a health check tripped"
+            return f"health check tripped: {reason} — LAMMPS: {line.strip()}"
+        if line.startswith("ERROR") and "fix_wall" in line:
+            return ("a point reached a wall (the wall contact was overrun: timestep past the "
+                    "stability limit, or loading too fast for the wall stiffness) — LAMMPS: "
+                    + line.strip())
+        if line.startswith("ERROR") and "Rigid body atoms" in line and "missing" in line:
+            return ("a ring left the simulation box, which leaves one sample size of room on "
+                    "each side: the sample exploded or was launched off the floor — LAMMPS: "
+                    + line.strip())
         if line.startswith("ERROR"):
             return "LAMMPS " + line.strip()
     if re.search(r"Lost atoms", text):
-        return "LAMMPS lost atoms (a ring left the box: the run blew up)"
+        return ("LAMMPS lost atoms: a ring left the simulation box (one sample size of room "
+                "on each side): the sample exploded or was launched off the floor")
     if returncode != 0:
         return f"LAMMPS exited with code {returncode}"
     if DONE_MARK not in text:

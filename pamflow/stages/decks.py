@@ -67,6 +67,7 @@ def _settle_loop(
     Stops the stage with FAIL_MARK and exit code 3 if max_steps pass without settling."""
     s = scene.settle
     chunks = max(1, -(-max_steps // s.check_every))
+    hint = fx.eq1_hint(scene, scene.timestep("equilibrate"))
     deck.add(
         f"{what}: run in chunks of {s.check_every} steps until KE per ring < "
         f"{num(s.ke_per_ring)} J for {s.calm_checks} checks in a row (after >= {min_steps} "
@@ -81,7 +82,7 @@ def _settle_loop(
         "next            chunk",
         "jump            SELF settle_loop",
         f'print           "{FAIL_MARK} not settled after $(step) steps: KE per ring '
-        f'${{ke_ring}} J > {num(s.ke_per_ring)} J"',
+        f'${{ke_ring}} J > {num(s.ke_per_ring)} J{" " + hint if hint else ""}"',
         "quit            3",
         "label           settled",
         'print           "PAMFLOW_SETTLED step $(step) ke_ring ${ke_ring}"',
@@ -125,7 +126,8 @@ def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
     if wall:
         names.append(f"f_{wall}[1]")
     fx.series_block(deck, scene.settle.check_every // 10 or 1, names)
-    fx.health_block(deck, scene, scene.settle.check_every)
+    fx.health_block(deck, scene, scene.settle.check_every // 10 or 1,
+                    scene.timestep("equilibrate"))
     fx.trajectory_block(deck, scene.settle.dump_every)
     _settle_loop(deck, scene, inp, scene.settle.min_steps, scene.settle.max_steps, "Settle")
     fx.finish_block(deck)
@@ -171,7 +173,7 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
     )
     names = ["v_t", "v_ke_ring", "v_zmin", "v_zmax", "v_pe"] + ([f"f_{wall}[1]"] if wall else [])
     fx.series_block(deck, scene.settle.check_every // 10 or 1, names)
-    fx.health_block(deck, scene, scene.settle.check_every)
+    fx.health_block(deck, scene, scene.settle.check_every // 10 or 1, scene.timestep("charge"))
     fx.trajectory_block(deck, scene.settle.dump_every)
     _settle_loop(deck, scene, inp, scene.charging.steps, scene.charging.max_steps, "Relax")
     fx.finish_block(deck)
@@ -235,7 +237,7 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         spec.output_every,
         ["v_t", "v_leg", "v_ztop", "v_strain", "v_fwall", "v_stress", f"f_{wall}[1]", "v_ke_ring"],
     )
-    fx.health_block(deck, scene, spec.output_every)
+    fx.health_block(deck, scene, spec.output_every, scene.timestep("compression"))
     fx.trajectory_block(deck, spec.dump_every)
     deck.add(
         "Protocol geometry, for the analysis",
@@ -314,7 +316,7 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
         spec.output_every,
         ["v_t", "v_leg", "v_disp", "v_strain", "v_ftop", "v_fnorm", "v_stress", "v_ke_ring"],
     )
-    fx.health_block(deck, scene, spec.output_every)
+    fx.health_block(deck, scene, spec.output_every, scene.timestep("shear"))
     fx.trajectory_block(deck, spec.dump_every)
     deck.add(
         "Protocol geometry, for the analysis",

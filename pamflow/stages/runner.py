@@ -18,10 +18,11 @@ from pamflow import __version__
 from pamflow.errors import StageError
 from pamflow.geometry.torus import centreline_radius
 from pamflow.lammps.data_file import read_data_atoms
-from pamflow.lammps.effects import WALL_TABLE
+from pamflow.lammps.effects import WALL_TABLE, eq1_hint
 from pamflow.lammps.run import lammps_version, run_deck
 from pamflow.lammps.tables import write_wall_table
 from pamflow.scene import Scene, ShearSpec
+from pamflow.stages import health
 from pamflow.stages.decks import DECK_BUILDERS, StageInputs
 from pamflow.stages.series import read_series
 
@@ -102,10 +103,29 @@ def _last_state(out: Path) -> str:
     return where
 
 
+def _record_failure(out: Path, record: dict, cause: str) -> None:
+    """health.json of a failed stage: the cause, the monitor that tripped, the last good state.
+
+    Written outside Snakemake's outputs, so it survives the removal of the failed job's
+    files; the alternating checkpoints stay beside it."""
+    log_text = ""
+    for name in ("log.lammps", "lammps.out"):
+        if (out / name).exists():
+            log_text += (out / name).read_text(errors="replace")
+    try:
+        record |= health.series_extremes(read_series(out / "series.txt"))
+    except Exception:  # no series yet: the failure came before the first output
+        pass
+    record |= {"status": "failed", "cause": cause, "tripped": health.tripped(log_text),
+               "last_good_restart": health.last_checkpoint(out)}
+    health.write_health(out, record)
+
+
 def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict:
     """Write the deck, run LAMMPS, convert the series, write run.json; return run.json."""
     if stage not in scene.stages:
         raise StageError(scene.name, stage, f"not a stage of this scene ({scene.stages})")
+    scene = scene.for_stage(stage)
     out = stage_dir(results, scene.name, stage)
     out.mkdir(parents=True, exist_ok=True)
     inputs = build_inputs(scene, stage, results)
@@ -114,12 +134,32 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict
     c = scene.contact
     write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
     started = time.time()
+    record: dict = {"scene": scene.name, "stage": stage,
+                    "limits": health.limits(scene, scene.timestep(stage))}
     try:
         result = run_deck(out, threads=threads, scene=scene.name, stage=stage)
     except StageError as err:
-        raise StageError(scene.name, stage, err.cause + _last_state(out)) from None
+        cause = err.cause
+        hint = eq1_hint(scene, scene.timestep(stage))
+        if hint and hint not in cause:
+            cause += " " + hint
+        _record_failure(out, record, cause)
+        raise StageError(scene.name, stage, cause + _last_state(out)) from None
     series = read_series(out / "series.txt")
     series.to_csv(out / "thermo.csv", index=False)
+    record |= health.series_extremes(series)
+    record["catenation"] = health.final_catenation(
+        scene, stage_dir(results, scene.name, "lattice"), out / "final.data")
+    if not record["catenation"]["intact"]:
+        c = record["catenation"]
+        cause = (f"catenation broke: {c['edges_total'] - c['edges_linked']} of "
+                 f"{c['edges_total']} lattice edges unlinked (rings {c['broken_edges'][:5]}), "
+                 f"{len(c['unexpected_links'])} new links; a ring passed through another "
+                 "(too few points per ring for sigma, or contacts overrun)")
+        _record_failure(out, record, cause)
+        raise StageError(scene.name, stage, cause + _last_state(out))
+    record["status"] = "ok"
+    health.write_health(out, record)
     info = {
         "scene": scene.name,
         "stage": stage,
@@ -145,6 +185,7 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict
         info["initial_height_m"] = float(series["zmax_m"].iloc[0] - series["zmin_m"].iloc[0])
     if (out / "protocol.json").exists():
         info["protocol"] = json.loads((out / "protocol.json").read_text())
+    info["catenation_intact"] = record["catenation"]["intact"]
     if stage == "shear":
         info["top_rings"] = list(inputs.top_rings)
         info["bottom_rings"] = list(inputs.bottom_rings)

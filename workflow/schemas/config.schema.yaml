@@ -119,6 +119,12 @@ $defs:
     properties:
       damping: {$ref: "#/$defs/quantity", default: "20 ms", description: Langevin TDAMP while settling}
       timestep: {$ref: "#/$defs/quantity", description: overrides dynamics.timestep while settling}
+      contact_law:
+        enum: [wca, eq1]
+        description: >
+          contact law while settling and charging (default: the scene's law). eq1 has no rest
+          state in discrete time (its force jumps by 12 eps/sigma at r = sigma, so resting
+          contacts chatter and the KE never reaches the threshold): eq1 scenes settle with wca
       ke_per_ring: {$ref: "#/$defs/quantity", default: "1e-10 J"}
       check_every: {type: integer, minimum: 1, default: 1000}
       calm_checks: {type: integer, minimum: 1, default: 3, description: consecutive checks below threshold}
@@ -168,6 +174,22 @@ $defs:
         description: >
           stop a stage when points of two rings come closer than this fraction of the
           contact sigma (the contact has been overrun; rings may pass through each other)
+      max_step:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.05
+        description: >
+          stop a stage when any point moves more than this fraction of the contact sigma in
+          one timestep (speed limit max_step*sigma/dt): faster, a contact is crossed in a few
+          steps and the integration is no longer trustworthy
+      checkpoint_every:
+        type: integer
+        minimum: 1
+        default: 20000
+        description: >
+          steps between the two alternating checkpoint restarts (checkpoint.a/.b.restart) a
+          stage keeps in its folder; after a trip or a crash the newer one is the last good state
 
   charge_pair:
     type: object

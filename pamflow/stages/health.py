@@ -1,0 +1,90 @@
+"""A stage's health record: what the monitors saw, what tripped, where the last good state is.
+
+LAMMPS watches distances and speeds while it runs (`fix halt`, see
+`pamflow.lammps.effects.health_block`); pamflow checks the catenation of the final state
+here, because a ring that slipped through another is not visible in any force or energy.
+Every stage folder gets a `health.json`, also when the stage fails, so the diagnosis
+survives Snakemake removing the failed job's outputs.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from pamflow.analysis.structure import edges_from_rings_csv, ring_poses
+from pamflow.geometry.linking import linking_matrix_check
+from pamflow.geometry.torus import centreline_radius
+from pamflow.lammps.data_file import read_data_atoms
+from pamflow.scene import Scene
+
+HEALTH_FILE = "health.json"
+CHECKPOINTS = ("checkpoint.a.restart", "checkpoint.b.restart")
+_HALT = re.compile(r"fix-id (\S+) met on step (\d+) with value (\S+)", re.IGNORECASE)
+MONITORS = {
+    "health_distance": ("min_distance", "closest points of two distinct rings came closer "
+                        "than health.min_distance x sigma: the contact was overrun and rings "
+                        "may pass through each other"),
+    "health_speed": ("max_speed", "a point moved faster than health.max_step x sigma per "
+                     "timestep: the timestep is past the stability limit or the sample "
+                     "exploded"),
+}
+
+
+def limits(scene: Scene, dt: float) -> dict:
+    """The monitors' thresholds in SI, as written into the deck."""
+    h = scene.health
+    return {"min_distance_m": h.min_distance * scene.contact.sigma,
+            "max_speed_m_s": h.max_step * scene.contact.sigma / dt,
+            "checkpoint_every": h.checkpoint_every}
+
+
+def tripped(text: str) -> dict | None:
+    """Which halt monitor stopped the run (from the LAMMPS log), or None."""
+    m = _HALT.search(text)
+    if m is None:
+        return None
+    fix_id, step, value = m.group(1), int(m.group(2)), float(m.group(3))
+    monitor, why = MONITORS.get(fix_id, (fix_id, "health check tripped"))
+    return {"monitor": monitor, "step": step, "value": value, "reason": why}
+
+
+def last_checkpoint(out: Path) -> str | None:
+    """The newer of the two alternating checkpoints in a stage folder, or None."""
+    present = [out / name for name in CHECKPOINTS if (out / name).exists()]
+    if not present:
+        return None
+    return max(present, key=lambda p: p.stat().st_mtime_ns).name
+
+
+def final_catenation(scene: Scene, lattice_dir: Path, state: Path) -> dict:
+    """Linking number of every lattice edge (and of every other near pair) in a final state."""
+    _, _, _, xyz = read_data_atoms(state)
+    centres, normals = ring_poses(xyz, scene.lattice.points)
+    edges = edges_from_rings_csv(lattice_dir / "rings.csv")
+    Rm = centreline_radius(scene.lattice.R, scene.lattice.d)
+    rep = linking_matrix_check(centres, normals, Rm, edges, 2.0 * Rm)
+    return {"intact": bool(rep["ok"]), "edges_total": int(len(edges)),
+            "edges_linked": int(rep["edges_linked_ok"]),
+            "broken_edges": [[int(i) + 1, int(j) + 1] for i, j in rep["edges_bad"]],
+            "unexpected_links": [[int(i) + 1, int(j) + 1] for i, j in rep["nonedges_bad"]]}
+
+
+def series_extremes(series: pd.DataFrame) -> dict:
+    """Last recorded step and strain (protocols) of a stage's series."""
+    if series.empty:
+        return {}
+    last = series.iloc[-1]
+    out = {"last_step": int(last["step"])}
+    if "strain" in series:
+        out["last_strain"] = float(last["strain"])
+        out["max_strain"] = float(np.nanmax(series["strain"].to_numpy()))
+    return out
+
+
+def write_health(out: Path, record: dict) -> None:
+    (out / HEALTH_FILE).write_text(json.dumps(record, indent=2) + "\n")
