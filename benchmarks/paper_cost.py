@@ -68,13 +68,14 @@ def main() -> None:
             height = float(xyz[:, 2].max() - xyz[:, 2].min())
             stages = ["equilibrate"] + (["charge"] if scene.charged else [])
             for stage in stages:
+                scene_s = scene.for_stage(stage)  # settle.contact_law in preparation stages
                 out = res / name / stage
                 out.mkdir(parents=True)
-                inp = build_inputs(scene, stage, res)
+                inp = build_inputs(scene_s, stage, res)
                 steps = args.steps if stage == "equilibrate" else max(5, args.steps // 20)
-                deck = short_deck(DECK_BUILDERS[stage](scene, inp).render(), steps)
+                deck = short_deck(DECK_BUILDERS[stage](scene_s, inp).render(), steps)
                 (out / "deck.lmp").write_text(deck)
-                c = scene.contact
+                c = scene_s.contact
                 write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
                 run_deck(out, threads=args.threads, scene=name, stage=stage)
                 ms = ms_per_step((out / "log.lammps").read_text())

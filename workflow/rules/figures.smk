@@ -53,7 +53,7 @@ rule composite_figure:
     output:
         report(
             f"{RESULTS}/figures/{{figure}}.png",
-            caption="../report/{figure}.rst",
+            caption="../report/composite.rst",
             category="Paper figures",
         ),
     log:
