@@ -14,7 +14,7 @@ scenes:
     settle: {timestep: 5 us, damping: 10 ms}
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
-      shear: {strain: 0.2, rate: 10 cm/s}
+      shear: {strain: 0.5, rate: 10 cm/s, to_failure: true}  # cycle to 0.9 x the max sustainable strain
 
   t6_cube:
     description: uncharged T6 (polybenzene) cube, compression and shear cycles
@@ -26,7 +26,7 @@ scenes:
     settle: {timestep: 2 us, damping: 10 ms}  # wall sigma 0.5 mm: stiffer floor contact
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
-      shear: {strain: 0.08, rate: 10 cm/s}  # T6 demo trips the health check at ~0.16
+      shear: {strain: 0.5, rate: 10 cm/s, to_failure: true}  # cycle to 0.9 x the max sustainable strain
 
   j4_cell:
     description: one J4 cell, uncharged twin of j4_charged (stiffening reference)

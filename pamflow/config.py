@@ -268,7 +268,9 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
         if proto == "compression":
             protocols[proto] = CompressionSpec(**common)
         else:
-            protocols[proto] = ShearSpec(direction=spec["direction"], layer=spec["layer"], **common)
+            protocols[proto] = ShearSpec(direction=spec["direction"], layer=spec["layer"],
+                                         to_failure=bool(spec["to_failure"]),
+                                         failure_margin=float(spec["failure_margin"]), **common)
     lattice = _lattice(raw["lattice"], f"{p}.lattice")
     _check_geometry(lattice, contact, f"{p}.lattice")
     scene = Scene(

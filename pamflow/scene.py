@@ -97,6 +97,8 @@ class ShearSpec:
     timestep: float | None
     output_every: int
     dump_every: int
+    to_failure: bool = False  # probe for the max sustainable strain first
+    failure_margin: float = 0.9  # cycle amplitude / max sustainable strain
 
 
 @dataclass(frozen=True)

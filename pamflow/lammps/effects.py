@@ -122,24 +122,28 @@ def rigid_block(deck: Deck, scene: Scene, damping: float, seed: int, group: str 
     )
 
 
-def timestep_block(deck: Deck, dt: float) -> None:
-    deck.add("Integration", f"timestep        {num(dt)}", "reset_timestep  0")
+def timestep_block(deck: Deck, dt: float, resume: bool = False) -> None:
+    if resume:  # the checkpoint carries the step count of the interrupted run
+        deck.add("Integration (resumed: the step count continues)", f"timestep        {num(dt)}")
+    else:
+        deck.add("Integration", f"timestep        {num(dt)}", "reset_timestep  0")
 
 
-def trajectory_block(deck: Deck, every: int) -> None:
+def trajectory_block(deck: Deck, every: int, filename: str = "traj.part.dcd") -> None:
     deck.add(
-        "Trajectory: DCD with unwrapped coordinates; topology is the lattice data file",
-        f"dump            traj all dcd {every} traj.dcd",
+        "Trajectory: DCD with unwrapped coordinates; topology is the lattice data file\n"
+        "(pamflow renames traj.part.dcd to traj.dcd when the stage completes)",
+        f"dump            traj all dcd {every} {filename}",
         "dump_modify     traj unwrap yes",
     )
 
 
-def series_block(deck: Deck, every: int, names: list[str]) -> None:
+def series_block(deck: Deck, every: int, names: list[str], filename: str = "series.txt") -> None:
     """The stage's time series (read into thermo.csv); thermo prints the same to the log."""
     values = " ".join(names)
     deck.add(
         "Output: the series file is what pamflow reads; thermo repeats it in the log",
-        f"fix             series all ave/time {every} 1 {every} {values} file series.txt",
+        f"fix             series all ave/time {every} 1 {every} {values} file {filename}",
         f"thermo_style    custom step {values}",
         f"thermo          {every}",
         "thermo_modify   norm no lost error flush yes",

@@ -12,6 +12,7 @@ from pamflow import __version__
 from pamflow.lammps import effects as fx
 from pamflow.lammps.deck import Deck, num
 from pamflow.scene import CompressionSpec, Scene, ShearSpec
+from pamflow.stages.resume import ResumeFrom
 
 FAIL_MARK = "PAMFLOW_FAIL"
 
@@ -25,6 +26,17 @@ class StageInputs:
     ring_extent: float  # largest distance between two points of one ring, m
     top_rings: tuple[int, ...] = ()  # shear: molecule ids held rigid at the top
     bottom_rings: tuple[int, ...] = ()  # shear: molecule ids held rigid at the bottom
+    resume: ResumeFrom | None = None  # protocols: continue from this checkpoint
+    probe: bool = False  # shear to failure: load only, until the monitors trip
+
+
+def _outputs(inp: StageInputs) -> tuple[str, str]:
+    """Series and trajectory file names: a resumed run writes its own, spliced on after."""
+    if inp.probe:
+        return "series.probe.txt", "traj.probe.dcd"
+    if inp.resume is None:
+        return "series.txt", "traj.part.dcd"
+    return "series.resume.txt", "traj.resume.dcd"
 
 
 def _header(scene: Scene, stage: str, purpose: str) -> list[str]:
@@ -55,7 +67,7 @@ def _common(
     deck: Deck, scene: Scene, inp: StageInputs, restart: bool, coulomb: bool = True
 ) -> None:
     """System and pair blocks; Coulomb only where the scene is charged and charges are on."""
-    fx.system_block(deck, inp.source, restart)
+    fx.system_block(deck, inp.resume.checkpoint if inp.resume else inp.source, restart)
     fx.contact_block(deck, scene, inp.ring_extent, coulomb=coulomb and scene.charged)
 
 
@@ -180,7 +192,26 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
     return deck
 
 
-def _protocol_measure(deck: Deck) -> None:
+def _leg_run(comment: str, resume: bool, leg: int) -> tuple[str, ...]:
+    """Run to the end of leg 1 (absolute step); a resumed run past it skips the leg."""
+    assert leg == 1
+    if resume:
+        return (comment + " (skipped if the checkpoint is already past it)",
+                'if "$(step) < ${nleg}" then "run ${nleg} upto"')
+    return (comment, "run             ${nleg} upto")
+
+
+def _protocol_measure(deck: Deck, resume: ResumeFrom | None = None) -> None:
+    if resume is not None:
+        m = resume.measured
+        deck.add(
+            "Sample at protocol start, as measured by the interrupted run (protocol.json)",
+            f"variable        h0 equal {m['h0']!r}",
+            f"variable        zmin0 equal {m['zmin0']!r}",
+            f"variable        zmax0 equal {m['zmax0']!r}",
+            f"variable        area0 equal {m['area0']!r}",
+        )
+        return
     deck.add(
         "Sample at protocol start (frozen now with $(...), not re-evaluated later)",
         "variable        h0 equal $(bound(all,zmax)-bound(all,zmin))",
@@ -205,15 +236,18 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         )
     )
     _common(deck, scene, inp, restart=True)
-    fx.timestep_block(deck, dt)
-    _protocol_measure(deck)
+    fx.timestep_block(deck, dt, resume=inp.resume is not None)
+    _protocol_measure(deck, inp.resume)
+    r = inp.resume.measured if inp.resume else None
     deck.add(
         "Top wall: starts one wall sigma above the highest point (no first-step kick), moves\n"
         "down by strain*h0 at constant speed, then back up; the bottom wall stays at z = 0",
         f"variable        rate equal {num(spec.rate)}",
+        f"variable        ztop0 equal {r['ztop0']!r}" if r else
         f"variable        ztop0 equal $(v_zmax0+{num(c.wall_sigma)})",
         # steps per leg, rounded up to whole output intervals so the peak and the return
         # to zero are both sampled
+        f"variable        nleg equal {r['steps_per_leg']}" if r else
         f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)/"
         f"{spec.output_every})*{spec.output_every})",
         "variable        s0 equal 0",
@@ -232,27 +266,31 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         "variable        stress equal v_fwall/v_area0",
         "variable        leg equal 1",
     )
+    series, traj = _outputs(inp)
     fx.series_block(
         deck,
         spec.output_every,
         ["v_t", "v_leg", "v_ztop", "v_strain", "v_fwall", "v_stress", f"f_{wall}[1]", "v_ke_ring"],
+        series,
     )
     fx.health_block(deck, scene, spec.output_every, scene.timestep("compression"))
-    fx.trajectory_block(deck, spec.dump_every)
+    fx.trajectory_block(deck, spec.dump_every, traj)
+    if r is None:
+        deck.add(
+            "Protocol geometry, for the analysis (and for resuming from a checkpoint)",
+            'print           """{"h0": ${h0}, "area0": ${area0}, "zmin0": ${zmin0}, '
+            '"zmax0": ${zmax0}, "ztop0": ${ztop0}, "steps_per_leg": ${nleg}, '
+            '"timestep": $(dt)}""" file protocol.json',
+        )
+    deck.add(*_leg_run("Loading: top wall down", resume=r is not None, leg=1))
     deck.add(
-        "Protocol geometry, for the analysis",
-        'print           """{"h0": ${h0}, "area0": ${area0}, "zmin0": ${zmin0}, '
-        '"ztop0": ${ztop0}, "steps_per_leg": ${nleg}, "timestep": $(dt)}""" '
-        "file protocol.json",
-    )
-    deck.add("Loading: top wall down", "run             ${nleg}")
-    deck.add(
-        "Unloading: top wall back up at the same speed",
-        "variable        zlow equal $(v_ztop)",
-        "variable        s1 equal $(step)",
+        "Unloading: top wall back up at the same speed (absolute steps: the same numbers\n"
+        "whether the run went through or was resumed from a checkpoint)",
+        "variable        zlow equal $(v_ztop0-v_rate*dt*(v_nleg-v_s0))",
+        "variable        s1 equal ${nleg}",
         "variable        ztop equal v_zlow+v_rate*dt*(step-v_s1)",
         "variable        leg equal -1",
-        "run             ${nleg}",
+        "run             $(2*v_nleg) upto",
     )
     fx.finish_block(deck)
     return deck
@@ -274,7 +312,7 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
         )
     )
     _common(deck, scene, inp, restart=True)
-    fx.timestep_block(deck, dt)
+    fx.timestep_block(deck, dt, resume=inp.resume is not None)
     deck.add(
         f"Layers held rigid: the {len(inp.top_rings)} top and {len(inp.bottom_rings)} bottom "
         f"rings (centres in the top and bottom {spec.layer:g} of the centre-height span)",
@@ -284,7 +322,8 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
         "group           mobile subtract all held",
         "velocity        held set 0 0 0",
     )
-    _protocol_measure(deck)
+    _protocol_measure(deck, inp.resume)
+    r = inp.resume.measured if inp.resume else None
     vel = {"x": f"{num(spec.rate)} 0 0", "y": f"0 {num(spec.rate)} 0"}[axis]
     back = {"x": f"{num(-spec.rate)} 0 0", "y": f"0 {num(-spec.rate)} 0"}[axis]
     deck.add(
@@ -292,6 +331,7 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
         f"variable        rate equal {num(spec.rate)}",
         # steps per leg, rounded up to whole output intervals so the peak and the return
         # to zero are both sampled
+        f"variable        nleg equal {r['steps_per_leg']}" if r else
         f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)/"
         f"{spec.output_every})*{spec.output_every})",
         "variable        s0 equal 0",
@@ -311,28 +351,40 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
         "variable        stress equal -v_ftop/v_area0  # stress needed to drive the top layer",
         "variable        leg equal 1",
     )
+    series, traj = _outputs(inp)
     fx.series_block(
         deck,
         spec.output_every,
         ["v_t", "v_leg", "v_disp", "v_strain", "v_ftop", "v_fnorm", "v_stress", "v_ke_ring"],
+        series,
     )
     fx.health_block(deck, scene, spec.output_every, scene.timestep("shear"))
-    fx.trajectory_block(deck, spec.dump_every)
+    if inp.probe:  # the cycle's checkpoints must not be overwritten by the probe's states
+        deck.add("Probe: no checkpoints", "restart         0")
+    fx.trajectory_block(deck, spec.dump_every, traj)
+    if r is None and not inp.probe:
+        deck.add(
+            "Protocol geometry, for the analysis (and for resuming from a checkpoint)",
+            'print           """{"h0": ${h0}, "area0": ${area0}, "zmin0": ${zmin0}, '
+            '"zmax0": ${zmax0}, "steps_per_leg": ${nleg}, "timestep": $(dt)}""" '
+            "file protocol.json",
+        )
+    deck.add("Loading: the top layer moves", f"fix             drive top move linear {vel}")
+    deck.add(*_leg_run("Loading", resume=r is not None, leg=1))
+    if inp.probe:
+        deck.add("Probe for the max sustainable strain: no unloading",
+                 'print           "PAMFLOW_DONE"')
+        return deck
     deck.add(
-        "Protocol geometry, for the analysis",
-        'print           """{"h0": ${h0}, "area0": ${area0}, "zmin0": ${zmin0}, '
-        '"steps_per_leg": ${nleg}, "timestep": $(dt)}""" file protocol.json',
-    )
-    deck.add("Loading", f"fix             drive top move linear {vel}", "run             ${nleg}")
-    deck.add(
-        "Unloading: back to the start at the same speed",
+        "Unloading: back to the start at the same speed (absolute steps: the same numbers\n"
+        "whether the run went through or was resumed from a checkpoint)",
         "unfix           drive",
         f"fix             drive top move linear {back}",
-        "variable        dmax equal $(v_disp)",
-        "variable        s1 equal $(step)",
+        "variable        dmax equal $(v_rate*dt*(v_nleg-v_s0))",
+        "variable        s1 equal ${nleg}",
         "variable        disp equal v_dmax-v_rate*dt*(step-v_s1)",
         "variable        leg equal -1",
-        "run             ${nleg}",
+        "run             $(2*v_nleg) upto",
     )
     fx.finish_block(deck)
     return deck

@@ -7,8 +7,10 @@ restart by a relative path, so the folder tree can be moved and rerun by hand.
 from __future__ import annotations
 
 import json
+import logging
 import platform
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -22,9 +24,11 @@ from pamflow.lammps.effects import WALL_TABLE, eq1_hint
 from pamflow.lammps.run import lammps_version, run_deck
 from pamflow.lammps.tables import write_wall_table
 from pamflow.scene import Scene, ShearSpec
-from pamflow.stages import health
+from pamflow.stages import health, resume
 from pamflow.stages.decks import DECK_BUILDERS, StageInputs
 from pamflow.stages.series import read_series
+
+log = logging.getLogger(__name__)
 
 # What every stage folder holds, by the names the Snakemake rules give them.
 STAGE_FILES = {
@@ -121,6 +125,77 @@ def _record_failure(out: Path, record: dict, cause: str) -> None:
     health.write_health(out, record)
 
 
+def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int) -> dict:
+    """Shear to failure, step 1: load (no unloading) up to the configured strain until the
+    monitors trip; the max sustainable strain is the strain of the last output before."""
+    spec = scene.protocols["shear"]
+    text = DECK_BUILDERS["shear"](scene, replace(inputs, probe=True)).render()
+    fp = resume.fingerprint(text, out / inputs.source)
+    try:  # probed before (the stage was killed during its cycle): the probe is deterministic
+        done = json.loads((out / "failure.json").read_text())
+        if done.get("fingerprint") == fp:
+            return {k: v for k, v in done.items() if k != "fingerprint"}
+    except (OSError, ValueError):
+        pass
+    (out / "deck.probe.lmp").write_text(text)
+    c = scene.contact
+    write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
+    log.info("scene %s: shear to failure, probing up to strain %g", scene.name, spec.strain)
+    cause, trip = None, None
+    try:
+        run_deck(out, "deck.probe.lmp", threads=threads, scene=scene.name, stage="shear")
+    except StageError as err:
+        cause = err.cause
+        text = "".join((out / n).read_text(errors="replace")
+                       for n in ("log.lammps", "lammps.out") if (out / n).exists())
+        trip = health.tripped(text)
+    try:
+        series = read_series(out / "series.probe.txt")
+    except (OSError, StopIteration, ValueError):
+        series = None
+    if series is None or series.empty:
+        raise StageError(scene.name, "shear", f"shear to failure: failed before the first "
+                         f"output ({cause})")
+    last_step = int(series["step"].iloc[-1])
+    good = series[series["step"] < trip["step"]] if trip else series
+    if cause is not None and not trip:  # a LAMMPS error: distrust the last output too
+        good = series[series["step"] < last_step]
+    smax = float(good["strain"].max()) if len(good) else 0.0
+    if smax <= 0:
+        raise StageError(scene.name, "shear", f"shear to failure: no strain sustained ({cause})")
+    probe = {"probe_strain": spec.strain, "failed": cause is not None, "cause": cause,
+             "tripped": trip, "max_sustainable_strain": smax,
+             "cycle_strain": spec.failure_margin * smax, "probe_steps": last_step}
+    (out / "failure.json").write_text(json.dumps(probe | {"fingerprint": fp}, indent=2) + "\n")
+    log.info("scene %s: max sustainable shear strain %.4g (%s)", scene.name, smax,
+             "monitors tripped" if cause else "target reached without failure")
+    return probe
+
+
+def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
+                 point: resume.ResumeFrom, threads: int):  # type: ignore[no-untyped-def]
+    """Continue an interrupted protocol from its newer checkpoint (the older one if the
+    newer cannot be read); return LAMMPS' result and the step the run resumed at."""
+    log.info("scene %s, stage %s: resuming from %s", scene.name, stage, point.checkpoint)
+    for attempt in (point.checkpoint, resume.older_checkpoint(out, point.checkpoint)):
+        if attempt is None:
+            break
+        here = resume.ResumeFrom(checkpoint=attempt, measured=point.measured)
+        text = DECK_BUILDERS[stage](scene, replace(inputs, resume=here)).render()
+        (out / "deck.resume.lmp").write_text(text)
+        (out / resume.RESUME_SERIES).unlink(missing_ok=True)
+        (out / resume.RESUME_TRAJ).unlink(missing_ok=True)
+        try:
+            result = run_deck(out, "deck.resume.lmp", threads=threads, scene=scene.name,
+                              stage=stage)
+        except StageError as err:
+            if "restart" in err.cause.lower() and "read" in err.cause.lower():
+                continue  # a torn checkpoint: try the other one
+            raise
+        return result, resume.splice(out)
+    raise StageError(scene.name, stage, "no readable checkpoint to resume from")
+
+
 def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict:
     """Write the deck, run LAMMPS, convert the series, write run.json; return run.json."""
     if stage not in scene.stages:
@@ -129,16 +204,31 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict
     out = stage_dir(results, scene.name, stage)
     out.mkdir(parents=True, exist_ok=True)
     inputs = build_inputs(scene, stage, results)
-    deck = DECK_BUILDERS[stage](scene, inputs)
-    (out / "deck.lmp").write_text(deck.render())
+    probe = None
+    spec = scene.protocols.get(stage)
+    if isinstance(spec, ShearSpec) and spec.to_failure:
+        probe = _probe_failure(scene, inputs, out, threads)
+        amplitude = spec.failure_margin * probe["max_sustainable_strain"]
+        scene = replace(scene, protocols={**scene.protocols,
+                                          "shear": replace(spec, strain=amplitude)})
+    deck = DECK_BUILDERS[stage](scene, inputs).render()
+    (out / "deck.lmp").write_text(deck)
     c = scene.contact
     write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
     started = time.time()
     record: dict = {"scene": scene.name, "stage": stage,
                     "limits": health.limits(scene, scene.timestep(stage))}
+    fp = resume.fingerprint(deck, out / inputs.source)
+    point = resume.resume_point(out, stage, fp)
+    resumed_from = None
     try:
-        result = run_deck(out, threads=threads, scene=scene.name, stage=stage)
+        if point is None:
+            resume.start_fresh(out, fp)
+            result = run_deck(out, threads=threads, scene=scene.name, stage=stage)
+        else:
+            result, resumed_from = _run_resumed(scene, stage, inputs, out, point, threads)
     except StageError as err:
+        resume.splice(out)  # keep what the resumed run computed before it failed
         cause = err.cause
         hint = eq1_hint(scene, scene.timestep(stage))
         if hint and hint not in cause:
@@ -147,6 +237,7 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict
         raise StageError(scene.name, stage, cause + _last_state(out)) from None
     series = read_series(out / "series.txt")
     series.to_csv(out / "thermo.csv", index=False)
+    resume.finish(out)
     record |= health.series_extremes(series)
     record["catenation"] = health.final_catenation(
         scene, stage_dir(results, scene.name, "lattice"), out / "final.data")
@@ -186,6 +277,11 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict
     if (out / "protocol.json").exists():
         info["protocol"] = json.loads((out / "protocol.json").read_text())
     info["catenation_intact"] = record["catenation"]["intact"]
+    if probe is not None:
+        info["shear_to_failure"] = probe
+    info["resumed_from_step"] = resumed_from
+    if resumed_from is not None:
+        info["steps_recomputed"] = info["steps"] - resumed_from
     if stage == "shear":
         info["top_rings"] = list(inputs.top_rings)
         info["bottom_rings"] = list(inputs.bottom_rings)

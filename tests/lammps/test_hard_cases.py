@@ -128,3 +128,18 @@ def test_d_over_r_beyond_what_sigma_allows_is_refused_before_any_run(d):
     with pytest.raises(ConfigError) as err:
         load_scenes(make_config(**{"lattice.d": d, "lattice.points": 60}))
     assert "scenes.tiny.lattice.d" in str(err.value) and "surfaces" in str(err.value)
+
+
+def test_shear_to_failure_finds_the_limit_then_cycles_below_it(tmp_path):
+    _, infos = run_chain(tmp_path, **{"lattice.cells": [1, 1, 2], "protocols.compression": None,
+                                      "protocols.shear.strain": 0.6,
+                                      "protocols.shear.to_failure": True})
+    probe = infos["shear"]["shear_to_failure"]
+    assert probe["failed"] and probe["tripped"]["monitor"] in ("min_distance", "max_speed")
+    smax = probe["max_sustainable_strain"]
+    assert 0 < smax < 0.6
+    assert probe["cycle_strain"] == pytest.approx(0.9 * smax)
+    h = health(tmp_path, "shear")
+    assert h["status"] == "ok" and h["catenation"]["intact"]
+    assert h["max_strain"] == pytest.approx(0.9 * smax, rel=0.05)  # the cycle reached it
+    assert json.loads((tmp_path / "tiny/shear/failure.json").read_text())["failed"]

@@ -151,6 +151,15 @@ $defs:
       direction: {type: string, enum: [x, y], default: x}
       layer: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.2,
               description: fraction of the sample height held rigid at top and at bottom}
+      to_failure:
+        type: boolean
+        default: false
+        description: >
+          shear to failure: first load (no unloading) up to 'strain' until the health monitors
+          trip, record the strain of the last good output as the max sustainable strain, then
+          run the loading-unloading cycle to failure_margin x that strain
+      failure_margin: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.9,
+                       description: cycle amplitude as a fraction of the max sustainable strain}
       timestep: {$ref: "#/$defs/quantity", description: overrides dynamics.timestep}
       output_every: {type: integer, minimum: 1, default: 100}
       dump_every: {type: integer, minimum: 1, default: 2000}

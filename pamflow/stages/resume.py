@@ -1,0 +1,139 @@
+"""Resume a killed loading stage from its last checkpoint instead of from scratch.
+
+While a protocol stage runs, LAMMPS writes two alternating checkpoints
+(`checkpoint.a/b.restart`), the series (`series.txt`) and the trajectory (`traj.part.dcd`,
+renamed to `traj.dcd` only when the stage completes). None of these is a Snakemake output, so
+they survive Snakemake removing a killed job's outputs. On the next run of the same stage
+with the same deck and the same starting restart (`checkpoint.json` holds their hashes) the
+runner continues from the newer checkpoint: the resumed deck reads it, keeps the protocol's
+frozen start values (`protocol.json`), writes `series.resume.txt` / `traj.resume.dcd`, and
+these are spliced onto the first part at the resume step.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from MDAnalysis.lib.formats.libdcd import DCDFile
+
+from pamflow.stages.health import CHECKPOINTS, last_checkpoint
+
+FINGERPRINT = "checkpoint.json"
+PART_TRAJ = "traj.part.dcd"
+RESUME_TRAJ = "traj.resume.dcd"
+SERIES = "series.txt"
+RESUME_SERIES = "series.resume.txt"
+RESUMABLE = ("compression", "shear")
+
+
+@dataclass(frozen=True)
+class ResumeFrom:
+    """Where a resumed deck starts: a checkpoint file and the protocol's start values."""
+
+    checkpoint: str
+    measured: dict
+
+
+def fingerprint(deck_text: str, source: Path) -> str:
+    """Hash of what a stage's result depends on: its deck and its starting restart."""
+    h = hashlib.sha256(deck_text.encode())
+    with open(source, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def resume_point(out: Path, stage: str, fp: str) -> ResumeFrom | None:
+    """The checkpoint to continue from, or None (start fresh)."""
+    if stage not in RESUMABLE:
+        return None
+    try:
+        saved = json.loads((out / FINGERPRINT).read_text())["fingerprint"]
+        measured = json.loads((out / "protocol.json").read_text())
+    except (OSError, ValueError, KeyError):
+        return None
+    ckpt = last_checkpoint(out)
+    if saved != fp or ckpt is None or not (out / SERIES).exists():
+        return None
+    return ResumeFrom(checkpoint=ckpt, measured=measured)
+
+
+def older_checkpoint(out: Path, tried: str) -> str | None:
+    """The other checkpoint, if the newer one cannot be read (killed while writing it)."""
+    other = [n for n in CHECKPOINTS if n != tried and (out / n).exists()]
+    return other[0] if other else None
+
+
+def start_fresh(out: Path, fp: str) -> None:
+    """Remove a previous attempt's leftovers and record what this attempt will compute."""
+    for name in (*CHECKPOINTS, PART_TRAJ, RESUME_TRAJ, SERIES, RESUME_SERIES, "protocol.json"):
+        (out / name).unlink(missing_ok=True)
+    (out / FINGERPRINT).write_text(json.dumps({"fingerprint": fp}) + "\n")
+
+
+def splice(out: Path) -> int | None:
+    """Append the resumed run's series and frames to the first part; return the resume step.
+
+    Rows and frames of the first part at or after the resumed run's first step are dropped
+    (they were computed after the checkpoint and are recomputed)."""
+    resumed = out / RESUME_SERIES
+    if not resumed.exists():
+        return None
+    new = [ln for ln in resumed.read_text().splitlines() if ln and not ln.startswith("#")]
+    if not new:
+        resumed.unlink()
+        return None
+    first = int(new[0].split()[0])
+    old = (out / SERIES).read_text().splitlines()
+    kept = [ln for ln in old if not ln or ln.startswith("#") or int(ln.split()[0]) < first]
+    (out / SERIES).write_text("\n".join(kept + new) + "\n")
+    resumed.unlink()
+    if (out / RESUME_TRAJ).exists():
+        _splice_dcd(out / PART_TRAJ, out / RESUME_TRAJ, first)
+        (out / RESUME_TRAJ).unlink()
+    return first
+
+
+def _frames(path: Path) -> tuple[dict, list[tuple[int, np.ndarray, np.ndarray]]]:
+    """Header and complete frames (step, xyz, box) of a DCD; a torn last frame is dropped."""
+    frames = []
+    with DCDFile(str(path)) as f:
+        header = dict(f.header)
+        for k in range(f.n_frames):
+            try:
+                frame = f.read()
+            except OSError:
+                break
+            frames.append((header["istart"] + k * header["nsavc"], frame.xyz.copy(),
+                           np.array(frame.unitcell, dtype=float)))
+    return header, frames
+
+
+def _splice_dcd(part: Path, resumed: Path, first_step: int) -> None:
+    header, old = _frames(part) if part.exists() else ({}, [])
+    rheader, new = _frames(resumed)
+    header = header or rheader
+    frames = [f for f in old if f[0] < first_step] + [f for f in new if f[0] >= first_step]
+    tmp = part.with_suffix(".tmp")
+    with DCDFile(str(tmp), "w") as f:
+        f.write_header(remarks=header.get("remarks", b"pamflow").decode(errors="replace")
+                       if isinstance(header.get("remarks"), bytes) else "pamflow",
+                       natoms=frames[0][1].shape[0], istart=frames[0][0],
+                       nsavc=header["nsavc"], delta=header["delta"],
+                       is_periodic=bool(header.get("is_periodic", True)))
+        for _, xyz, box in frames:
+            f.write(xyz=xyz, box=box)
+    shutil.move(tmp, part)
+
+
+def finish(out: Path) -> None:
+    """A completed stage: the trajectory takes its final name, the checkpoints go."""
+    if (out / PART_TRAJ).exists():
+        shutil.move(out / PART_TRAJ, out / "traj.dcd")
+    for name in (*CHECKPOINTS, FINGERPRINT):
+        (out / name).unlink(missing_ok=True)
