@@ -7,7 +7,7 @@ threads: 1
 
 x-common: &common
   dynamics: {timestep: 1 us, damping: 100 us}
-  settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 200000}
+  settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 400000}
   charging: {steps: 2000}
 
 scenes:
@@ -33,7 +33,7 @@ scenes:
 
   ci_t6:
     <<: *common
-    settle: {timestep: 2 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 200000}
+    settle: {timestep: 2 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 400000}
     lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 40, mass: 10 g}
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm, wall_epsilon: 0.05 J}
@@ -44,7 +44,7 @@ scenes:
 
   ci_t6_charged:
     <<: *common
-    settle: {timestep: 2 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 200000}
+    settle: {timestep: 2 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 400000}
     lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 40, mass: 10 g}
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm, wall_epsilon: 0.05 J}
