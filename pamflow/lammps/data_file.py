@@ -12,6 +12,8 @@ import numpy as np
 
 from pamflow.lammps.deck import num
 
+POSITION_GRID = 1e-9  # m
+
 
 def write_data_file(
     path: Path,
@@ -29,6 +31,10 @@ def write_data_file(
     A ring that leaves it is lost and the stage fails ("lost atoms"), which is what a blown-up
     run should do. (Shrink-wrapped x/y boundaries crash this LAMMPS build at random with
     "Too many neighbor bins" when a wall fix and fix ave/time are both defined.)"""
+    # Positions on a 1 nm grid: far below any contact length (sigma >= 0.09 mm), and it makes
+    # the file the same on every machine although numpy's trigonometry and BLAS may differ in
+    # the last bit between CPUs (the dynamics is chaotic: one bit would change every result).
+    points = np.rint(np.asarray(points, dtype=float) / POSITION_GRID) * POSITION_GRID
     n_atoms = len(points)
     if n_atoms % points_per_ring:
         raise ValueError("point count is not a multiple of points per ring")

@@ -24,10 +24,15 @@ def wall_law(
     wca: U = eps [(sigma/r)^12 - 2 (sigma/r)^6 + 1] (zero energy and force at sigma)
     """
     s = sigma / r
+    # powers by multiplication: IEEE-exact steps, the same bits on every CPU (numpy's pow may
+    # take a SIMD path whose last bit differs between machines; the runs are chaotic)
+    s2 = s * s
+    s6 = s2 * s2 * s2
+    s12 = s6 * s6
     if law == "eq1":
-        return epsilon * s**12, 12.0 * epsilon * s**12 / r
+        return epsilon * s12, 12.0 * epsilon * s12 / r
     if law == "wca":
-        return epsilon * (s**12 - 2.0 * s**6 + 1.0), 12.0 * epsilon * (s**12 - s**6) / r
+        return epsilon * (s12 - 2.0 * s6 + 1.0), 12.0 * epsilon * (s12 - s6) / r
     raise ValueError(f"unknown contact law {law!r}")
 
 

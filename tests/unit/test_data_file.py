@@ -43,6 +43,8 @@ def test_mass_split_evenly_and_floor_gap(lattice_dir):
 
 
 def test_points_lie_on_their_torus(lattice_dir):
+    from pamflow.lammps.data_file import POSITION_GRID
+
     out, scene = lattice_dir
     import pandas as pd
 
@@ -55,7 +57,8 @@ def test_points_lie_on_their_torus(lattice_dir):
         axial = p @ n
         radial = np.linalg.norm(p - np.outer(axial, n), axis=1)
         tube = np.hypot(radial - rm, axial)
-        np.testing.assert_allclose(tube, scene.lattice.d / 2, rtol=1e-6)
+        # positions are written on a 1 nm grid (the same file on every CPU)
+        np.testing.assert_allclose(tube, scene.lattice.d / 2, rtol=0, atol=POSITION_GRID)
 
 
 def test_topology_report_written(lattice_dir):
