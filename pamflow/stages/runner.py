@@ -204,13 +204,31 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict
     out = stage_dir(results, scene.name, stage)
     out.mkdir(parents=True, exist_ok=True)
     inputs = build_inputs(scene, stage, results)
-    probe = None
     spec = scene.protocols.get(stage)
-    if isinstance(spec, ShearSpec) and spec.to_failure:
-        probe = _probe_failure(scene, inputs, out, threads)
-        amplitude = spec.failure_margin * probe["max_sustainable_strain"]
-        scene = replace(scene, protocols={**scene.protocols,
+    if not (isinstance(spec, ShearSpec) and spec.to_failure):
+        return _run(scene, stage, results, out, inputs, threads, None)
+    probe = _probe_failure(scene, inputs, out, threads)
+    # the cycle replays the probe's loading below its limit; should it still trip (threads > 1
+    # are not bit-reproducible), retry at a smaller amplitude
+    margins = [spec.failure_margin * f for f in (1.0, 0.8, 0.6)]
+    for k, margin in enumerate(margins):
+        amplitude = margin * probe["max_sustainable_strain"]
+        trial = replace(scene, protocols={**scene.protocols,
                                           "shear": replace(spec, strain=amplitude)})
+        try:
+            return _run(trial, stage, results, out, inputs, threads,
+                        probe | {"cycle_strain": amplitude, "cycle_margin": margin})
+        except StageError as err:
+            if "health check tripped" not in err.cause or k == len(margins) - 1:
+                raise
+            log.warning("scene %s: shear cycle to %.4g tripped, retrying at %.4g",
+                        scene.name, amplitude, margins[k + 1] * probe["max_sustainable_strain"])
+    raise AssertionError("unreachable")
+
+
+def _run(scene: Scene, stage: str, results: Path, out: Path, inputs: StageInputs,
+         threads: int, probe: dict | None) -> dict:
+    """One LAMMPS run of a stage (fresh or resumed), its checks and its run.json."""
     deck = DECK_BUILDERS[stage](scene, inputs).render()
     (out / "deck.lmp").write_text(deck)
     c = scene.contact
