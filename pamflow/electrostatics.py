@@ -1,0 +1,97 @@
+"""Coulomb force and torque per ring for two charge models, computed directly (all pairs).
+
+- ``points``: the paper's model, every surface point of a ring carries Q_ring / Np;
+- ``sites``: Nq charges Q_ring / Nq evenly spaced on a circle in the ring plane: the
+  ``centreline`` (radius Rm) or the ``centroid`` circle, the points' charge-weighted mean
+  radius Rm + r^2 / (2 Rm) (the outer half of the tube has more area, hence more points).
+
+This is the reference the LAMMPS implementation of a faster model is verified against
+(issue 5): per-ring net force and torque (about the ring centre) from all pairs of charges on
+distinct rings within a cutoff, in plain float64 numpy, chunked to bound memory. Not used in
+any dynamics: every trajectory comes from LAMMPS.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from pamflow.geometry.torus import ring_frames, torus_points
+
+COULOMB_K = 8.9875517923e9  # N m^2 / C^2, 1/(4 pi eps0); LAMMPS units si uses the same
+
+
+def site_positions(centres: np.ndarray, normals: np.ndarray, radius: float, n_sites: int,
+                   phase: float = 0.0) -> np.ndarray:
+    """(N * Nq, 3) positions of Nq sites per ring on a circle of `radius` in the ring plane."""
+    t = phase + 2.0 * np.pi * np.arange(n_sites) / n_sites
+    local = np.column_stack((np.cos(t), np.sin(t), np.zeros_like(t))) * radius
+    frames = ring_frames(normals)
+    return (np.einsum("nij,kj->nki", frames, local) + centres[:, None, :]).reshape(-1, 3)
+
+
+def point_positions(centres: np.ndarray, normals: np.ndarray, R: float, d: float,
+                    n_points: int) -> np.ndarray:
+    """(N * Np, 3) surface points of every ring, as the lattice builder places them."""
+    local = torus_points(R, d, n_points)
+    frames = ring_frames(normals)
+    return (np.einsum("nij,kj->nki", frames, local) + centres[:, None, :]).reshape(-1, 3)
+
+
+def charge_centroid_radius(R: float, d: float) -> float:
+    """Mean distance from the ring axis of charge spread uniformly by area on the torus."""
+    Rm, r = R + d / 2.0, d / 2.0
+    return Rm + r * r / (2.0 * Rm)
+
+
+def ring_forces_torques(positions: np.ndarray, per_ring: int, charges: np.ndarray,
+                        centres: np.ndarray, cutoff: float = np.inf,
+                        chunk: int = 256) -> tuple[np.ndarray, np.ndarray]:
+    """Net Coulomb force (N, 3) and torque about each centre (N, 3) on every ring.
+
+    `positions` (N * per_ring, 3), ring i owning rows i*per_ring .. (i+1)*per_ring - 1;
+    `charges` per charge (N * per_ring,). Pairs on the same ring are excluded (rigid), and
+    pairs farther apart than `cutoff` (coul/cut) are left out."""
+    pos = np.asarray(positions, float)
+    q = np.asarray(charges, float)
+    ring = np.arange(len(pos)) // per_ring
+    n_rings = len(pos) // per_ring
+    force = np.zeros((len(pos), 3))
+    for start in range(0, len(pos), chunk):
+        a = slice(start, min(start + chunk, len(pos)))
+        d = pos[a, None, :] - pos[None, :, :]  # (A, M, 3), from every charge to a's
+        r2 = np.einsum("amk,amk->am", d, d)
+        keep = (ring[a, None] != ring[None, :]) & (r2 <= cutoff * cutoff)
+        r2 = np.where(keep, r2, np.inf)
+        w = COULOMB_K * q[a, None] * q[None, :] / (r2 * np.sqrt(r2))
+        force[a] = np.einsum("am,amk->ak", w, d)
+    per_force = force.reshape(n_rings, per_ring, 3)
+    arm = pos.reshape(n_rings, per_ring, 3) - np.asarray(centres, float)[:, None, :]
+    return per_force.sum(axis=1), np.cross(arm, per_force).sum(axis=1)
+
+
+def model_errors(centres: np.ndarray, normals: np.ndarray, R: float, d: float, n_points: int,
+                 ring_charge: float, n_sites: int, radius: str = "centreline",
+                 cutoff: float = np.inf) -> dict[str, float]:
+    """RMS per-ring force and torque error of `sites` against `points`, relative to the RMS
+    per-ring force (torque) of `points`; and the largest per-ring relative force error."""
+    n = len(centres)
+    pts = point_positions(centres, normals, R, d, n_points)
+    f_ref, t_ref = ring_forces_torques(pts, n_points, np.full(len(pts), ring_charge / n_points),
+                                       centres, cutoff)
+    rad = charge_centroid_radius(R, d) if radius == "centroid" else R + d / 2.0
+    sites = site_positions(centres, normals, rad, n_sites)
+    q_sites = np.full(n * n_sites, ring_charge / n_sites)
+    f, t = ring_forces_torques(sites, n_sites, q_sites, centres, cutoff)
+
+    def rms(x: np.ndarray) -> float:
+        return float(np.sqrt(np.mean(np.einsum("ij,ij->i", x, x))))
+
+    fnorm = np.linalg.norm(f_ref, axis=1)
+    # a torque below 1e-3 force x ring radius is the points' discreteness around a symmetric
+    # configuration whose smooth-charge torque is zero: no relative error to quote
+    torque_scale = rms(f_ref) * (R + d / 2.0)
+    return {"force_rms_rel": rms(f - f_ref) / rms(f_ref),
+            "torque_rms_rel": (rms(t - t_ref) / rms(t_ref) if rms(t_ref) > 1e-3 * torque_scale
+                               else float("nan")),
+            "force_max_rel": float(np.max(np.linalg.norm(f - f_ref, axis=1) / fnorm.max())),
+            "ref_force_rms_N": rms(f_ref), "ref_torque_rms_Nm": rms(t_ref)}

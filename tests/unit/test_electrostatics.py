@@ -1,0 +1,53 @@
+"""The direct Coulomb reference for the charge models (per-ring force and torque)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pamflow import electrostatics as es
+
+R, D, NP = 2.68e-3, 0.80e-3, 100
+RM = R + D / 2
+
+
+def test_two_charges_obey_coulombs_law():
+    pos = np.array([[0.0, 0.0, 0.0], [0.01, 0.0, 0.0]])
+    f, t = es.ring_forces_torques(pos, 1, np.array([1e-9, 2e-9]), pos)
+    expected = es.COULOMB_K * 2e-18 / 1e-4
+    assert f[1] == pytest.approx([expected, 0, 0])
+    assert f[0] == pytest.approx([-expected, 0, 0])
+    assert np.allclose(t, 0)
+
+
+def test_cutoff_and_same_ring_pairs_are_left_out():
+    pos = np.array([[0.0, 0, 0], [0.001, 0, 0], [0.3, 0, 0]])
+    f, _ = es.ring_forces_torques(pos, 1, np.ones(3) * 1e-9, pos, cutoff=0.2)
+    assert np.allclose(f[2], 0) and f[1][0] > 0
+    f2, _ = es.ring_forces_torques(pos[:2], 2, np.ones(2) * 1e-9, pos[:1])
+    assert np.allclose(f2, 0)  # both charges on one ring: no net force on it
+
+
+def test_internal_forces_cancel():
+    rng = np.random.default_rng(1)
+    centres = rng.uniform(-0.01, 0.01, (5, 3))
+    normals = rng.normal(size=(5, 3))
+    pts = es.point_positions(centres, normals, R, D, 40)
+    f, _ = es.ring_forces_torques(pts, 40, np.full(len(pts), 1e-10), centres)
+    assert np.abs(f.sum(axis=0)).max() < 1e-9 * np.abs(f).max()
+
+
+@pytest.mark.parametrize("normal", [[0, 0, 1], [1, 0, 0], [1, 1, 1]])
+def test_sites_match_points_far_apart(normal):
+    centres = np.array([[0.0, 0, 0], [10 * RM, 0, 0]])
+    normals = np.array([[0, 0, 1.0], normal], dtype=float)
+    err = es.model_errors(centres, normals, R, D, NP, 1e-9, 12)
+    assert err["force_rms_rel"] < 1e-3
+
+
+def test_more_sites_are_closer_to_the_points_model():
+    centres = np.array([[0.0, 0, 0], [2.5 * RM, 0.3 * RM, 0]])
+    normals = np.array([[0, 0, 1.0], [0, 1.0, 0.2]])
+    errs = [es.model_errors(centres, normals, R, D, NP, 1e-9, n)["force_rms_rel"]
+            for n in (6, 12, 24)]
+    assert errs[0] > errs[1] > errs[2]
