@@ -4,7 +4,8 @@ For each configuration (two rings at several distances and orientations, a linke
 whole lattices: the 162-ring J4 cube of Fig. 3 and a T6 cube, as built), prints the RMS per-ring
 Coulomb force and torque error of Nq sites per ring relative to the RMS per-ring force
 (torque) of the all-pairs per-point reference (pamflow.electrostatics), for sites on the
-centreline and on the charge-centroid circle. Direct sums, no cutoff. Nothing is asserted.
+quadrupole-matched circle, the centreline and the charge-centroid circle. Direct sums, no
+cutoff. Nothing is asserted.
 A torque error is "nan" where the reference torque is symmetry noise (< 1e-3 F Rm).
 
     python benchmarks/charge_model_errors.py [--nq 6 12 24 48]
@@ -52,7 +53,7 @@ def main() -> None:
     for topo, label, centres, normals in configurations():
         R, d, Np = RINGS[topo]
         for nq in args.nq:
-            for radius in ("centreline", "centroid"):
+            for radius in ("quadrupole", "centreline", "centroid"):
                 t0 = time.perf_counter()
                 e = es.model_errors(centres, normals, R, d, Np, 1e-7, nq, radius=radius)
                 print(f"{label:32s} {nq:4d} {radius:>10s} {e['force_rms_rel']:10.2e} "

@@ -1,9 +1,11 @@
 """Coulomb force and torque per ring for two charge models, computed directly (all pairs).
 
 - ``points``: the paper's model, every surface point of a ring carries Q_ring / Np;
-- ``sites``: Nq charges Q_ring / Nq evenly spaced on a circle in the ring plane: the
-  ``centreline`` (radius Rm) or the ``centroid`` circle, the points' charge-weighted mean
-  radius Rm + r^2 / (2 Rm) (the outer half of the tube has more area, hence more points).
+- ``sites``: Nq charges Q_ring / Nq evenly spaced on a circle in the ring plane, of radius
+  ``quadrupole`` = sqrt(Rm^2 + r^2 / 2) (default), the circle whose traceless quadrupole
+  <2 z^2 - rho^2> equals that of charge spread uniformly by area on the torus surface
+  (<rho^2> = Rm^2 + 3 r^2 / 2, <z^2> = r^2 / 2); or the ``centreline`` (Rm), or the
+  ``centroid`` circle Rm + r^2 / (2 Rm) (the points' mean distance from the axis).
 
 This is the reference the LAMMPS implementation of a faster model is verified against
 (issue 5): per-ring net force and torque (about the ring centre) from all pairs of charges on
@@ -35,6 +37,18 @@ def point_positions(centres: np.ndarray, normals: np.ndarray, R: float, d: float
     local = torus_points(R, d, n_points)
     frames = ring_frames(normals)
     return (np.einsum("nij,kj->nki", frames, local) + centres[:, None, :]).reshape(-1, 3)
+
+
+def site_radius(R: float, d: float, radius: str = "quadrupole") -> float:
+    """Radius of the sites' circle for a ring of inner radius R and tube thickness d."""
+    Rm, r = R + d / 2.0, d / 2.0
+    if radius == "quadrupole":
+        return float(np.sqrt(Rm * Rm + r * r / 2.0))
+    if radius == "centroid":
+        return charge_centroid_radius(R, d)
+    if radius == "centreline":
+        return Rm
+    raise ValueError(f"unknown site radius {radius!r}")
 
 
 def charge_centroid_radius(R: float, d: float) -> float:
@@ -70,7 +84,7 @@ def ring_forces_torques(positions: np.ndarray, per_ring: int, charges: np.ndarra
 
 
 def model_errors(centres: np.ndarray, normals: np.ndarray, R: float, d: float, n_points: int,
-                 ring_charge: float, n_sites: int, radius: str = "centreline",
+                 ring_charge: float, n_sites: int, radius: str = "quadrupole",
                  cutoff: float = np.inf) -> dict[str, float]:
     """RMS per-ring force and torque error of `sites` against `points`, relative to the RMS
     per-ring force (torque) of `points`; and the largest per-ring relative force error."""
@@ -78,8 +92,7 @@ def model_errors(centres: np.ndarray, normals: np.ndarray, R: float, d: float, n
     pts = point_positions(centres, normals, R, d, n_points)
     f_ref, t_ref = ring_forces_torques(pts, n_points, np.full(len(pts), ring_charge / n_points),
                                        centres, cutoff)
-    rad = charge_centroid_radius(R, d) if radius == "centroid" else R + d / 2.0
-    sites = site_positions(centres, normals, rad, n_sites)
+    sites = site_positions(centres, normals, site_radius(R, d, radius), n_sites)
     q_sites = np.full(n * n_sites, ring_charge / n_sites)
     f, t = ring_forces_torques(sites, n_sites, q_sites, centres, cutoff)
 

@@ -51,3 +51,13 @@ def test_more_sites_are_closer_to_the_points_model():
     errs = [es.model_errors(centres, normals, R, D, NP, 1e-9, n)["force_rms_rel"]
             for n in (6, 12, 24)]
     assert errs[0] > errs[1] > errs[2]
+
+
+def test_quadrupole_radius_matches_the_torus_surface_moments():
+    """<2 z^2 - rho^2> of the area-weighted torus points equals -a^2 of the sites' circle."""
+    from pamflow.geometry.torus import torus_points
+
+    local = torus_points(R, D, 4000)
+    moment = np.mean(2 * local[:, 2] ** 2 - (local[:, 0] ** 2 + local[:, 1] ** 2))
+    assert -es.site_radius(R, D) ** 2 == pytest.approx(moment, rel=2e-4)
+    assert es.site_radius(R, D, "centreline") == pytest.approx(RM)
