@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pamflow.geometry.torus import ring_frames, torus_points
+from pamflow.geometry.torus import place_rings, torus_points
 
 COULOMB_K = 8.9875517923e9  # N m^2 / C^2, 1/(4 pi eps0); LAMMPS units si uses the same
 
@@ -27,16 +27,13 @@ def site_positions(centres: np.ndarray, normals: np.ndarray, radius: float, n_si
     """(N * Nq, 3) positions of Nq sites per ring on a circle of `radius` in the ring plane."""
     t = phase + 2.0 * np.pi * np.arange(n_sites) / n_sites
     local = np.column_stack((np.cos(t), np.sin(t), np.zeros_like(t))) * radius
-    frames = ring_frames(normals)
-    return (np.einsum("nij,kj->nki", frames, local) + centres[:, None, :]).reshape(-1, 3)
+    return place_rings(local, centres, normals)
 
 
 def point_positions(centres: np.ndarray, normals: np.ndarray, R: float, d: float,
                     n_points: int) -> np.ndarray:
     """(N * Np, 3) surface points of every ring, as the lattice builder places them."""
-    local = torus_points(R, d, n_points)
-    frames = ring_frames(normals)
-    return (np.einsum("nij,kj->nki", frames, local) + centres[:, None, :]).reshape(-1, 3)
+    return place_rings(torus_points(R, d, n_points), centres, normals)
 
 
 def site_radius(R: float, d: float, radius: str = "quadrupole") -> float:

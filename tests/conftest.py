@@ -51,6 +51,20 @@ def make_config(**changes: Any) -> dict[str, Any]:
     return {"scenes": {"tiny": scene}}
 
 
+def run_chain(results, config, stages=None):
+    """Build the 'tiny' scene's lattice and run its stages (all, or `stages`) on real LAMMPS."""
+    from pamflow.config import load_scenes
+    from pamflow.lattice_files import build_lattice_files
+    from pamflow.stages.runner import run_stage
+
+    scene = load_scenes(config)["tiny"]
+    build_lattice_files(scene, results / "tiny" / "lattice")
+    infos = {}
+    for stage in stages or scene.stages:
+        infos[stage] = run_stage(scene, stage, results, threads=1)
+    return scene, infos
+
+
 @pytest.fixture
 def tiny_config() -> dict[str, Any]:
     return make_config()

@@ -18,7 +18,7 @@ from scipy.spatial import cKDTree
 from .errors import GeometryError
 from .nets import Net, get_net, net_edges
 from .spacing import best_edge_ratio, max_d_over_R, net_clearance
-from .torus import _check_ring, centreline_radius, ring_frames, torus_points
+from .torus import _check_ring, centreline_radius, place_rings, torus_points
 
 _MAX_CELLS = 10_000_000  # guard against a trim box in the wrong units
 
@@ -228,10 +228,7 @@ def build_lattice(
 
 def ring_points(lattice: Lattice, Np: int) -> np.ndarray:
     """Surface points of every ring, (N * Np, 3) m; ring i owns rows i*Np .. (i+1)*Np - 1."""
-    local = torus_points(lattice.R, lattice.d, Np)
-    frames = ring_frames(lattice.normals)
-    pts = np.einsum("nij,kj->nki", frames, local) + lattice.centres[:, None, :]
-    return pts.reshape(-1, 3)
+    return place_rings(torus_points(lattice.R, lattice.d, Np), lattice.centres, lattice.normals)
 
 
 def min_interring_point_distance(points: np.ndarray, Np: int) -> float:

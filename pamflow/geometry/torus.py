@@ -155,6 +155,14 @@ def ring_frames(normals: np.ndarray) -> np.ndarray:
     return np.stack((e1, e2, nrm), axis=-1)
 
 
+def place_rings(local: np.ndarray, centres: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """The same ring-local points (K, 3) placed on N rings: (N * K, 3), ring i owning rows
+    i*K .. (i+1)*K - 1."""
+    frames = ring_frames(normals)
+    placed = np.einsum("nij,kj->nki", frames, local) + np.asarray(centres, float)[:, None, :]
+    return placed.reshape(-1, 3)
+
+
 def ring_frame(normal: np.ndarray) -> np.ndarray:
     """Rotation matrix (3, 3) whose columns (e1, e2, n) map local x, y, z to the world.
 

@@ -79,7 +79,6 @@ def _settle_loop(
     Stops the stage with FAIL_MARK and exit code 3 if max_steps pass without settling."""
     s = scene.settle
     chunks = max(1, -(-max_steps // s.check_every))
-    hint = fx.eq1_hint(scene, scene.timestep("equilibrate"))
     deck.add(
         f"{what}: run in chunks of {s.check_every} steps until KE per ring < "
         f"{num(s.ke_per_ring)} J for {s.calm_checks} checks in a row (after >= {min_steps} "
@@ -94,7 +93,7 @@ def _settle_loop(
         "next            chunk",
         "jump            SELF settle_loop",
         f'print           "{FAIL_MARK} not settled after $(step) steps: KE per ring '
-        f'${{ke_ring}} J > {num(s.ke_per_ring)} J{" " + hint if hint else ""}"',
+        f'${{ke_ring}} J > {num(s.ke_per_ring)} J"',
         "quit            3",
         "label           settled",
         'print           "PAMFLOW_SETTLED step $(step) ke_ring ${ke_ring}"',
@@ -192,9 +191,8 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
     return deck
 
 
-def _leg_run(comment: str, resume: bool, leg: int) -> tuple[str, ...]:
+def _leg_run(comment: str, resume: bool) -> tuple[str, ...]:
     """Run to the end of leg 1 (absolute step); a resumed run past it skips the leg."""
-    assert leg == 1
     if resume:
         return (comment + " (skipped if the checkpoint is already past it)",
                 'if "$(step) < ${nleg}" then "run ${nleg} upto"')
@@ -282,7 +280,7 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
             '"zmax0": ${zmax0}, "ztop0": ${ztop0}, "steps_per_leg": ${nleg}, '
             '"timestep": $(dt)}""" file protocol.json',
         )
-    deck.add(*_leg_run("Loading: top wall down", resume=r is not None, leg=1))
+    deck.add(*_leg_run("Loading: top wall down", resume=r is not None))
     deck.add(
         "Unloading: top wall back up at the same speed (absolute steps: the same numbers\n"
         "whether the run went through or was resumed from a checkpoint)",
@@ -370,7 +368,7 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
             "file protocol.json",
         )
     deck.add("Loading: the top layer moves", f"fix             drive top move linear {vel}")
-    deck.add(*_leg_run("Loading", resume=r is not None, leg=1))
+    deck.add(*_leg_run("Loading", resume=r is not None))
     if inp.probe:
         deck.add("Probe for the max sustainable strain: no unloading",
                  'print           "PAMFLOW_DONE"')

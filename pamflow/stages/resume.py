@@ -121,8 +121,7 @@ def _splice_dcd(part: Path, resumed: Path, first_step: int) -> None:
     frames = [f for f in old if f[0] < first_step] + [f for f in new if f[0] >= first_step]
     tmp = part.with_suffix(".tmp")
     with DCDFile(str(tmp), "w") as f:
-        f.write_header(remarks=header.get("remarks", b"pamflow").decode(errors="replace")
-                       if isinstance(header.get("remarks"), bytes) else "pamflow",
+        f.write_header(remarks="pamflow: spliced after a resume",
                        natoms=frames[0][1].shape[0], istart=frames[0][0],
                        nsavc=header["nsavc"], delta=header["delta"],
                        is_periodic=bool(header.get("is_periodic", True)))

@@ -95,34 +95,31 @@ def build_inputs(scene: Scene, stage: str, results: Path) -> StageInputs:
     )
 
 
-def _last_state(out: Path) -> str:
-    """Where a failed stage got to, from its series (step, and strain in a protocol)."""
-    try:
-        last = read_series(out / "series.txt").iloc[-1]
-    except Exception:  # no series yet: the failure came before the first output
-        return ""
-    where = f"; last recorded step {int(last['step'])}"
-    if "strain" in last:
-        where += f", strain {last['strain']:.4g}"
-    return where
+def _log_text(out: Path) -> str:
+    """What LAMMPS wrote in a stage folder (log and screen), for the diagnosis."""
+    return "".join((out / n).read_text(errors="replace")
+                   for n in ("log.lammps", "lammps.out") if (out / n).exists())
 
 
-def _record_failure(out: Path, record: dict, cause: str) -> None:
-    """health.json of a failed stage: the cause, the monitor that tripped, the last good state.
+def _fail(scene: Scene, stage: str, out: Path, record: dict, cause: str) -> StageError:
+    """Write health.json of a failed stage (the cause, the monitor that tripped, where the
+    stage got to, the last good state) and return the error naming all of it.
 
-    Written outside Snakemake's outputs, so it survives the removal of the failed job's
+    health.json is not a Snakemake output, so it survives the removal of the failed job's
     files; the alternating checkpoints stay beside it."""
-    log_text = ""
-    for name in ("log.lammps", "lammps.out"):
-        if (out / name).exists():
-            log_text += (out / name).read_text(errors="replace")
     try:
         record |= health.series_extremes(read_series(out / "series.txt"))
     except Exception:  # no series yet: the failure came before the first output
         pass
-    record |= {"status": "failed", "cause": cause, "tripped": health.tripped(log_text),
+    record |= {"status": "failed", "cause": cause, "tripped": health.tripped(_log_text(out)),
                "last_good_restart": health.last_checkpoint(out)}
     health.write_health(out, record)
+    where = ""
+    if "last_step" in record:
+        where = f"; last recorded step {record['last_step']}"
+        if "last_strain" in record:
+            where += f", strain {record['last_strain']:.4g}"
+    return StageError(scene.name, stage, cause + where)
 
 
 def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int) -> dict:
@@ -138,17 +135,13 @@ def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int) -
     except (OSError, ValueError):
         pass
     (out / "deck.probe.lmp").write_text(text)
-    c = scene.contact
-    write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
     log.info("scene %s: shear to failure, probing up to strain %g", scene.name, spec.strain)
     cause, trip = None, None
     try:
         run_deck(out, "deck.probe.lmp", threads=threads, scene=scene.name, stage="shear")
     except StageError as err:
         cause = err.cause
-        text = "".join((out / n).read_text(errors="replace")
-                       for n in ("log.lammps", "lammps.out") if (out / n).exists())
-        trip = health.tripped(text)
+        trip = health.tripped(_log_text(out))
     try:
         series = read_series(out / "series.probe.txt")
     except (OSError, StopIteration, ValueError):
@@ -204,6 +197,8 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict
     out = stage_dir(results, scene.name, stage)
     out.mkdir(parents=True, exist_ok=True)
     inputs = build_inputs(scene, stage, results)
+    c = scene.contact  # the same walls for a shear-to-failure probe and its cycle
+    write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
     spec = scene.protocols.get(stage)
     if not (isinstance(spec, ShearSpec) and spec.to_failure):
         return _run(scene, stage, results, out, inputs, threads, None)
@@ -231,8 +226,6 @@ def _run(scene: Scene, stage: str, results: Path, out: Path, inputs: StageInputs
     """One LAMMPS run of a stage (fresh or resumed), its checks and its run.json."""
     deck = DECK_BUILDERS[stage](scene, inputs).render()
     (out / "deck.lmp").write_text(deck)
-    c = scene.contact
-    write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
     started = time.time()
     record: dict = {"scene": scene.name, "stage": stage,
                     "limits": health.limits(scene, scene.timestep(stage))}
@@ -249,10 +242,9 @@ def _run(scene: Scene, stage: str, results: Path, out: Path, inputs: StageInputs
         resume.splice(out)  # keep what the resumed run computed before it failed
         cause = err.cause
         hint = eq1_hint(scene, scene.timestep(stage))
-        if hint and hint not in cause:
+        if hint:
             cause += " " + hint
-        _record_failure(out, record, cause)
-        raise StageError(scene.name, stage, cause + _last_state(out)) from None
+        raise _fail(scene, stage, out, record, cause) from None
     series = read_series(out / "series.txt")
     series.to_csv(out / "thermo.csv", index=False)
     resume.finish(out)
@@ -265,8 +257,7 @@ def _run(scene: Scene, stage: str, results: Path, out: Path, inputs: StageInputs
                  f"{c['edges_total']} lattice edges unlinked (rings {c['broken_edges'][:5]}), "
                  f"{len(c['unexpected_links'])} new links; a ring passed through another "
                  "(too few points per ring for sigma, or contacts overrun)")
-        _record_failure(out, record, cause)
-        raise StageError(scene.name, stage, cause + _last_state(out))
+        raise _fail(scene, stage, out, record, cause)
     record["status"] = "ok"
     health.write_health(out, record)
     info = {

@@ -13,20 +13,15 @@ from pamflow.config import load_scenes
 from pamflow.errors import ConfigError, StageError
 from pamflow.lattice_files import build_lattice_files
 from pamflow.stages.runner import run_stage
-from tests.conftest import make_config
+from tests.conftest import make_config, run_chain
 
 pytestmark = pytest.mark.lammps
 
 TWO_CELLS = {"lattice.cells": [1, 1, 2], "protocols.shear": None}
 
 
-def run_chain(results, **changes):
-    scene = load_scenes(make_config(**changes))["tiny"]
-    build_lattice_files(scene, results / "tiny" / "lattice")
-    infos = {}
-    for stage in scene.stages:
-        infos[stage] = run_stage(scene, stage, results, threads=1)
-    return scene, infos
+def run_changed(results, **changes):
+    return run_chain(results, make_config(**changes))
 
 
 def health(results, stage):
@@ -83,7 +78,7 @@ def test_eq1_contact_cannot_settle_and_says_why(tmp_path):
     """The paper's law: its force jump at r = sigma makes resting contacts chatter until the
     speed monitor stops the settle (measured: step 17600 of this scene at 5 us)."""
     with pytest.raises(StageError) as err:
-        run_chain(tmp_path, **TWO_CELLS, **{"effects.contact.law": "eq1",
+        run_changed(tmp_path, **TWO_CELLS, **{"effects.contact.law": "eq1",
                                             "settle.max_steps": 40000})
     msg = str(err.value)
     assert "stage 'equilibrate'" in msg
@@ -93,7 +88,7 @@ def test_eq1_contact_cannot_settle_and_says_why(tmp_path):
 
 
 def test_eq1_contact_settled_with_wca_runs_its_protocols(tmp_path):
-    _, infos = run_chain(tmp_path, **{"lattice.cells": [1, 1, 2],
+    _, infos = run_changed(tmp_path, **{"lattice.cells": [1, 1, 2],
                                       "effects.contact.law": "eq1",
                                       "settle.contact_law": "wca"})
     assert "pair_style      lj/cut" in (tmp_path / "tiny/equilibrate/deck.lmp").read_text()
@@ -105,7 +100,7 @@ def test_one_microcoulomb_per_ring_is_diagnosed(tmp_path):
     """1 uC per ring on 6 rings: ~1 J of Coulomb energy per ring pair against mJ of gravity.
     The rings fly apart (and off the floor) within 100 steps; the speed monitor stops it."""
     with pytest.raises(StageError) as err:
-        run_chain(tmp_path, **{"protocols.shear": None,
+        run_changed(tmp_path, **{"protocols.shear": None,
                                "effects.charge": {"amount": "1 uC", "per": "ring"}})
     assert "stage 'charge'" in str(err.value)
     h = health(tmp_path, "charge")
@@ -116,7 +111,7 @@ def test_one_microcoulomb_per_ring_is_diagnosed(tmp_path):
 
 def test_largest_d_over_r_for_this_sigma_is_stable(tmp_path):
     """d = 0.95 mm (d/R 0.35) leaves linked surfaces 0.90 mm apart, just above 0.8 sigma."""
-    _, infos = run_chain(tmp_path, **TWO_CELLS, **{"lattice.d": "0.95 mm",
+    _, infos = run_changed(tmp_path, **TWO_CELLS, **{"lattice.d": "0.95 mm",
                                                     "lattice.points": 60})
     assert infos["compression"]["catenation_intact"]
 
@@ -131,7 +126,7 @@ def test_d_over_r_beyond_what_sigma_allows_is_refused_before_any_run(d):
 
 
 def test_shear_to_failure_finds_the_limit_then_cycles_below_it(tmp_path):
-    _, infos = run_chain(tmp_path, **{"lattice.cells": [1, 1, 2], "protocols.compression": None,
+    _, infos = run_changed(tmp_path, **{"lattice.cells": [1, 1, 2], "protocols.compression": None,
                                       "protocols.shear.strain": 0.6,
                                       "protocols.shear.to_failure": True})
     probe = infos["shear"]["shear_to_failure"]

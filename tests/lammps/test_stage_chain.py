@@ -11,20 +11,10 @@ import pytest
 
 from pamflow.config import load_scenes
 from pamflow.errors import StageError
-from pamflow.lattice_files import build_lattice_files
 from pamflow.stages.runner import STAGE_FILES, run_stage
-from tests.conftest import make_config
+from tests.conftest import make_config, run_chain
 
 pytestmark = pytest.mark.lammps
-
-
-def run_chain(results, config, stages=None):
-    scene = load_scenes(config)["tiny"]
-    build_lattice_files(scene, results / "tiny" / "lattice")
-    infos = {}
-    for stage in stages or scene.stages:
-        infos[stage] = run_stage(scene, stage, results, threads=1)
-    return scene, infos
 
 
 @pytest.fixture(scope="module")

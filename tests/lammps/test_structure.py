@@ -8,8 +8,7 @@ import numpy as np
 import pytest
 
 from pamflow.analysis.structure import SampleShape, catenation_summary, load_universe
-from tests.conftest import make_config
-from tests.lammps.test_stage_chain import run_chain
+from tests.conftest import make_config, run_chain
 
 pytestmark = pytest.mark.lammps
 
