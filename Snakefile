@@ -1,5 +1,5 @@
 # pamflow: polycatenated architected materials in LAMMPS.
-# lattice -> equilibrate -> [charge] -> compression | shear ; see README.md and config/README.md.
+# lattice -> equilibrate -> [charge] -> compression | shear, or equilibrate -> actuation; see README.md and config/README.md.
 from snakemake.utils import min_version
 
 min_version("9.0")
@@ -20,6 +20,7 @@ include: "workflow/rules/lattice.smk"
 include: "workflow/rules/equilibrate.smk"
 include: "workflow/rules/charge.smk"
 include: "workflow/rules/mechanics.smk"
+include: "workflow/rules/actuation.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 

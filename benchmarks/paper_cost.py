@@ -11,42 +11,20 @@ point), time them with LAMMPS' own loop timer, and multiply by the protocol's st
 from __future__ import annotations
 
 import argparse
-import re
 import tempfile
 from pathlib import Path
 
 import numpy as np
+from timing import ms_per_step, short_deck  # benchmarks/timing.py
 
 from pamflow.config import load_config_file
 from pamflow.lammps.data_file import read_data_atoms
-from pamflow.lammps.effects import WALL_TABLE
 from pamflow.lammps.run import run_deck
-from pamflow.lammps.tables import write_wall_table
 from pamflow.lattice_files import build_lattice_files
 from pamflow.stages.decks import DECK_BUILDERS
-from pamflow.stages.runner import build_inputs
+from pamflow.stages.runner import build_inputs, write_stage_files
 
 REPO = Path(__file__).resolve().parent.parent
-
-
-def short_deck(text: str, steps: int) -> str:
-    """The stage deck with its settle loop / protocol runs replaced by one timed run."""
-    lines, out, skipping = text.splitlines(), [], False
-    for ln in lines:
-        if ln.startswith("variable        calm equal 0") or ln.startswith("# Protocol geometry"):
-            skipping = True
-            out.append(f"run {steps}")
-        if ln.startswith("# Final state"):
-            skipping = False
-        if not skipping:
-            out.append(ln)
-    return "\n".join(out) + "\n"
-
-
-def ms_per_step(log: str) -> float:
-    m = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", log)
-    t, n = m[-1]
-    return 1e3 * float(t) / int(n)
 
 
 def main() -> None:
@@ -75,8 +53,7 @@ def main() -> None:
                 steps = args.steps if stage == "equilibrate" else max(5, args.steps // 20)
                 deck = short_deck(DECK_BUILDERS[stage](scene_s, inp).render(), steps)
                 (out / "deck.lmp").write_text(deck)
-                c = scene_s.contact
-                write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
+                write_stage_files(scene_s, stage, res, inp)
                 run_deck(out, threads=args.threads, scene=name, stage=stage)
                 ms = ms_per_step((out / "log.lammps").read_text())
                 total = 0

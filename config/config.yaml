@@ -78,6 +78,52 @@ scenes:
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
 
+  t_shape:
+    description: >
+      reduced J4 T-shape (30 rings, paper 192) of the paper's rings (R 6.2 mm, d 3.7 mm, 2 g),
+      1 uC per ring on 12 charge sites per ring; free actuation on the floor
+    paper: T_shape
+    lattice:
+      topology: J4
+      boxes: [[[1, 0, 0], [2, 2, 1]], [[0, 2, 0], [3, 3, 1]]]  # lying flat: stem 1x2, bar 3x1
+      R: 6.2 mm
+      d: 3.7 mm
+      points: 150
+      mass: 2 g
+    effects:
+      # floor softer than the compression walls' 1 J: a 2 g ring on a 1 J wall rings at
+      # omega = 3.2e5 rad/s, near the Verlet limit at the 5 us settle step
+      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm, wall_epsilon: 0.1 J, wall_sigma: 0.89 mm}
+      gravity: {g: 9.81 m/s^2}
+      charge: {model: sites, amount: 1 uC, per: ring, cutoff: 20 cm}
+    dynamics: {timestep: 1 us, damping: 10 us}
+    settle: {timestep: 5 us, damping: 10 ms}
+    protocols:
+      actuation: {duration: 30 ms, output_every: 50, dump_every: 600}
+
+  ladder:
+    description: >
+      reduced J4 ladder (78 rings: two 5-cell rails, 3 rungs; paper 540) of the Fig. 3 rings
+      (1 g), 0.1 uC per ring on 12 charge sites per ring; free actuation on the floor
+    paper: ladder
+    lattice:
+      topology: J4
+      boxes: [[[0, 0, 0], [5, 1, 1]], [[0, 2, 0], [5, 3, 1]],
+              [[0, 1, 0], [1, 2, 1]], [[2, 1, 0], [3, 2, 1]], [[4, 1, 0], [5, 2, 1]]]
+      R: 2.68 mm
+      d: 0.80 mm
+      points: 60
+      mass: 1 g
+    effects:
+      # floor softer than 1 J: a 1 g ring on a 1 J wall is past the Verlet limit at 5 us
+      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm, wall_epsilon: 0.1 J, wall_sigma: 0.89 mm}
+      gravity: {g: 9.81 m/s^2}
+      charge: {model: sites, amount: 0.1 uC, per: ring, cutoff: 20 cm}
+    dynamics: {timestep: 1 us, damping: 10 us}
+    settle: {timestep: 5 us, damping: 10 ms}
+    protocols:
+      actuation: {duration: 120 ms, output_every: 500, dump_every: 4000}
+
 # Composite figures (and stiffening.csv) from the scenes above.
 figures:
   figure2: {J4: j4_cube, T6: t6_cube}

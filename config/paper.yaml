@@ -106,6 +106,52 @@ scenes:
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
+  # Electrostatic actuation (the paper's supplementary videos). The paper does not say whether
+  # its charge is per ring or per structure; these files use per ring, the reading that gives
+  # the paper's actuation times: with TDAMP = 10 us a ring drifts at a * TDAMP, i.e. ~1-4 m/s
+  # (T-shape) and ~5 cm/s (ladder) per ring, ms and tens of ms over mm-cm, while 1 uC shared by
+  # the whole T-shape (5 nC per ring) barely lifts a ring against gravity (config/README.md).
+  # The shapes lie flat on the floor; the paper does not give them, the cell boxes below give
+  # its ring counts. 12 charge sites per ring (n_sites auto) instead of every point charged.
+  T_shape:
+    description: J4 T-shape, 192 rings x 952 points, 1 uC per ring on 12 sites, free actuation
+    paper: T_shape
+    lattice:
+      topology: J4
+      boxes: [[[2, 0, 0], [3, 4, 2]], [[0, 4, 0], [6, 6, 2]]]  # stem 1x4 cells, bar 6x2, 2 thick
+      R: 6.2 mm
+      d: 3.7 mm
+      points: 952
+      mass: 2 g
+    effects:
+      contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
+      gravity: {g: 9.81 m/s^2}
+      charge: {model: sites, amount: 1 uC, per: ring, cutoff: 20 cm}
+    dynamics: {timestep: 1 us, damping: 10 us}
+    settle: {timestep: 2 us, damping: 10 ms, contact_law: wca}
+    protocols:
+      actuation: {duration: 20 ms, output_every: 100, dump_every: 500}
+
+  ladder:
+    description: J4 ladder, 540 rings x 100 points (two 30-cell rails, 15 rungs), 0.1 uC per ring on 12 sites
+    paper: ladder
+    lattice:
+      topology: J4
+      boxes: [[[0, 0, 0], [30, 1, 1]], [[0, 3, 0], [30, 4, 1]],
+              [[0, 1, 0], [1, 3, 1]], [[2, 1, 0], [3, 3, 1]], [[4, 1, 0], [5, 3, 1]], [[6, 1, 0], [7, 3, 1]], [[8, 1, 0], [9, 3, 1]], [[10, 1, 0], [11, 3, 1]], [[12, 1, 0], [13, 3, 1]], [[14, 1, 0], [15, 3, 1]], [[16, 1, 0], [17, 3, 1]], [[18, 1, 0], [19, 3, 1]], [[20, 1, 0], [21, 3, 1]], [[22, 1, 0], [23, 3, 1]], [[24, 1, 0], [25, 3, 1]], [[26, 1, 0], [27, 3, 1]], [[28, 1, 0], [29, 3, 1]]]
+      R: 2.68 mm
+      d: 0.80 mm
+      points: 100
+      mass: 1 g
+    effects:
+      contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
+      gravity: {g: 9.81 m/s^2}
+      charge: {model: sites, amount: 0.1 uC, per: ring, cutoff: 20 cm}
+    dynamics: {timestep: 1 us, damping: 10 us}
+    settle: {timestep: 2 us, damping: 10 ms, contact_law: wca}
+    protocols:
+      actuation: {duration: 300 ms, output_every: 500, dump_every: 5000}
+
 figures:
   figure2: {J4: fig2_J4, T6: fig2_T6}
   figure3:

@@ -10,6 +10,7 @@ Two layers, both run before any job starts:
 from __future__ import annotations
 
 import copy
+import math
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -20,6 +21,7 @@ import yaml
 from pamflow.errors import ConfigError
 from pamflow.scene import (
     PREPARATION_STAGES,
+    ActuationSpec,
     ChargeSpec,
     ChargingSpec,
     CompressionSpec,
@@ -28,6 +30,7 @@ from pamflow.scene import (
     GravitySpec,
     HealthSpec,
     LatticeSpec,
+    Protocol,
     Scene,
     SettleSpec,
     ShearSpec,
@@ -39,6 +42,7 @@ SCHEMA_PATH = REPO_ROOT / "workflow" / "schemas" / "config.schema.yaml"
 
 # Langevin damping is unstable when TDAMP approaches the timestep (DESIGN.md §9).
 MIN_DAMPING_OVER_TIMESTEP = 10.0
+VERLET_LIMIT = 2.0  # omega * dt of the stiffest contact (see contact_omega)
 
 
 def load_yaml(path: str | Path) -> dict[str, Any]:
@@ -186,6 +190,32 @@ def _check_geometry(lat: LatticeSpec, contact: ContactSpec, p: str) -> None:
         )
 
 
+# Sites per ring for `n_sites: auto`: the smallest counts whose RMS per-ring force and torque
+# errors against the points model stay below 0.5 % on the Fig. 3 cubes (README, "Charge
+# models"; python benchmarks/charge_model_errors.py): J4 0.03 %/0.10 %, T6 0.01 %/0.09 %.
+AUTO_SITES = {"J4": 12, "T6": 18}
+
+
+def _n_sites(q: Mapping[str, Any], topology: str) -> int:
+    if q["model"] != "sites":
+        return 0
+    n = q.get("n_sites", "auto")
+    return AUTO_SITES[topology] if n == "auto" else int(n)
+
+
+def _actuation(spec: Mapping[str, Any], pp: str, charged: bool) -> ActuationSpec:
+    if not charged:
+        raise ConfigError(pp, "an actuation needs effects.charge (it switches the charges on)")
+    return ActuationSpec(
+        duration=_qpos(spec, "duration", "time", pp),
+        damping=_qpos(spec, "damping", "time", pp) if "damping" in spec else None,
+        timestep=_qpos(spec, "timestep", "time", pp) if "timestep" in spec else None,
+        output_every=spec["output_every"],
+        dump_every=spec["dump_every"],
+        fraction=float(spec["fraction"]),
+    )
+
+
 def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
     """Build one Scene from its validated, default-filled config section."""
     p = f"scenes.{name}"
@@ -228,6 +258,7 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
             per=q["per"],
             cutoff=_qpos(q, "cutoff", "length", qp),
             ring_map=ring_map,
+            n_sites=_n_sites(q, raw["lattice"]["topology"]),
         )
     dp = f"{p}.dynamics"
     dyn = raw["dynamics"]
@@ -252,9 +283,12 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
     )
     if settle.max_steps <= settle.min_steps:
         raise ConfigError(f"{sp}.max_steps", "must exceed settle.min_steps")
-    protocols: dict[str, CompressionSpec | ShearSpec] = {}
+    protocols: dict[str, Protocol] = {}
     for proto, spec in raw.get("protocols", {}).items():
         pp = f"{p}.protocols.{proto}"
+        if proto == "actuation":
+            protocols[proto] = _actuation(spec, pp, charge is not None)
+            continue
         if spec["strain"] >= 1:
             raise ConfigError(f"{pp}.strain", f"must be < 1 (a fraction), got {spec['strain']}")
         dt = _qpos(spec, "timestep", "time", pp) if "timestep" in spec else None
@@ -295,17 +329,56 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
     return scene
 
 
+def contact_omega(scene: Scene) -> dict[str, float]:
+    """Angular frequency (rad/s) of a ring bouncing on the stiffest contacts, at r = sigma.
+
+    The 12-power repulsion has stiffness k = 156 eps / sigma^2 there (both laws); a whole
+    ring (mass m) on a wall gives omega = sqrt(k / m), two rings sqrt(2 k / m). Velocity
+    Verlet is unstable for omega * dt > 2. Measured limits agree (TDAMP 10 ms, wall eps 1 J,
+    10 g rings): tiny J4 cell stable at dt 12 us (omega dt 1.7), speed monitor trips at 15 us
+    (2.1); J4 cube 10 us stable (1.4), 20 us fails; T6 cube (wall sigma 0.5 mm) 5 us stable
+    (1.2), 10 us fails (2.5)."""
+    c, m = scene.contact, scene.lattice.mass
+    return {"wall": math.sqrt(156.0 * c.wall_epsilon / c.wall_sigma**2 / m),
+            "ring": math.sqrt(2.0 * 156.0 * c.epsilon / c.sigma**2 / m)}
+
+
+def _timestep_key(scene: Scene, stage: str, p: str) -> str:
+    if stage in PREPARATION_STAGES:
+        return f"{p}.settle.timestep" if scene.settle.timestep is not None else \
+            f"{p}.dynamics.timestep"
+    if getattr(scene.protocols[stage], "timestep", None) is not None:
+        return f"{p}.protocols.{stage}.timestep"
+    return f"{p}.dynamics.timestep"
+
+
 def _check_timesteps(scene: Scene, p: str) -> None:
+    omega = contact_omega(scene)
     for stage in scene.stages:
         dt = scene.timestep(stage)
-        damping = scene.settle.damping if stage in PREPARATION_STAGES else scene.dynamics.damping
+        damping = scene.damping(stage)
         if damping < MIN_DAMPING_OVER_TIMESTEP * dt:
-            key = f"{p}.settle.damping" if stage in PREPARATION_STAGES else f"{p}.dynamics.damping"
+            key = (f"{p}.settle.damping" if stage in PREPARATION_STAGES else
+                   f"{p}.protocols.actuation.damping" if stage == "actuation"
+                   and scene.protocols[stage].damping is not None else f"{p}.dynamics.damping")
             raise ConfigError(
                 key,
                 f"damping time {damping:.3g} s is less than {MIN_DAMPING_OVER_TIMESTEP:g} x the "
                 f"{stage} timestep {dt:.3g} s: the Langevin term is unstable there",
             )
+        walls = scene.gravity is not None or stage == "compression"
+        for what, w in omega.items():
+            if what == "wall" and not walls:
+                continue
+            if w * dt >= VERLET_LIMIT:
+                raise ConfigError(
+                    _timestep_key(scene, stage, p),
+                    f"the {stage} timestep {dt:.3g} s is past the stability limit of the "
+                    f"{what} contact: a {scene.lattice.mass:.3g} kg ring on it oscillates at "
+                    f"omega = {w:.3g} rad/s and omega*dt = {w * dt:.2f} >= {VERLET_LIMIT:g}; "
+                    f"use dt < {VERLET_LIMIT / w:.3g} s or a softer "
+                    + ("wall (effects.contact.wall_epsilon)" if what == "wall"
+                       else "contact (effects.contact.epsilon)"))
 
 
 def load_scenes(config: Mapping[str, Any]) -> dict[str, Scene]:

@@ -19,7 +19,9 @@ import numpy as np
 
 from pamflow.geometry.torus import place_rings, torus_points
 
-COULOMB_K = 8.9875517923e9  # N m^2 / C^2, 1/(4 pi eps0); LAMMPS units si uses the same
+COULOMB_K = 8.9875517923e9  # N m^2 / C^2, 1/(4 pi eps0)
+# LAMMPS `units si` rounds it (qqr2e = 8.9876e9): its Coulomb forces are 5.4e-6 larger
+LAMMPS_SI_COULOMB_K = 8.9876e9
 
 
 def site_positions(centres: np.ndarray, normals: np.ndarray, radius: float, n_sites: int,
@@ -80,6 +82,24 @@ def ring_forces_torques(positions: np.ndarray, per_ring: int, charges: np.ndarra
     return per_force.sum(axis=1), np.cross(arm, per_force).sum(axis=1)
 
 
+def coulomb_energy(positions: np.ndarray, per_ring: int, charges: np.ndarray,
+                   cutoff: float = np.inf, chunk: int = 256) -> float:
+    """Coulomb energy (J) of all pairs of charges on distinct rings within `cutoff`
+    (unshifted, as LAMMPS coul/cut)."""
+    pos = np.asarray(positions, float)
+    q = np.asarray(charges, float)
+    ring = np.arange(len(pos)) // per_ring
+    total = 0.0
+    for start in range(0, len(pos), chunk):
+        a = slice(start, min(start + chunk, len(pos)))
+        d = pos[a, None, :] - pos[None, :, :]
+        r = np.sqrt(np.einsum("amk,amk->am", d, d))
+        keep = (ring[a, None] != ring[None, :]) & (r <= cutoff)
+        total += float(np.sum(np.where(keep, q[a, None] * q[None, :] / np.where(keep, r, 1.0),
+                                       0.0)))
+    return 0.5 * COULOMB_K * total
+
+
 def model_errors(centres: np.ndarray, normals: np.ndarray, R: float, d: float, n_points: int,
                  ring_charge: float, n_sites: int, radius: str = "quadrupole",
                  cutoff: float = np.inf) -> dict[str, float]:
@@ -100,7 +120,10 @@ def model_errors(centres: np.ndarray, normals: np.ndarray, R: float, d: float, n
     # a torque below 1e-3 force x ring radius is the points' discreteness around a symmetric
     # configuration whose smooth-charge torque is zero: no relative error to quote
     torque_scale = rms(f_ref) * (R + d / 2.0)
-    return {"force_rms_rel": rms(f - f_ref) / rms(f_ref),
+    e_ref = coulomb_energy(pts, n_points, np.full(len(pts), ring_charge / n_points), cutoff)
+    e = coulomb_energy(sites, n_sites, q_sites, cutoff)
+    return {"energy_rel": abs(e - e_ref) / abs(e_ref),
+            "force_rms_rel": rms(f - f_ref) / rms(f_ref),
             "torque_rms_rel": (rms(t - t_ref) / rms(t_ref) if rms(t_ref) > 1e-3 * torque_scale
                                else float("nan")),
             "force_max_rel": float(np.max(np.linalg.norm(f - f_ref, axis=1) / fnorm.max())),

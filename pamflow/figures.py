@@ -79,3 +79,32 @@ def figure3(selection: Mapping[str, Mapping[str, str]], results: Path, out: Path
                        "protocol": "compression", "curves": curves})
     plot_grid(panels, out, "Compression, uncharged vs charged (cf. paper Fig. 3)",
               ncols=len(selection))
+
+
+def actuation_figures(scene: Scene, results: Path, plot: Path, movie: Path,
+                      max_frames: int = 60) -> None:
+    """The shape metrics against time (PNG) and the motion (GIF, at most `max_frames`
+    evenly spaced trajectory frames)."""
+    from pamflow.analysis.structure import load_universe
+    from pamflow.plots.actuation import plot_metrics, write_movie
+
+    stage = Path(results) / scene.name / "actuation"
+    metrics = pd.read_csv(stage / "metrics.csv")
+    times = pd.read_csv(stage / "actuation_times.csv")
+    summary = json.loads((stage / "summary.json").read_text())
+    bound = "" if summary["headline_settled"] else " (still changing: a lower bound)"
+    title = (f"{scene.name}: actuation time {summary['actuation_time_s'] * 1e3:.3g} ms{bound}\n"
+             f"({summary['headline_metric']}, {summary['fraction']:.0%} of its final change)")
+    plot_metrics(metrics, times, plot, title)
+    spec = scene.protocols["actuation"]
+    u = load_universe(Path(results) / scene.name / "lattice" / "lattice.data",
+                      stage / "traj.dcd")
+    n = len(u.trajectory)
+    picks = np.unique(np.linspace(0, n - 1, min(n, max_frames)).round().astype(int))
+    frames, stamps = [], []
+    dt = scene.timestep("actuation")
+    for i in picks:
+        u.trajectory[int(i)]
+        frames.append(u.atoms.positions.astype(float).copy())
+        stamps.append(int(i) * spec.dump_every * dt)
+    write_movie(frames, stamps, scene.lattice.points, movie, f"{scene.name}: actuation")

@@ -12,7 +12,8 @@ from typing import Any
 
 # Stage order of the chain; protocols run from the last preparation stage's restart.
 PREPARATION_STAGES = ("equilibrate", "charge")
-PROTOCOLS = ("compression", "shear")
+PROTOCOLS = ("compression", "shear", "actuation")
+MECHANICAL = ("compression", "shear")  # loading cycles, analysed into stress-strain curves
 
 
 @dataclass(frozen=True)
@@ -45,11 +46,12 @@ class GravitySpec:
 
 @dataclass(frozen=True)
 class ChargeSpec:
-    model: str  # "points"
+    model: str  # "points" (every surface point charged) or "sites"
     amount: float  # C, per `per`
     per: str  # "point", "ring" or "total"
     cutoff: float  # m
     ring_map: dict[int, float] = field(default_factory=dict)  # 1-based ring id -> factor
+    n_sites: int = 0  # charge sites per ring (model "sites"; 0 for "points")
 
 
 @dataclass(frozen=True)
@@ -102,6 +104,19 @@ class ShearSpec:
 
 
 @dataclass(frozen=True)
+class ActuationSpec:
+    duration: float  # s of simulated time after the charges come on
+    damping: float | None  # Langevin TDAMP, s (None: dynamics.damping)
+    timestep: float | None
+    output_every: int
+    dump_every: int
+    fraction: float = 0.9  # actuation time: time to this fraction of the final change
+
+
+Protocol = CompressionSpec | ShearSpec | ActuationSpec
+
+
+@dataclass(frozen=True)
 class HealthSpec:
     min_distance: float  # fraction of the contact sigma
     max_step: float = 0.05  # fraction of sigma a point may move in one step
@@ -118,7 +133,7 @@ class Scene:
     dynamics: Dynamics
     settle: SettleSpec
     charging: ChargingSpec
-    protocols: dict[str, CompressionSpec | ShearSpec]
+    protocols: dict[str, Protocol]
     health: HealthSpec = HealthSpec(min_distance=0.5)
     paper: str | None = None  # the paper figure this scene reproduces
     description: str = ""
@@ -129,8 +144,10 @@ class Scene:
 
     @property
     def preparation_stages(self) -> list[str]:
-        """Stages before the protocols: equilibrate, then charge if the scene is charged."""
-        return ["equilibrate", "charge"] if self.charged else ["equilibrate"]
+        """Stages before the protocols: equilibrate, then charge if the scene is charged and
+        has a loading cycle (an actuation inserts the charges itself)."""
+        charge = self.charged and any(p in self.protocols for p in MECHANICAL)
+        return ["equilibrate", "charge"] if charge else ["equilibrate"]
 
     @property
     def stages(self) -> list[str]:
@@ -138,6 +155,8 @@ class Scene:
 
     def previous_stage(self, stage: str) -> str:
         """The stage whose restart `stage` starts from ('lattice' for the first one)."""
+        if stage == "actuation":  # charges come on in the settled, uncharged structure
+            return "equilibrate"
         if stage in PROTOCOLS:
             return self.preparation_stages[-1]
         i = self.preparation_stages.index(stage)
@@ -157,6 +176,14 @@ class Scene:
         spec = self.protocols.get(stage)
         dt = getattr(spec, "timestep", None) if spec is not None else None
         return dt if dt is not None else self.dynamics.timestep
+
+    def damping(self, stage: str) -> float:
+        """Langevin TDAMP of a stage (s)."""
+        if stage in PREPARATION_STAGES:
+            return self.settle.damping
+        spec = self.protocols.get(stage)
+        tdamp = getattr(spec, "damping", None) if spec is not None else None
+        return tdamp if tdamp is not None else self.dynamics.damping
 
     def stage_settings(self, stage: str) -> dict[str, Any]:
         """The scene values a stage's run depends on, in SI (Snakemake `params`).

@@ -99,6 +99,34 @@ def analysis_job(smk: Any) -> None:
     _run(smk, job)
 
 
+def actuation_analysis_job(smk: Any) -> None:
+    from pamflow.analysis.actuation import analyse_actuation
+
+    def job(scene, smk):  # type: ignore[no-untyped-def]
+        results = Path(smk.output.summary).parent.parent.parent
+        out = analyse_actuation(scene, results,
+                                catenation_every=smk.params.analysis["catenation_every"])
+        log.info("scene %s: actuation time %.4g s (%s, %+.3g relative change%s), paper %.4g s, "
+                 "catenation %s", scene.name, out["actuation_time_s"], out["headline_metric"],
+                 out["headline_relative_change"],
+                 "" if out["headline_settled"] else ", STILL CHANGING at the end",
+                 out["paper_actuation_time_s"], "intact" if out["catenation_intact"] else "BROKEN")
+
+    _run(smk, job)
+
+
+def actuation_figures_job(smk: Any) -> None:
+    from pamflow.figures import actuation_figures
+
+    def job(scene, smk):  # type: ignore[no-untyped-def]
+        results = Path(smk.input.summary).parent.parent.parent
+        Path(smk.output.plot).parent.mkdir(parents=True, exist_ok=True)
+        actuation_figures(scene, results, Path(smk.output.plot), Path(smk.output.movie))
+        log.info("wrote %s and %s", smk.output.plot, smk.output.movie)
+
+    _run(smk, job)
+
+
 def figure_job(smk: Any) -> None:
     """Per-scene figures (protocol curve, snapshots) and the composites (figure2, figure3)."""
     from pamflow import figures

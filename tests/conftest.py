@@ -51,6 +51,15 @@ def make_config(**changes: Any) -> dict[str, Any]:
     return {"scenes": {"tiny": scene}}
 
 
+def past_the_config_check(scene, protocol: str, timestep: float):
+    """The scene with a protocol timestep the config check would refuse (omega*dt >= 2), for
+    testing what LAMMPS and the runtime monitors do with it."""
+    from dataclasses import replace
+
+    spec = replace(scene.protocols[protocol], timestep=timestep)
+    return replace(scene, protocols={**scene.protocols, protocol: spec})
+
+
 def run_chain(results, config, stages=None):
     """Build the 'tiny' scene's lattice and run its stages (all, or `stages`) on real LAMMPS."""
     from pamflow.config import load_scenes

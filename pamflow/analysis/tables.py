@@ -43,6 +43,14 @@ def paper_modulus(scene: Scene, protocol: str) -> float:
         if key in entry else float("nan")
 
 
+def paper_actuation_time(scene: Scene) -> float:
+    """The paper's actuation time for its T-shape or ladder scene (s), NaN for others."""
+    entry = paper_values()["actuation"].get(scene.paper or "", None)
+    if not isinstance(entry, dict) or "actuation_time" not in entry:
+        return float("nan")
+    return to_si(entry["actuation_time"], "time", f"paper actuation.{scene.paper}.actuation_time")
+
+
 def moduli_row(scene: Scene, protocol: str, summary: dict[str, Any],
                run: dict[str, Any], catenation: dict[str, Any]) -> dict[str, Any]:
     """One moduli.csv row from a protocol's curve summary, run.json and catenation check."""

@@ -72,8 +72,10 @@ def write_data_file(
     path.write_text("\n".join(out) + "\n")
 
 
-def read_data_atoms(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Atom ids, molecule ids, charges and positions (sorted by id) from a full-style data file."""
+def read_data_atoms(path: Path, max_id: int | None = None
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Atom ids, molecule ids, charges and positions (sorted by id) from a full-style data file;
+    with `max_id`, only atoms with ids up to it (the surface points, not the charge sites)."""
     lines = Path(path).read_text().splitlines()
     start = next(i for i, ln in enumerate(lines) if ln.startswith("Atoms"))
     rows = []
@@ -86,4 +88,6 @@ def read_data_atoms(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.
     a = np.array(rows, dtype=float)
     order = np.argsort(a[:, 0])
     a = a[order]
+    if max_id is not None:
+        a = a[a[:, 0] <= max_id]
     return a[:, 0].astype(int), a[:, 1].astype(int), a[:, 3], a[:, 4:7]

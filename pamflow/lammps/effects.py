@@ -13,8 +13,12 @@ WALL_TABLE = "walls.table"
 WCA_SIGMA_FACTOR = 2.0 ** (-1.0 / 6.0)  # LJ sigma whose minimum sits at the contact sigma
 
 
-def system_block(deck: Deck, source: str, restart: bool) -> None:
-    """Units, atom style and the starting configuration (data file or previous restart)."""
+def system_block(deck: Deck, source: str, restart: bool, n_points: int,
+                 site_type: int = 0, site_mass: float = 0.0, add_sites: str | None = None) -> None:
+    """Units, atom style and the starting configuration (data file or previous restart).
+
+    `site_type` > 0 reserves the atom type of the charge sites (model `sites`) in the first
+    stage; `add_sites` is the data file of the sites the charge stage adds."""
     if restart:
         deck.add(
             "System: continue from the previous stage's restart (positions, velocities, charges)",
@@ -22,18 +26,39 @@ def system_block(deck: Deck, source: str, restart: bool) -> None:
             f"read_restart    {source}",
         )
     else:
+        extra = " extra/atom/types 1" if site_type else ""
         deck.add(
-            "System: one molecule per ring, its surface points consecutive (atom_style full)",
+            "System: one molecule per ring, its surface points consecutive (atom_style full)"
+            + (f"\natom type {site_type} is reserved for the charge sites added when the "
+               "charges come on" if site_type else ""),
             "units           si",
             "atom_style      full",
             "atom_modify     map array",
             "boundary        f f f",  # fixed box with room to settle (see lattice.data)
-            f"read_data       {source}",
+            f"read_data       {source}{extra}",
+            *([f"mass            {site_type} {num(site_mass)}"] if site_type else []),
         )
+    if add_sites:
+        deck.add(
+            "Charge sites (model sites): the charge of each ring on sites in its plane, posed\n"
+            "from the ring's settled pose; same molecule as the ring, so the rigid ring carries "
+            "them",
+            f"read_data       {add_sites} add merge group sites",
+        )
+    deck.add(
+        "Surface points (atom ids 1..N*Np): walls, contacts, health checks and the trajectory "
+        "act on them only",
+        f"group           points id 1:{n_points}",
+    )
 
 
-def contact_block(deck: Deck, scene: Scene, ring_extent: float, coulomb: bool) -> None:
-    """Ring-ring contacts (and Coulomb once charges are on) between distinct rings only."""
+def contact_block(deck: Deck, scene: Scene, ring_extent: float, coulomb: bool,
+                  site_type: int = 0) -> None:
+    """Ring-ring contacts (and Coulomb once charges are on) between distinct rings only.
+
+    With charge sites (`site_type` > 0) the contacts act between the points' types and
+    Coulomb between sites only; `neighbor multi` then bins each type by its own cutoff, so
+    the points do not pay for the Coulomb cutoff."""
     c = scene.contact
     charge = scene.charge if coulomb else None
     if c.law == "wca":
@@ -51,28 +76,58 @@ def contact_block(deck: Deck, scene: Scene, ring_extent: float, coulomb: bool) -
             "the force jumps by 12 eps/s at r = s"
         )
     skin = scene.dynamics.neighbor_skin
-    if charge is None:
+    style = pair_contact.split()[0]
+    points = f"1*{site_type - 1}"  # the points' atom types, when there are sites
+    if charge is None:  # (a reserved site type has no atoms yet: * * covers it harmlessly)
         lines = [f"pair_style      {pair_contact}", f"pair_coeff      * * {coeff}"]
         if c.law == "wca":
             lines.append("pair_modify     shift yes")
         deck.add(law_note, *lines)
-    else:
-        q = charge
+    elif site_type:
         lines = [
-            f"pair_style      hybrid/overlay {pair_contact} coul/cut {num(q.cutoff)}",
-            f"pair_coeff      * * {pair_contact.split()[0]} {coeff}",
+            f"pair_style      hybrid/overlay {pair_contact} coul/cut {num(charge.cutoff)}",
+            f"pair_coeff      {points} {points} {style} {coeff}",
+            f"pair_coeff      {points} {site_type} none",
+            f"pair_coeff      {site_type} {site_type} coul/cut",
+        ]
+        if c.law == "wca":
+            lines.append(f"pair_modify     pair {style} shift yes")
+        deck.add(
+            law_note + f"\nCoulomb between the charge sites (type {site_type}) of distinct "
+            f"rings, cut at {num(charge.cutoff)} m; the surface points carry no charge",
+            *lines,
+        )
+    else:
+        lines = [
+            f"pair_style      hybrid/overlay {pair_contact} coul/cut {num(charge.cutoff)}",
+            f"pair_coeff      * * {style} {coeff}",
             "pair_coeff      * * coul/cut",
         ]
         if c.law == "wca":
-            lines.append("pair_modify     pair lj/cut shift yes")
+            lines.append(f"pair_modify     pair {style} shift yes")
         deck.add(
             law_note + "\nCoulomb between every pair of charged points of distinct "
-            f"rings, cut at {num(q.cutoff)} m (the paper's model)",
+            f"rings, cut at {num(charge.cutoff)} m (the paper's model)",
             *lines,
         )
     # Rigid bodies need ghost atoms out to the full ring extent, or LAMMPS stops with
     # "Rigid body extent > ghost atom cutoff".
     ghost = ring_extent + max(c.sigma, charge.cutoff if charge else 0.0) + skin
+    if site_type and charge is not None:
+        deck.add(
+            "Neighbours: points of one ring never interact (the ring is rigid); points and "
+            "sites\nnever pair; per-type bins (multi) keep the contact lists short",
+            f"neighbor        {num(skin)} multi",
+            # multi bins the smallest collection (the points) at this size over the box plus
+            # the Coulomb-sized ghost region: at (sigma + skin) / 2 that is ~1e9 bins (GBs and
+            # seconds per rebuild); 2.5 x (sigma + skin) measured fastest on the 162-ring J4
+            f"neigh_modify    binsize {num(2.5 * (c.sigma + skin))}",
+            "neigh_modify    exclude molecule/intra all "
+            + " ".join(f"exclude type {t} {site_type}" for t in range(1, site_type))
+            + " every 1 delay 0 check yes one 20000 page 400000",
+            f"comm_modify     cutoff {num(ghost)}",
+        )
+        return
     deck.add(
         "Neighbours: points of one ring never interact (the ring is rigid)",
         f"neighbor        {num(skin)} bin",
@@ -109,7 +164,7 @@ def floor_block(deck: Deck, scene: Scene, top_variable: str | None = None) -> st
     )
     if top_variable is not None:
         comment += "\nbottom wall fixed at z = 0 (the floor), top wall driven by v_" + top_variable
-    deck.add(comment, "fix             walls all wall/table linear 2000 " + " ".join(faces))
+    deck.add(comment, "fix             walls points wall/table linear 2000 " + " ".join(faces))
     return "walls"
 
 
@@ -133,7 +188,7 @@ def trajectory_block(deck: Deck, every: int, filename: str = "traj.part.dcd") ->
     deck.add(
         "Trajectory: DCD with unwrapped coordinates; topology is the lattice data file\n"
         "(pamflow renames traj.part.dcd to traj.dcd when the stage completes)",
-        f"dump            traj all dcd {every} {filename}",
+        f"dump            traj points dcd {every} {filename}",
         "dump_modify     traj unwrap yes",
     )
 
@@ -175,7 +230,7 @@ def health_block(deck: Deck, scene: Scene, every: int, dt: float) -> None:
     deck.add(
         f"Health: closest pair of points of distinct rings must stay above {num(limit)} m "
         f"({h.min_distance:g} sigma), checked every {every} steps",
-        "compute         pairdist all pair/local dist",
+        "compute         pairdist points pair/local dist",
         "compute         rmin all reduce min c_pairdist inputs local",
         "variable        rmin equal c_rmin",
         f"fix             health_distance all halt {every} v_rmin < {num(limit)} "

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pamflow import __version__
 from pamflow.lammps import effects as fx
 from pamflow.lammps.deck import Deck, num
-from pamflow.scene import CompressionSpec, Scene, ShearSpec
+from pamflow.scene import ActuationSpec, CompressionSpec, Scene, ShearSpec
 from pamflow.stages.resume import ResumeFrom
 
 FAIL_MARK = "PAMFLOW_FAIL"
@@ -28,6 +28,14 @@ class StageInputs:
     bottom_rings: tuple[int, ...] = ()  # shear: molecule ids held rigid at the bottom
     resume: ResumeFrom | None = None  # protocols: continue from this checkpoint
     probe: bool = False  # shear to failure: load only, until the monitors trip
+    points_per_ring: int = 0  # surface points per ring (ids 1..n_rings*points_per_ring)
+    site_type: int = 0  # atom type of the charge sites (model sites), 0 without
+    site_mass: float = 0.0  # kg, per site
+    sites_file: str | None = None  # charge stage, model sites: the data file of the sites
+
+    @property
+    def n_points(self) -> int:
+        return self.n_rings * self.points_per_ring
 
 
 def _outputs(inp: StageInputs) -> tuple[str, str]:
@@ -67,8 +75,10 @@ def _common(
     deck: Deck, scene: Scene, inp: StageInputs, restart: bool, coulomb: bool = True
 ) -> None:
     """System and pair blocks; Coulomb only where the scene is charged and charges are on."""
-    fx.system_block(deck, inp.resume.checkpoint if inp.resume else inp.source, restart)
-    fx.contact_block(deck, scene, inp.ring_extent, coulomb=coulomb and scene.charged)
+    fx.system_block(deck, inp.resume.checkpoint if inp.resume else inp.source, restart,
+                    inp.n_points, inp.site_type, inp.site_mass, add_sites=inp.sites_file)
+    fx.contact_block(deck, scene, inp.ring_extent, coulomb=coulomb and scene.charged,
+                     site_type=inp.site_type)
 
 
 def _settle_loop(
@@ -153,13 +163,15 @@ def point_charge(scene: Scene, n_rings: int) -> float:
     return {"point": q.amount, "ring": q.amount / npts, "total": q.amount / (npts * n_rings)}[q.per]
 
 
-def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
+def _charges(deck: Deck, scene: Scene, inp: StageInputs) -> None:
+    """Switch the scene's charges on: on every point, or (sites) from the sites data file."""
     q = scene.charge
-    assert q is not None, "charge stage of an uncharged scene"
-    deck = Deck(
-        _header(scene, "charge", "Insert the charges on the settled structure and relax again.")
-    )
-    _common(deck, scene, inp, restart=True)
+    assert q is not None
+    if q.model == "sites":
+        deck.add(f"Charges: {num(q.amount)} C per {q.per}"
+                 + (" with per-ring factors" if q.ring_map else "")
+                 + f", on {q.n_sites} sites per ring (set in {inp.sites_file})")
+        return
     qp = point_charge(scene, inp.n_rings)
     lines = [f"set             group all charge {num(qp)}"]
     for ring, factor in sorted(q.ring_map.items()):
@@ -169,6 +181,16 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
         + (" with per-ring factors" if q.ring_map else ""),
         *lines,
     )
+
+
+def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
+    q = scene.charge
+    assert q is not None, "charge stage of an uncharged scene"
+    deck = Deck(
+        _header(scene, "charge", "Insert the charges on the settled structure and relax again.")
+    )
+    _common(deck, scene, inp, restart=True)
+    _charges(deck, scene, inp)
     fx.gravity_block(deck, scene)
     wall = fx.floor_block(deck, scene)
     fx.rigid_block(deck, scene, scene.settle.damping, scene.dynamics.seed + 1)
@@ -388,9 +410,51 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
     return deck
 
 
+def actuation_deck(scene: Scene, inp: StageInputs) -> Deck:
+    spec = scene.protocols["actuation"]
+    assert isinstance(spec, ActuationSpec)
+    dt = scene.timestep("actuation")
+    steps = max(1, -(-round(spec.duration / dt) // spec.output_every)) * spec.output_every
+    deck = Deck(
+        _header(
+            scene,
+            "actuation",
+            f"Electrostatic actuation: the charges come on in the settled structure, which "
+            f"then moves freely for {num(steps * dt)} s (floor, gravity, no other walls).",
+        )
+    )
+    _common(deck, scene, inp, restart=True)
+    _charges(deck, scene, inp)
+    fx.gravity_block(deck, scene)
+    wall = fx.floor_block(deck, scene)
+    fx.rigid_block(deck, scene, scene.damping("actuation"), scene.dynamics.seed + 4)
+    _ke_variable(deck, inp.n_rings)
+    fx.timestep_block(deck, dt)
+    deck.add(
+        "Shape metrics of the surface points: bounding box, centre-of-mass height, gyration\n"
+        "(mass-weighted; compute gyration's vector is the tensor xx yy zz xy xz yz)",
+        "variable        t equal time",
+        *[f"variable        {a}{e} equal bound(points,{a}{e})"
+          for a in "xyz" for e in ("min", "max")],
+        "variable        comz equal xcm(points,z)",
+        "compute         gyr points gyration",
+    )
+    names = ["v_t", "v_ke_ring", *[f"v_{a}{e}" for a in "xyz" for e in ("min", "max")],
+             "v_comz", "c_gyr", *[f"c_gyr[{k}]" for k in range(1, 7)]]
+    if wall:
+        names.append(f"f_{wall}[1]")
+    fx.series_block(deck, spec.output_every, names)
+    fx.health_block(deck, scene, spec.output_every, dt)
+    fx.trajectory_block(deck, spec.dump_every)
+    deck.add(f"Free motion under the charges: {steps} steps", f"run             {steps}")
+    fx.finish_block(deck)
+    return deck
+
+
 DECK_BUILDERS = {
     "equilibrate": equilibrate_deck,
     "charge": charge_deck,
     "compression": compression_deck,
     "shear": shear_deck,
+    "actuation": actuation_deck,
 }

@@ -63,7 +63,8 @@ def last_checkpoint(out: Path) -> str | None:
 
 def final_catenation(scene: Scene, lattice_dir: Path, state: Path) -> dict:
     """Linking number of every lattice edge (and of every other near pair) in a final state."""
-    _, _, _, xyz = read_data_atoms(state)
+    n_points = len(pd.read_csv(lattice_dir / "rings.csv")) * scene.lattice.points
+    _, _, _, xyz = read_data_atoms(state, max_id=n_points)  # not the charge sites
     centres, normals = ring_poses(xyz, scene.lattice.points)
     edges = edges_from_rings_csv(lattice_dir / "rings.csv")
     Rm = centreline_radius(scene.lattice.R, scene.lattice.d)

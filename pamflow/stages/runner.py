@@ -22,6 +22,7 @@ from pamflow.geometry.torus import centreline_radius
 from pamflow.lammps.data_file import read_data_atoms
 from pamflow.lammps.effects import WALL_TABLE, eq1_hint
 from pamflow.lammps.run import lammps_version, run_deck
+from pamflow.lammps.sites import SITES_DATA, site_mass, site_type, write_sites_data
 from pamflow.lammps.tables import write_wall_table
 from pamflow.scene import Scene, ShearSpec
 from pamflow.stages import health, resume
@@ -52,11 +53,12 @@ def ring_extent(scene: Scene) -> float:
 
 
 def shear_layers(
-    data_file: Path, points_per_ring: int, layer: float
+    data_file: Path, points_per_ring: int, layer: float, n_points: int | None = None
 ) -> tuple[list[int], list[int]]:
     """Ring (molecule) ids held rigid in a shear: those whose centres lie in the top and the
-    bottom `layer` fraction of the span of ring-centre heights."""
-    _, mol, _, xyz = read_data_atoms(data_file)
+    bottom `layer` fraction of the span of ring-centre heights (of the first `n_points`
+    atoms: the surface points)."""
+    _, mol, _, xyz = read_data_atoms(data_file, max_id=n_points)
     rings = np.unique(mol)
     cz = np.array([xyz[mol == m, 2].mean() for m in rings])
     lo, hi = cz.min(), cz.max()
@@ -77,7 +79,8 @@ def build_inputs(scene: Scene, stage: str, results: Path) -> StageInputs:
         spec = scene.protocols["shear"]
         assert isinstance(spec, ShearSpec)
         top, bottom = shear_layers(
-            stage_dir(results, scene.name, prev) / "final.data", scene.lattice.points, spec.layer
+            stage_dir(results, scene.name, prev) / "final.data", scene.lattice.points, spec.layer,
+            n_rings * scene.lattice.points,
         )
         if not top or not bottom or len(top) + len(bottom) >= n_rings:
             raise StageError(
@@ -86,13 +89,33 @@ def build_inputs(scene: Scene, stage: str, results: Path) -> StageInputs:
                 f"shear layer {spec.layer:g} leaves top={len(top)}, "
                 f"bottom={len(bottom)} of {n_rings} rings: choose another layer",
             )
+    q = scene.charge
+    sites = q is not None and q.model == "sites"
+    lattice_data = lattice_dir / "lattice.data"
     return StageInputs(
         source=source,
         n_rings=n_rings,
         ring_extent=ring_extent(scene),
         top_rings=tuple(top),
         bottom_rings=tuple(bottom),
+        points_per_ring=scene.lattice.points,
+        site_type=site_type(lattice_data) if sites else 0,
+        site_mass=site_mass(lattice_data) if sites else 0.0,
+        sites_file=SITES_DATA if sites and stage in ("charge", "actuation") else None,
     )
+
+
+def write_stage_files(scene: Scene, stage: str, results: Path, inputs: StageInputs) -> None:
+    """The files a stage deck reads besides its restart: the wall table, and in the charge
+    stage of a `sites` scene the sites posed from the previous stage's final state."""
+    out = stage_dir(results, scene.name, stage)
+    c = scene.contact
+    write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
+    if inputs.sites_file:
+        write_sites_data(out / inputs.sites_file, scene,
+                         stage_dir(results, scene.name, "lattice") / "lattice.data",
+                         stage_dir(results, scene.name, scene.previous_stage(stage))
+                         / "final.data", inputs.n_rings)
 
 
 def _log_text(out: Path) -> str:
@@ -197,8 +220,7 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict
     out = stage_dir(results, scene.name, stage)
     out.mkdir(parents=True, exist_ok=True)
     inputs = build_inputs(scene, stage, results)
-    c = scene.contact  # the same walls for a shear-to-failure probe and its cycle
-    write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
+    write_stage_files(scene, stage, results, inputs)  # shared by a shear probe and its cycle
     spec = scene.protocols.get(stage)
     if not (isinstance(spec, ShearSpec) and spec.to_failure):
         return _run(scene, stage, results, out, inputs, threads, None)

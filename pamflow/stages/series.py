@@ -24,6 +24,18 @@ COLUMNS = {
     "v_ftop": "force_N",
     "v_fnorm": "normal_force_N",
     "v_stress": "stress_Pa",
+    "v_xmin": "xmin_m",
+    "v_xmax": "xmax_m",
+    "v_ymin": "ymin_m",
+    "v_ymax": "ymax_m",
+    "v_comz": "com_z_m",
+    "c_gyr": "rg_m",
+    "c_gyr[1]": "gyr_xx_m2",
+    "c_gyr[2]": "gyr_yy_m2",
+    "c_gyr[3]": "gyr_zz_m2",
+    "c_gyr[4]": "gyr_xy_m2",
+    "c_gyr[5]": "gyr_xz_m2",
+    "c_gyr[6]": "gyr_yz_m2",
 }
 
 

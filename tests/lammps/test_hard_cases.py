@@ -13,7 +13,7 @@ from pamflow.config import load_scenes
 from pamflow.errors import ConfigError, StageError
 from pamflow.lattice_files import build_lattice_files
 from pamflow.stages.runner import run_stage
-from tests.conftest import make_config, run_chain
+from tests.conftest import make_config, past_the_config_check, run_chain
 
 pytestmark = pytest.mark.lammps
 
@@ -51,11 +51,22 @@ def test_timestep_near_the_stability_limit_completes(settled):
     assert h["catenation"]["intact"]
 
 
+def test_timestep_past_the_stability_limit_is_refused_by_the_config():
+    with pytest.raises(ConfigError) as err:
+        load_scenes(make_config(**TWO_CELLS, **{"dynamics.damping": "10 ms",
+                                                "protocols.compression.timestep": "20 us"}))
+    assert err.value.key == "scenes.tiny.protocols.compression.timestep"
+    assert "omega*dt = 2.8" in str(err.value)
+
+
 def test_timestep_past_the_stability_limit_trips_the_speed_monitor(settled):
+    """The runtime monitor, for what the config check cannot foresee: the scene is built at
+    12 us (accepted) and its timestep raised to 20 us behind the check's back."""
+    scene = past_the_config_check(load_scenes(make_config(
+        **TWO_CELLS, **{"dynamics.damping": "10 ms", "health.checkpoint_every": 20}))["tiny"],
+        "compression", 20e-6)
     with pytest.raises(StageError) as err:
-        compression_with(settled, **{"dynamics.damping": "10 ms",
-                                     "protocols.compression.timestep": "20 us",
-                                     "health.checkpoint_every": 20})
+        run_stage(scene, "compression", settled, threads=1)
     assert "faster than health.max_step" in str(err.value)
     h = health(settled, "compression")
     assert h["status"] == "failed"

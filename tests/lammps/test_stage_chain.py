@@ -12,7 +12,7 @@ import pytest
 from pamflow.config import load_scenes
 from pamflow.errors import StageError
 from pamflow.stages.runner import STAGE_FILES, run_stage
-from tests.conftest import make_config, run_chain
+from tests.conftest import make_config, past_the_config_check, run_chain
 
 pytestmark = pytest.mark.lammps
 
@@ -125,17 +125,17 @@ def test_broken_run_fails_with_a_diagnosis_and_keeps_earlier_stages(tmp_path):
         p.name: hashlib.sha256(p.read_bytes()).hexdigest()
         for p in (tmp_path / "tiny" / "equilibrate").iterdir()
     }
-    # a timestep far past the wall contact's stability limit (omega*dt >> 2)
-    bad = load_scenes(
+    # a timestep far past the wall contact's stability limit (omega*dt = 2.8), which the
+    # config check refuses; set behind its back to see LAMMPS fail and the runner diagnose
+    bad = past_the_config_check(load_scenes(
         make_config(
             **{
                 "protocols.shear": None,
-                "protocols.compression.timestep": "20 us",
                 "dynamics.damping": "10 ms",
                 "protocols.compression.rate": "2 m/s",
             }
         )
-    )["tiny"]
+    )["tiny"], "compression", 20e-6)
     with pytest.raises(StageError) as err:
         run_stage(bad, "compression", tmp_path)
     msg = str(err.value)

@@ -128,3 +128,37 @@ def test_shipped_configs_are_valid():
     for name in ("config.yaml", "ci.yaml", "paper.yaml"):
         scenes = load_config_file(Path(__file__).parents[2] / "config" / name)
         assert scenes, name
+
+
+@pytest.mark.parametrize("topology, cells, n", [("J4", [1, 1, 1], 12), ("T6", [2, 2, 1], 18)])
+def test_sites_per_ring_auto_follows_the_measured_table(topology, cells, n):
+    changes = {"lattice.topology": topology, "lattice.cells": cells,
+               "effects.charge": {"model": "sites", "amount": "1 nC"}}
+    if topology == "T6":
+        changes |= {"lattice.R": "2.35 mm", "lattice.d": "0.37 mm",
+                    "effects.contact.sigma": "0.5 mm", "effects.contact.wall_sigma": "0.5 mm"}
+    scene = load_scenes(make_config(**changes))["tiny"]
+    assert scene.charge.n_sites == n
+    custom = make_config(**{"effects.charge": {"model": "sites", "amount": "1 nC", "n_sites": 24}})
+    assert load_scenes(custom)["tiny"].charge.n_sites == 24
+
+
+def test_too_few_sites_refused():
+    with pytest.raises(ConfigError, match="n_sites"):
+        load_scenes(make_config(**{"effects.charge": {"model": "sites", "amount": "1 nC",
+                                                      "n_sites": 2}}))
+
+
+def test_actuation_needs_a_charge():
+    with pytest.raises(ConfigError) as err:
+        load_scenes(make_config(**{"protocols": {"actuation": {"duration": "1 ms"}}}))
+    assert err.value.key == "scenes.tiny.protocols.actuation"
+
+
+def test_timestep_past_the_wall_stability_limit_names_the_settle_timestep():
+    # a 1 g ring on the default 1 J floor: omega = 4.4e5 rad/s, omega*dt = 2.2 at 5 us
+    with pytest.raises(ConfigError) as err:
+        load_scenes(make_config(**{"lattice.mass": "1 g"}))
+    assert err.value.key == "scenes.tiny.settle.timestep"
+    assert "wall_epsilon" in err.value.reason
+    load_scenes(make_config(**{"lattice.mass": "1 g", "effects.contact.wall_epsilon": "0.1 J"}))

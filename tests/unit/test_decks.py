@@ -79,7 +79,8 @@ def test_compression_only_scene_has_no_shear_groups():
     d = decks(make_config(**{"protocols.shear": None}))
     assert list(d) == ["equilibrate", "compression"]
     for cmds in d.values():
-        assert not has(cmds, "group") and not any(" move " in c for c in cmds)
+        groups = [c.split()[1] for c in cmds if c.startswith("group")]
+        assert groups == ["points"] and not any(" move " in c for c in cmds)
 
 
 def test_shear_has_held_layers_and_no_top_wall():
@@ -122,3 +123,60 @@ def test_settle_loop_fails_loudly_at_the_step_cap():
     eq = decks(make_config())["equilibrate"]
     assert any(c.startswith("print") and "PAMFLOW_FAIL" in c for c in eq)
     assert "quit            3" in eq
+
+
+SITES_INPUTS = StageInputs(source="SOURCE", n_rings=6, ring_extent=7e-3, points_per_ring=40,
+                           top_rings=(5, 6), bottom_rings=(1, 2),
+                           site_type=2, site_mass=1e-9)
+
+
+def sites_decks(config) -> dict[str, list[str]]:
+    from dataclasses import replace
+
+    scene = load_scenes(config)["tiny"]
+    out = {}
+    for stage in scene.stages:
+        inp = replace(SITES_INPUTS, sites_file="sites.data"
+                      if stage in ("charge", "actuation") else None)
+        out[stage] = DECK_BUILDERS[stage](scene, inp).commands()
+    return out
+
+
+def test_sites_model_reserves_a_type_then_adds_sites_with_coulomb_between_sites_only():
+    d = sites_decks(make_config(**{"effects.charge": {"model": "sites", "amount": "1 nC"}}))
+    eq, ch = d["equilibrate"], d["charge"]
+    assert any(c.startswith("read_data") and c.endswith("extra/atom/types 1") for c in eq)
+    assert has(eq, "mass            2 1e-09")
+    assert not any("coul" in c for c in eq)  # uncharged until the charge stage
+    assert "read_data       sites.data add merge group sites" in ch
+    assert not has(ch, "set ")  # the points stay uncharged
+    assert "pair_coeff      2 2 coul/cut" in ch
+    assert "pair_coeff      1*1 2 none" in ch
+    assert has(ch, "neighbor        0.0002 multi")
+    assert any("exclude type 1 2" in c for c in ch)
+    for stage, cmds in d.items():  # walls, trajectory and health act on the points only
+        assert "group           points id 1:240" in cmds, stage
+        assert not any(c.startswith("dump") and " all " in c for c in cmds), stage
+    assert any(c.startswith("fix             walls points") for c in ch)
+    # the protocols start from the charge stage's restart, which holds the sites
+    assert not any("sites.data" in c for c in d["compression"])
+
+
+def test_points_model_keeps_one_neighbour_list_for_all():
+    d = decks(make_config(**{"effects.charge": {"model": "points", "amount": "1 nC"}}))
+    assert not any("multi" in c for c in d["charge"])
+    assert has(d["charge"], "set             group all charge 1e-09")
+
+
+def test_actuation_inserts_the_charges_itself_from_the_settled_state():
+    cfg = make_config(**{"effects.charge": {"model": "sites", "amount": "1 nC", "per": "ring"},
+                         "protocols": {"actuation": {"duration": "1 ms", "output_every": 100}}})
+    scene = load_scenes(cfg)["tiny"]
+    assert scene.stages == ["equilibrate", "actuation"]
+    assert scene.previous_stage("actuation") == "equilibrate"
+    act = sites_decks(cfg)["actuation"]
+    assert "read_data       sites.data add merge group sites" in act
+    assert "run             1000" in act
+    assert has(act, "compute         gyr points gyration")
+    assert has(act, "fix             rings all rigid/small molecule langevin 0 0 0.0001")
+    assert not any("zhi" in c for c in act)  # no walls but the floor

@@ -61,3 +61,17 @@ def test_quadrupole_radius_matches_the_torus_surface_moments():
     moment = np.mean(2 * local[:, 2] ** 2 - (local[:, 0] ** 2 + local[:, 1] ** 2))
     assert -es.site_radius(R, D) ** 2 == pytest.approx(moment, rel=2e-4)
     assert es.site_radius(R, D, "centreline") == pytest.approx(RM)
+
+
+def test_energy_of_two_charges_and_of_a_ring_pair_far_apart():
+    pos = np.array([[0.0, 0, 0], [0.02, 0, 0]])
+    e = es.coulomb_energy(pos, 1, np.array([1e-9, -2e-9]))
+    assert e == pytest.approx(-es.COULOMB_K * 2e-18 / 0.02)
+    assert es.coulomb_energy(pos, 1, np.array([1e-9, 1e-9]), cutoff=0.01) == 0.0
+    assert es.coulomb_energy(pos, 2, np.array([1e-9, 1e-9])) == 0.0  # one ring: no pair
+    # two rings 20 Rm apart: each acts as a point charge Q on the other
+    R, d, Q = 2.68e-3, 0.8e-3, 1e-7
+    centres, normals = np.array([[0, 0, 0], [0.0616, 0, 0]]), np.array([[0, 0, 1.0], [1.0, 0, 0]])
+    pts = es.point_positions(centres, normals, R, d, 100)
+    e = es.coulomb_energy(pts, 100, np.full(200, Q / 100))
+    assert e == pytest.approx(es.COULOMB_K * Q * Q / 0.0616, rel=1e-3)

@@ -15,7 +15,7 @@ PAPER = Path(__file__).resolve().parents[2] / "config" / "paper.yaml"
 # The paper's counts; T6 Fig. 3 reports 198 rings, the 3a x 3a x 3.5a trim of the net gives 195
 # (the nearest trims give 124 or 195; the 3 rings' difference is stated in config/paper.yaml).
 EXPECTED_RINGS = {"fig2_J4": 384, "fig2_T6": 543, "fig3_J4": 162, "fig3_J4_charged": 162,
-                  "fig3_T6": 195, "fig3_T6_charged": 195}
+                  "fig3_T6": 195, "fig3_T6_charged": 195, "T_shape": 192, "ladder": 540}
 
 
 @pytest.fixture(scope="module")

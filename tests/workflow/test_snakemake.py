@@ -21,6 +21,16 @@ scenes:
     protocols:
       compression: {strain: 0.05, rate: 20 cm/s, output_every: 50}
       shear: {strain: 0.05, rate: 20 cm/s, layer: 0.3, output_every: 50}
+  tiny_act:
+    lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
+    effects:
+      contact: {}
+      gravity: {}
+      charge: {model: sites, amount: 50 nC, per: ring}
+    dynamics: {timestep: 1 us, damping: 100 us}
+    settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J}
+    protocols:
+      actuation: {duration: 3 ms, output_every: 50, dump_every: 300}
 """
 
 
@@ -111,3 +121,24 @@ def test_respelling_a_unit_reruns_nothing(workflow_run):
     assert respelled.read_text() != TINY
     proc = snakemake(workflow_run, "--configfile", str(respelled), "-n")
     assert "Nothing to be done" in proc.stdout + proc.stderr, planned_rules(proc)
+
+
+def test_actuation_writes_metrics_times_plot_and_movie(workflow_run):
+    wd = workflow_run
+    stage = wd / "results" / "tiny_act" / "actuation"
+    assert not (wd / "results" / "tiny_act" / "charge").exists()  # charges on in actuation
+    assert "read_data       sites.data add merge group sites" in (stage / "deck.lmp").read_text()
+    summary = json.loads((stage / "summary.json").read_text())
+    assert summary["charge_model"] == "sites" and summary["catenation_intact"] is True
+    assert 0 < summary["actuation_time_s"] <= summary["duration_s"]
+    import pandas as pd
+
+    times = pd.read_csv(stage / "actuation_times.csv").set_index("metric")
+    assert times.loc["rg_m", "change"] > 0  # like charges push the rings apart
+    figures = wd / "results" / "figures"
+    from PIL import Image
+
+    assert (figures / "tiny_act_actuation.png").stat().st_size > 10_000
+    with Image.open(figures / "tiny_act_actuation.gif") as gif:
+        assert gif.n_frames == 11  # frames at 0, 300, ..., 3000 steps
+    assert (wd / "logs" / "tiny_act" / "actuation_analysis.log").exists()

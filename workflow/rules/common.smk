@@ -2,6 +2,7 @@
 from snakemake.utils import validate
 
 from pamflow.config import load_scenes
+from pamflow.scene import MECHANICAL
 from pamflow.stages.runner import STAGE_FILES
 
 # Structure, types and defaults (the same schema pamflow.config uses), then units and
@@ -55,7 +56,7 @@ def stage_settings(stage):
 def stage_threads(stage):
     """LAMMPS OpenMP threads of a stage: config 'threads' for the loading stages, 1 for the
     settle (short, and 1 thread keeps it reproducible)."""
-    return config["threads"] if stage in ("compression", "shear", "charge") else 1
+    return config["threads"] if stage in ("compression", "shear", "charge", "actuation") else 1
 
 
 def all_summaries():
@@ -64,6 +65,7 @@ def all_summaries():
         stage_path(name, protocol, "summary.json")
         for name, scene in SCENES.items()
         for protocol in scene.protocols
+        if protocol in MECHANICAL
     ]
 
 
@@ -85,6 +87,9 @@ def get_final_output():
         out += [stage_path(name, stage, "run.json") for stage in scene.stages]
         for protocol in scene.protocols:
             out.append(f"{RESULTS}/figures/{name}_{protocol}.png")
-            out.append(f"{RESULTS}/figures/{name}_{protocol}_snapshots.png")
+            if protocol == "actuation":
+                out.append(f"{RESULTS}/figures/{name}_actuation.gif")
+            else:
+                out.append(f"{RESULTS}/figures/{name}_{protocol}_snapshots.png")
     out += [f"{RESULTS}/figures/{fig}.png" for fig in config["figures"]]
     return out

@@ -86,7 +86,23 @@ $defs:
     additionalProperties: false
     required: [amount]
     properties:
-      model: {type: string, enum: [points], default: points}
+      model:
+        type: string
+        enum: [points, sites]
+        default: points
+        description: >
+          points: every surface point carries the ring's charge / Np (the paper's model, all
+          pairs within the cutoff); sites: n_sites charges per ring on the circle of radius
+          sqrt(Rm^2 + r^2/2) in the ring plane (matches the surface charge's quadrupole), the
+          surface points keep the contacts (see README, "Charge models", for its error)
+      n_sites:
+        oneOf:
+          - {type: integer, minimum: 3}
+          - {type: string, enum: [auto]}
+        default: auto
+        description: >
+          sites per ring for model sites; auto = 12 (J4) or 18 (T6), the smallest counts whose
+          per-ring force and torque errors stay below 0.5 % on the Fig. 3 cubes
       amount: {$ref: "#/$defs/quantity", description: charge per 'per' unit}
       per: {type: string, enum: [point, ring, total], default: point}
       cutoff: {$ref: "#/$defs/quantity", default: "20 cm"}
@@ -164,6 +180,21 @@ $defs:
       output_every: {type: integer, minimum: 1, default: 100}
       dump_every: {type: integer, minimum: 1, default: 2000}
 
+  actuation:
+    type: object
+    additionalProperties: false
+    description: >
+      electrostatic actuation: the scene's charges switched on in the settled (uncharged)
+      structure, which then moves freely under them, gravity and the floor for 'duration'
+    properties:
+      duration: {$ref: "#/$defs/quantity", default: "20 ms", description: simulated time after switch-on}
+      damping: {$ref: "#/$defs/quantity", description: Langevin TDAMP (default dynamics.damping)}
+      timestep: {$ref: "#/$defs/quantity", description: overrides dynamics.timestep}
+      output_every: {type: integer, minimum: 1, default: 100}
+      dump_every: {type: integer, minimum: 1, default: 1000, description: trajectory frames (the movie)}
+      fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.9,
+                 description: actuation time = time to this fraction of a shape metric's final change}
+
   charging:
     type: object
     additionalProperties: false
@@ -216,8 +247,10 @@ $defs:
       description: {type: string}
       paper:
         type: string
-        enum: [figure2, figure3]
-        description: the paper figure this scene reproduces (its reported values join moduli.csv)
+        enum: [figure2, figure3, T_shape, ladder]
+        description: >
+          the paper figure this scene reproduces (its reported values join moduli.csv), or the
+          paper's actuation scene (T_shape, ladder: its actuation time joins the summary)
       lattice: {$ref: "#/$defs/lattice"}
       effects: {$ref: "#/$defs/effects", default: {contact: {}, gravity: {}}}
       dynamics: {$ref: "#/$defs/dynamics", default: {}}
@@ -231,6 +264,7 @@ $defs:
         properties:
           compression: {$ref: "#/$defs/compression"}
           shear: {$ref: "#/$defs/shear"}
+          actuation: {$ref: "#/$defs/actuation"}
 
 properties:
   analysis:

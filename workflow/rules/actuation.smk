@@ -1,0 +1,78 @@
+# Electrostatic actuation: charges on in the settled structure, free motion, shape metrics.
+rule actuation:
+    input:
+        unpack(stage_inputs("actuation")),
+    output:
+        **stage_outputs("actuation"),
+    log:
+        "logs/{scene}/actuation.log",
+    params:
+        stage="actuation",
+        settings=stage_settings("actuation"),
+    threads: stage_threads("actuation")
+    resources:
+        mem_mb=4000,
+    conda:
+        "../../envs/pamflow.yaml"
+    script:
+        "../../scripts/run_stage.py"
+
+
+rule analyse_actuation:
+    input:
+        thermo=f"{RESULTS}/{{scene}}/actuation/thermo.csv",
+        run=f"{RESULTS}/{{scene}}/actuation/run.json",
+        traj=f"{RESULTS}/{{scene}}/actuation/traj.dcd",
+        data=f"{RESULTS}/{{scene}}/lattice/lattice.data",
+        rings=f"{RESULTS}/{{scene}}/lattice/rings.csv",
+    output:
+        metrics=f"{RESULTS}/{{scene}}/actuation/metrics.csv",
+        times=report(
+            f"{RESULTS}/{{scene}}/actuation/actuation_times.csv",
+            caption="../report/actuation_times.rst",
+            category="Actuation",
+            subcategory="{scene}",
+        ),
+        summary=f"{RESULTS}/{{scene}}/actuation/summary.json",
+    log:
+        "logs/{scene}/actuation_analysis.log",
+    params:
+        analysis=config["analysis"],
+    threads: 1
+    resources:
+        mem_mb=2000,
+    conda:
+        "../../envs/pamflow.yaml"
+    script:
+        "../../scripts/analyse_actuation.py"
+
+
+rule actuation_figures:
+    input:
+        metrics=f"{RESULTS}/{{scene}}/actuation/metrics.csv",
+        times=f"{RESULTS}/{{scene}}/actuation/actuation_times.csv",
+        summary=f"{RESULTS}/{{scene}}/actuation/summary.json",
+        traj=f"{RESULTS}/{{scene}}/actuation/traj.dcd",
+        data=f"{RESULTS}/{{scene}}/lattice/lattice.data",
+    output:
+        plot=report(
+            f"{RESULTS}/figures/{{scene}}_actuation.png",
+            caption="../report/actuation.rst",
+            category="Actuation",
+            subcategory="{scene}",
+        ),
+        movie=report(
+            f"{RESULTS}/figures/{{scene}}_actuation.gif",
+            caption="../report/actuation_movie.rst",
+            category="Actuation",
+            subcategory="{scene}",
+        ),
+    log:
+        "logs/{scene}/actuation_figures.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+    conda:
+        "../../envs/pamflow.yaml"
+    script:
+        "../../scripts/actuation_figures.py"
