@@ -88,7 +88,9 @@ scenes:
       boxes: [[[1, 0, 0], [2, 2, 1]], [[0, 2, 0], [3, 3, 1]]]  # lying flat: stem 1x2, bar 3x1
       R: 6.2 mm
       d: 3.7 mm
-      points: 150
+      # 400 points (1.2 mm apart, ~sigma): with 150 (2.0 mm) a ring slipped through another
+      # between points at ~40 ms under the Coulomb push (the catenation check stopped the stage)
+      points: 400
       mass: 2 g
     effects:
       # floor softer than the compression walls' 1 J: a 2 g ring on a 1 J wall rings at
@@ -99,7 +101,7 @@ scenes:
     dynamics: {timestep: 1 us, damping: 10 us}
     settle: {timestep: 5 us, damping: 10 ms}
     protocols:
-      actuation: {duration: 30 ms, output_every: 50, dump_every: 600}
+      actuation: {duration: 60 ms, output_every: 100, dump_every: 1200}
 
   ladder:
     description: >

@@ -92,7 +92,7 @@ def actuation_figures(scene: Scene, results: Path, plot: Path, movie: Path,
     metrics = pd.read_csv(stage / "metrics.csv")
     times = pd.read_csv(stage / "actuation_times.csv")
     summary = json.loads((stage / "summary.json").read_text())
-    bound = "" if summary["headline_settled"] else " (still changing: a lower bound)"
+    bound = "" if summary["all_settled"] else " (shape still changing: a lower bound)"
     title = (f"{scene.name}: actuation time {summary['actuation_time_s'] * 1e3:.3g} ms{bound}\n"
              f"({summary['headline_metric']}, {summary['fraction']:.0%} of its final change)")
     plot_metrics(metrics, times, plot, title)

@@ -109,7 +109,8 @@ def actuation_analysis_job(smk: Any) -> None:
         log.info("scene %s: actuation time %.4g s (%s, %+.3g relative change%s), paper %.4g s, "
                  "catenation %s", scene.name, out["actuation_time_s"], out["headline_metric"],
                  out["headline_relative_change"],
-                 "" if out["headline_settled"] else ", STILL CHANGING at the end",
+                 "" if out["all_settled"] else "; the shape was STILL CHANGING at the end, so "
+                 "the times are lower bounds: lengthen protocols.actuation.duration",
                  out["paper_actuation_time_s"], "intact" if out["catenation_intact"] else "BROKEN")
 
     _run(smk, job)

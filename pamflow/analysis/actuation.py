@@ -26,6 +26,7 @@ __all__ = [
     "METRIC_COLUMNS",
     "THERMO_COLUMNS",
     "actuation_times",
+    "all_settled",
     "headline",
     "shape_metrics",
 ]
@@ -217,8 +218,8 @@ def actuation_times(
 
 def headline(times: pd.DataFrame) -> pd.Series:
     """The row of :func:`actuation_times` whose metric changed most (largest |relative_change|)
-    among those with a finite actuation time, settled ones first: the time to 90 % of a change
-    that is still going on is only a lower bound (its row says `settled` False)."""
+    among those with a finite actuation time. The time to 90 % of a change that is still going
+    on is only a lower bound: see `all_settled`."""
     _require_columns(times, ("metric", "relative_change", "t_actuation_s"), "actuation times")
     t = pd.to_numeric(times["t_actuation_s"], errors="coerce")
     rel = pd.to_numeric(times["relative_change"], errors="coerce").abs()
@@ -228,11 +229,14 @@ def headline(times: pd.DataFrame) -> pd.Series:
             "no metric has a finite actuation time and relative change: the structure did not "
             "measurably change shape (see the 'note' column)"
         )
-    if "settled" in times:
-        settled = ok & times["settled"].astype(bool).to_numpy()
-        if settled.any():
-            ok = settled
     return times.loc[rel[ok].idxmax()]
+
+
+def all_settled(times: pd.DataFrame) -> bool:
+    """Whether every metric with an actuation time had stopped changing by the end of the
+    run; if not, the actuation times are lower bounds (the shape was still moving)."""
+    t = pd.to_numeric(times["t_actuation_s"], errors="coerce").to_numpy(dtype=float)
+    return bool(times["settled"].astype(bool).to_numpy()[np.isfinite(t)].all())
 
 
 def analyse_actuation(scene: Scene, results: Path, catenation_every: int = 1) -> dict:
@@ -257,6 +261,7 @@ def analyse_actuation(scene: Scene, results: Path, catenation_every: int = 1) ->
         "headline_metric": str(top["metric"]),
         "headline_relative_change": float(top["relative_change"]),
         "headline_settled": bool(top["settled"]),
+        "all_settled": all_settled(times),  # False: the shape still moved at the end
         "fraction": spec.fraction,
         "duration_s": float(metrics["time_s"].iloc[-1]),
         "rings": run["n_rings"],

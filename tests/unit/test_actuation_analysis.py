@@ -12,6 +12,7 @@ from pamflow.analysis.actuation import (
     METRIC_COLUMNS,
     THERMO_COLUMNS,
     actuation_times,
+    all_settled,
     headline,
     shape_metrics,
 )
@@ -197,12 +198,14 @@ def test_headline_ignores_metrics_without_time() -> None:
     assert headline(times)["metric"] == "b"
 
 
-def test_headline_prefers_a_settled_metric() -> None:
-    times = pd.DataFrame({"metric": ["a", "b"], "relative_change": [0.5, -0.2],
-                          "t_actuation_s": [2e-3, 1e-3], "settled": [False, True]})
-    assert headline(times)["metric"] == "b"
-    times["settled"] = False  # none settled: the largest change, flagged by its row
+def test_all_settled_only_when_every_timed_metric_stopped() -> None:
+    times = pd.DataFrame({"metric": ["a", "b", "c"], "relative_change": [0.5, -0.2, 0.0],
+                          "t_actuation_s": [2e-3, 1e-3, float("nan")],
+                          "settled": [False, True, False]})
     assert headline(times)["metric"] == "a"
+    assert all_settled(times) is False
+    times.loc[0, "settled"] = True  # c has no actuation time: it does not count
+    assert all_settled(times) is True
 
 
 def test_headline_without_any_actuation_refused() -> None:
