@@ -3,7 +3,8 @@
 For each scene: build its lattice, run a short piece of its equilibrate deck (contacts,
 gravity, floor, rigid rings) and, for charged scenes, of its charge deck (+ Coulomb on every
 point), time them with LAMMPS' own loop timer, and multiply by the protocol's step count
-(2 legs x strain x height / (rate x dt)). Prints a table; nothing is asserted.
+(2 legs x strain x height / (rate x dt); an actuation: duration / dt). Prints a table; nothing
+is asserted.
 
     python benchmarks/paper_cost.py [--steps 200] [--threads 2] [--scenes fig3_J4 ...]
 """
@@ -21,6 +22,7 @@ from pamflow.config import load_config_file
 from pamflow.lammps.data_file import read_data_atoms
 from pamflow.lammps.run import run_deck
 from pamflow.lattice_files import build_lattice_files
+from pamflow.scene import ActuationSpec
 from pamflow.stages.decks import DECK_BUILDERS
 from pamflow.stages.runner import build_inputs, write_stage_files
 
@@ -44,7 +46,8 @@ def main() -> None:
             rep = build_lattice_files(scene, res / name / "lattice")
             _, _, _, xyz = read_data_atoms(res / name / "lattice" / "lattice.data")
             height = float(xyz[:, 2].max() - xyz[:, 2].min())
-            stages = ["equilibrate"] + (["charge"] if scene.charged else [])
+            # the charged stage timed: charge (loading scenes) or actuation (its own charges)
+            stages = ["equilibrate"] + [st for st in ("charge", "actuation") if st in scene.stages]
             for stage in stages:
                 scene_s = scene.for_stage(stage)  # settle.contact_law in preparation stages
                 out = res / name / stage
@@ -58,8 +61,11 @@ def main() -> None:
                 ms = ms_per_step((out / "log.lammps").read_text())
                 total = 0
                 for proto, spec in scene.protocols.items():
-                    total += int(np.ceil(2 * spec.strain * height
-                                         / (spec.rate * scene.timestep(proto))))
+                    if isinstance(spec, ActuationSpec):
+                        total += int(np.ceil(spec.duration / scene.timestep(proto)))
+                    else:
+                        total += int(np.ceil(2 * spec.strain * height
+                                             / (spec.rate * scene.timestep(proto))))
                 hours = total * ms / 3.6e6
                 print(f"{name:18s} {rep['rings']:5d} {rep['points']:7d} {stage:>11s} "
                       f"{ms:9.3f} {total:15.3g} {hours:11.3g}", flush=True)

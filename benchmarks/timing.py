@@ -9,7 +9,7 @@ def short_deck(text: str, steps: int) -> str:
     """The stage deck with its settle loop / protocol runs replaced by one timed run."""
     lines, out, skipping = text.splitlines(), [], False
     for ln in lines:
-        if ln.startswith("variable        calm equal 0") or ln.startswith("# Protocol geometry"):
+        if ln.startswith(("variable        calm equal 0", "# Protocol geometry", "# Free motion")):
             skipping = True
             out.append(f"run {steps}")
         if ln.startswith("# Final state"):
