@@ -1,5 +1,5 @@
 # CI regression scenes: tiny (a few rings, 40 points), seconds each, covering J4 and T6,
-# compression and shear, uncharged and charged. tests/regression compares their moduli and
+# compression and shear, uncharged and charged (points and sites). tests/regression compares their moduli and
 # hysteresis with tests/regression/reference_moduli.csv; `make regression-reference`
 # regenerates that file on purpose. One LAMMPS thread per stage: bit-reproducible runs.
 
@@ -28,6 +28,16 @@ scenes:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
       charge: {amount: 0.3 nC, per: point}
+    protocols:
+      compression: {strain: 0.05, rate: 20 cm/s, output_every: 20}
+
+  ci_j4_sites:  # the charged J4 with the charge on 12 sites per ring (model sites)
+    <<: *common
+    lattice: {topology: J4, cells: [1, 1, 2], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
+      gravity: {g: 9.81 m/s^2}
+      charge: {model: sites, amount: 0.3 nC, per: point}
     protocols:
       compression: {strain: 0.05, rate: 20 cm/s, output_every: 20}
 
