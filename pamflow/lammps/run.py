@@ -33,6 +33,31 @@ def lmp_executable() -> str:
     return found
 
 
+def mpirun_executable() -> str:
+    """The MPICH `mpirun` that came with the `lammps[mpi]` wheel (beside `lmp`)."""
+    local = Path(lmp_executable()).with_name("mpirun")
+    if local.exists():
+        return str(local)
+    found = shutil.which("mpirun")
+    if found is None:
+        raise FileNotFoundError("MPICH 'mpirun' not found: pip install 'lammps[mpi]'")
+    return found
+
+
+def lammps_command(deck: str, threads: int = 1, ranks: int = 1) -> list[str]:
+    """The command line of one LAMMPS run: `ranks` MPI ranks (the wheel's MPICH, processes
+    forked on this node: a SLURM job step keeps them inside its allocation) each with
+    `threads` OpenMP threads (the OPENMP styles via `-sf omp` when threads > 1)."""
+    if threads < 1 or ranks < 1:
+        raise ValueError(f"threads and ranks must be >= 1 (got {threads}, {ranks})")
+    cmd = [lmp_executable(), "-in", deck, "-log", "log.lammps", "-nocite"]
+    if threads > 1:
+        cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
+    if ranks > 1:
+        cmd = [mpirun_executable(), "-launcher", "fork", "-np", str(ranks)] + cmd
+    return cmd
+
+
 def lammps_version() -> str:
     out = subprocess.run([lmp_executable(), "-h"], capture_output=True, text=True, timeout=60)
     m = re.search(r"Simulator - (.+?)\n", out.stdout)
@@ -50,16 +75,16 @@ def run_deck(
     workdir: Path,
     deck: str = "deck.lmp",
     threads: int = 1,
+    ranks: int = 1,
     scene: str = "?",
     stage: str = "?",
     timeout: float | None = None,
 ) -> RunResult:
-    """Run `lmp -in deck` inside `workdir`; raise StageError with the cause on any failure."""
+    """Run `lmp -in deck` inside `workdir` (on `ranks` MPI ranks x `threads` OpenMP threads);
+    raise StageError with the cause on any failure."""
     env = dict(os.environ)
     env["OMP_NUM_THREADS"] = str(threads)
-    cmd = [lmp_executable(), "-in", deck, "-log", "log.lammps", "-nocite"]
-    if threads > 1:
-        cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
+    cmd = lammps_command(deck, threads, ranks)
     start = time.perf_counter()
     with open(workdir / "lammps.out", "w") as out:
         try:

@@ -145,7 +145,8 @@ def _fail(scene: Scene, stage: str, out: Path, record: dict, cause: str) -> Stag
     return StageError(scene.name, stage, cause + where)
 
 
-def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int) -> dict:
+def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int,
+                   ranks: int = 1) -> dict:
     """Shear to failure, step 1: load (no unloading) up to the configured strain until the
     monitors trip; the max sustainable strain is the strain of the last output before."""
     spec = scene.protocols["shear"]
@@ -161,7 +162,8 @@ def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int) -
     log.info("scene %s: shear to failure, probing up to strain %g", scene.name, spec.strain)
     cause, trip = None, None
     try:
-        run_deck(out, "deck.probe.lmp", threads=threads, scene=scene.name, stage="shear")
+        run_deck(out, "deck.probe.lmp", threads=threads, ranks=ranks, scene=scene.name,
+                 stage="shear")
     except StageError as err:
         cause = err.cause
         trip = health.tripped(_log_text(out))
@@ -189,7 +191,8 @@ def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int) -
 
 
 def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
-                 point: resume.ResumeFrom, threads: int):  # type: ignore[no-untyped-def]
+                 point: resume.ResumeFrom, threads: int,
+                 ranks: int = 1):  # type: ignore[no-untyped-def]
     """Continue an interrupted protocol from its newer checkpoint (the older one if the
     newer cannot be read); return LAMMPS' result and the step the run resumed at."""
     log.info("scene %s, stage %s: resuming from %s", scene.name, stage, point.checkpoint)
@@ -202,8 +205,8 @@ def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
         (out / resume.RESUME_SERIES).unlink(missing_ok=True)
         (out / resume.RESUME_TRAJ).unlink(missing_ok=True)
         try:
-            result = run_deck(out, "deck.resume.lmp", threads=threads, scene=scene.name,
-                              stage=stage)
+            result = run_deck(out, "deck.resume.lmp", threads=threads, ranks=ranks,
+                              scene=scene.name, stage=stage)
         except StageError as err:
             if "restart" in err.cause.lower() and "read" in err.cause.lower():
                 continue  # a torn checkpoint: try the other one
@@ -212,8 +215,10 @@ def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
     raise StageError(scene.name, stage, "no readable checkpoint to resume from")
 
 
-def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict:
-    """Write the deck, run LAMMPS, convert the series, write run.json; return run.json."""
+def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1,
+              ranks: int = 1) -> dict:
+    """Write the deck, run LAMMPS (`ranks` MPI ranks x `threads` OpenMP threads), convert the
+    series, write run.json; return run.json."""
     if stage not in scene.stages:
         raise StageError(scene.name, stage, f"not a stage of this scene ({scene.stages})")
     scene = scene.for_stage(stage)
@@ -223,8 +228,8 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict
     write_stage_files(scene, stage, results, inputs)  # shared by a shear probe and its cycle
     spec = scene.protocols.get(stage)
     if not (isinstance(spec, ShearSpec) and spec.to_failure):
-        return _run(scene, stage, results, out, inputs, threads, None)
-    probe = _probe_failure(scene, inputs, out, threads)
+        return _run(scene, stage, results, out, inputs, threads, None, ranks)
+    probe = _probe_failure(scene, inputs, out, threads, ranks)
     # the cycle replays the probe's loading below its limit; should it still trip (threads > 1
     # are not bit-reproducible), retry at a smaller amplitude
     margins = [spec.failure_margin * f for f in (1.0, 0.8, 0.6)]
@@ -234,7 +239,7 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict
                                           "shear": replace(spec, strain=amplitude)})
         try:
             return _run(trial, stage, results, out, inputs, threads,
-                        probe | {"cycle_strain": amplitude, "cycle_margin": margin})
+                        probe | {"cycle_strain": amplitude, "cycle_margin": margin}, ranks)
         except StageError as err:
             if "health check tripped" not in err.cause or k == len(margins) - 1:
                 raise
@@ -244,7 +249,7 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1) -> dict
 
 
 def _run(scene: Scene, stage: str, results: Path, out: Path, inputs: StageInputs,
-         threads: int, probe: dict | None) -> dict:
+         threads: int, probe: dict | None, ranks: int = 1) -> dict:
     """One LAMMPS run of a stage (fresh or resumed), its checks and its run.json."""
     deck = DECK_BUILDERS[stage](scene, inputs).render()
     (out / "deck.lmp").write_text(deck)
@@ -257,9 +262,10 @@ def _run(scene: Scene, stage: str, results: Path, out: Path, inputs: StageInputs
     try:
         if point is None:
             resume.start_fresh(out, fp)
-            result = run_deck(out, threads=threads, scene=scene.name, stage=stage)
+            result = run_deck(out, threads=threads, ranks=ranks, scene=scene.name, stage=stage)
         else:
-            result, resumed_from = _run_resumed(scene, stage, inputs, out, point, threads)
+            result, resumed_from = _run_resumed(scene, stage, inputs, out, point, threads,
+                                                ranks)
     except StageError as err:
         resume.splice(out)  # keep what the resumed run computed before it failed
         cause = err.cause
@@ -290,6 +296,7 @@ def _run(scene: Scene, stage: str, results: Path, out: Path, inputs: StageInputs
         "python": platform.python_version(),
         "seed": scene.dynamics.seed,
         "threads": threads,
+        "mpi_ranks": ranks,
         "timestep_s": scene.timestep(stage),
         "steps": int(series["step"].iloc[-1]),
         "simulated_time_s": float(series["time_s"].iloc[-1]),
