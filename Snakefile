@@ -25,6 +25,18 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 
 
+# Light rules (analysis, tables, figures) run where snakemake runs, not as cluster jobs.
+localrules:
+    all,
+    analyse,
+    tables,
+    protocol_figure,
+    snapshots,
+    composite_figure,
+    analyse_actuation,
+    actuation_figures,
+
+
 rule all:
     input:
         get_final_output(),

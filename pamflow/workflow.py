@@ -61,13 +61,16 @@ def lattice_job(smk: Any) -> None:
 
 
 def stage_job(smk: Any) -> None:
+    from pamflow.resources import lammps_layout
     from pamflow.stages.runner import run_stage
 
     def job(scene, smk):  # type: ignore[no-untyped-def]
         stage = smk.params.stage
         results = Path(smk.output.run).parent.parent.parent
-        log.info("scene %s: running stage %s with %d thread(s)", scene.name, stage, smk.threads)
-        info = run_stage(scene, stage, results, threads=smk.threads)
+        ranks, threads = lammps_layout(smk.threads, scene, stage)
+        log.info("scene %s: running stage %s on %d core(s): %d MPI rank(s) x %d OpenMP "
+                 "thread(s)", scene.name, stage, smk.threads, ranks, threads)
+        info = run_stage(scene, stage, results, threads=threads, ranks=ranks)
         log.info(
             "scene %s, stage %s: %d steps, %.4g s simulated, %.1f s wall",
             scene.name,

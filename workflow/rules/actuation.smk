@@ -11,7 +11,8 @@ rule actuation:
         settings=stage_settings("actuation"),
     threads: stage_threads("actuation")
     resources:
-        mem_mb=4000,
+        mem_mb=stage_mem_mb("actuation"),
+        runtime=stage_runtime("actuation"),
     conda:
         "../../envs/pamflow.yaml"
     script:

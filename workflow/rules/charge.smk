@@ -11,7 +11,8 @@ rule charge:
         settings=stage_settings("charge"),
     threads: stage_threads("charge")
     resources:
-        mem_mb=4000,
+        mem_mb=stage_mem_mb("charge"),
+        runtime=stage_runtime("charge"),
     conda:
         "../../envs/pamflow.yaml"
     script:

@@ -1,6 +1,7 @@
 # Helpers only: config validation, scene lookup and the file lists rules ask for.
 from snakemake.utils import validate
 
+from pamflow import resources as stage_cost
 from pamflow.config import load_scenes
 from pamflow.scene import MECHANICAL
 from pamflow.stages.runner import STAGE_FILES
@@ -57,6 +58,18 @@ def stage_threads(stage):
     """LAMMPS OpenMP threads of a stage: config 'threads' for the loading stages, 1 for the
     settle (short, and 1 thread keeps it reproducible)."""
     return config["threads"] if stage in ("compression", "shear", "charge", "actuation") else 1
+
+
+def stage_mem_mb(stage):
+    """Memory request (MB) of a stage job, from the scene's size and charge model
+    (pamflow.resources.mem_mb)."""
+    return lambda wildcards: stage_cost.mem_mb(SCENES[wildcards.scene], stage)
+
+
+def stage_runtime(stage):
+    """Wall-time request (minutes) of a stage job: its step count (cap, loading legs or
+    duration) x the measured cost per step, with margin (pamflow.resources.runtime_min)."""
+    return lambda wildcards: stage_cost.runtime_min(SCENES[wildcards.scene], stage)
 
 
 def all_summaries():

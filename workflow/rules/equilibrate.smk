@@ -10,7 +10,8 @@ rule equilibrate:
         settings=stage_settings("equilibrate"),
     threads: stage_threads("equilibrate")
     resources:
-        mem_mb=4000,
+        mem_mb=stage_mem_mb("equilibrate"),
+        runtime=stage_runtime("equilibrate"),
     conda:
         "../../envs/pamflow.yaml"
     script:

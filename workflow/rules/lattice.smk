@@ -17,6 +17,7 @@ rule lattice:
     threads: 1
     resources:
         mem_mb=2000,
+        runtime=30,
     conda:
         "../../envs/pamflow.yaml"
     script:

@@ -10,7 +10,8 @@ rule compression:
         settings=stage_settings("compression"),
     threads: stage_threads("compression")
     resources:
-        mem_mb=4000,
+        mem_mb=stage_mem_mb("compression"),
+        runtime=stage_runtime("compression"),
     conda:
         "../../envs/pamflow.yaml"
     script:
@@ -29,7 +30,8 @@ rule shear:
         settings=stage_settings("shear"),
     threads: stage_threads("shear")
     resources:
-        mem_mb=4000,
+        mem_mb=stage_mem_mb("shear"),
+        runtime=stage_runtime("shear"),
     conda:
         "../../envs/pamflow.yaml"
     script:
