@@ -77,3 +77,12 @@ def run_chain(results, config, stages=None):
 @pytest.fixture
 def tiny_config() -> dict[str, Any]:
     return make_config()
+
+
+@pytest.fixture(scope="session")
+def ci_moduli(tmp_path_factory):
+    """The moduli of one local run of config/ci.yaml (snakemake --cores 2), shared by the
+    regression test and the SLURM executor test."""
+    from pamflow.regression import run_ci_config
+
+    return run_ci_config(tmp_path_factory.mktemp("ci"))

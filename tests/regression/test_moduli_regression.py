@@ -7,15 +7,11 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
-from pamflow.regression import REFERENCE, compare, run_ci_config
+from pamflow.regression import REFERENCE, compare
 
 pytestmark = pytest.mark.workflow
 
-
-@pytest.fixture(scope="module")
-def ci_moduli(tmp_path_factory):
-    return run_ci_config(tmp_path_factory.mktemp("ci"))
-
+# ci_moduli (tests/conftest.py): one local run of config/ci.yaml, shared with the SLURM test
 
 def test_ci_moduli_match_the_reference(ci_moduli):
     problems = compare(ci_moduli, pd.read_csv(REFERENCE))
