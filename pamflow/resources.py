@@ -113,10 +113,11 @@ def mem_mb(scene: Scene, stage: str, size: SceneSize | None = None) -> int:
 
 
 # Fastest way to spend a stage job's cores, measured on the 162-ring J4 cube on 2 cores
-# (README "Running on a cluster", `python benchmarks/parallel_cost.py`): MPI ranks (the
-# wheel's MPICH) beat OpenMP threads uncharged (rigid integration, which -sf omp does not
-# thread well) and charged with sites (Coulomb + neighbour rebuilds).
-FASTEST = {"uncharged": "ranks", "charged": "ranks"}
+# (README "Running on a cluster", `python benchmarks/parallel_cost.py`, best of 3, quiet
+# machine): uncharged, 1 rank x 2 threads 0.92 ms/step, 2 ranks x 1 thread 0.95 (1 x 1:
+# 1.35): a tie, threads kept; charged with 12 sites per ring, 2 x 1 9.8 ms/step against
+# 1 x 2 11.9 (1 x 1: 15.7): ranks.
+FASTEST = {"uncharged": "threads", "charged": "ranks"}
 
 
 def lammps_layout(cores: int, scene: Scene, stage: str) -> tuple[int, int]:

@@ -97,3 +97,10 @@ def test_lammps_command_line():
     assert Path(cmd[cmd.index("-np") + 2]).name == "lmp"
     with pytest.raises(ValueError):
         lammps_command("deck.lmp", threads=0)
+
+
+def test_layout_follows_the_measurement(paper):
+    cube, charged = paper["fig3_J4"], paper["fig3_J4_charged"]
+    assert r.lammps_layout(2, cube, "compression") == (1, 2)  # OpenMP: a tie, kept
+    assert r.lammps_layout(2, charged, "compression") == (2, 1)  # MPI: 18 % faster
+    assert r.lammps_layout(2, charged, "equilibrate") == (1, 2)  # charges not on yet
