@@ -18,27 +18,12 @@ import tempfile
 from dataclasses import replace
 from pathlib import Path
 
-from timing import ms_per_step, short_deck  # benchmarks/timing.py
+from timing import time_stage  # benchmarks/timing.py
 
 from pamflow.config import AUTO_SITES, load_config_file
-from pamflow.lammps.run import run_deck
 from pamflow.lattice_files import build_lattice_files
-from pamflow.scene import Scene
-from pamflow.stages.decks import DECK_BUILDERS
-from pamflow.stages.runner import build_inputs, write_stage_files
 
 REPO = Path(__file__).resolve().parent.parent
-
-
-def time_stage(scene: Scene, stage: str, res: Path, steps: int, threads: int) -> float:
-    scene_s = scene.for_stage(stage)
-    out = res / scene.name / stage
-    out.mkdir(parents=True, exist_ok=True)
-    inp = build_inputs(scene_s, stage, res)
-    write_stage_files(scene_s, stage, res, inp)
-    (out / "deck.lmp").write_text(short_deck(DECK_BUILDERS[stage](scene_s, inp).render(), steps))
-    run_deck(out, threads=threads, scene=scene.name, stage=stage)
-    return ms_per_step((out / "log.lammps").read_text())
 
 
 def main() -> None:

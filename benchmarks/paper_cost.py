@@ -16,15 +16,12 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-from timing import ms_per_step, short_deck  # benchmarks/timing.py
+from timing import time_stage  # benchmarks/timing.py
 
 from pamflow.config import load_config_file
 from pamflow.lammps.data_file import read_data_atoms
-from pamflow.lammps.run import run_deck
 from pamflow.lattice_files import build_lattice_files
 from pamflow.scene import ActuationSpec
-from pamflow.stages.decks import DECK_BUILDERS
-from pamflow.stages.runner import build_inputs, write_stage_files
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -49,16 +46,8 @@ def main() -> None:
             # the charged stage timed: charge (loading scenes) or actuation (its own charges)
             stages = ["equilibrate"] + [st for st in ("charge", "actuation") if st in scene.stages]
             for stage in stages:
-                scene_s = scene.for_stage(stage)  # settle.contact_law in preparation stages
-                out = res / name / stage
-                out.mkdir(parents=True)
-                inp = build_inputs(scene_s, stage, res)
                 steps = args.steps if stage == "equilibrate" else max(5, args.steps // 20)
-                deck = short_deck(DECK_BUILDERS[stage](scene_s, inp).render(), steps)
-                (out / "deck.lmp").write_text(deck)
-                write_stage_files(scene_s, stage, res, inp)
-                run_deck(out, threads=args.threads, scene=name, stage=stage)
-                ms = ms_per_step((out / "log.lammps").read_text())
+                ms = time_stage(scene, stage, res, steps, args.threads)
                 total = 0
                 for proto, spec in scene.protocols.items():
                     if isinstance(spec, ActuationSpec):

@@ -3,6 +3,12 @@
 from __future__ import annotations
 
 import re
+from pathlib import Path
+
+from pamflow.lammps.run import run_deck
+from pamflow.scene import Scene
+from pamflow.stages.decks import DECK_BUILDERS
+from pamflow.stages.runner import build_inputs, write_stage_files
 
 
 def short_deck(text: str, steps: int) -> str:
@@ -24,3 +30,17 @@ def ms_per_step(log: str) -> float:
     m = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", log)
     t, n = m[-1]
     return 1e3 * float(t) / int(n)
+
+
+def time_stage(scene: Scene, stage: str, res: Path, steps: int, threads: int = 1,
+               ranks: int = 1) -> float:
+    """ms/step of `steps` steps of the scene's real `stage` deck, run in res/<scene>/<stage>
+    from the files earlier stages left there (the lattice must exist)."""
+    scene_s = scene.for_stage(stage)  # settle.contact_law in preparation stages
+    out = res / scene.name / stage
+    out.mkdir(parents=True, exist_ok=True)
+    inp = build_inputs(scene_s, stage, res)
+    write_stage_files(scene_s, stage, res, inp)
+    (out / "deck.lmp").write_text(short_deck(DECK_BUILDERS[stage](scene_s, inp).render(), steps))
+    run_deck(out, threads=threads, ranks=ranks, scene=scene.name, stage=stage)
+    return ms_per_step((out / "log.lammps").read_text())
