@@ -53,6 +53,12 @@ class ChargeSpec:
     ring_map: dict[int, float] = field(default_factory=dict)  # 1-based ring id -> factor
     n_sites: int = 0  # charge sites per ring (model "sites"; 0 for "points")
 
+    def ring_charge(self, points_per_ring: int, n_rings: int) -> float:
+        """Charge of one ring (C) before its ring_map factor: `amount` per point, ring or
+        the whole structure."""
+        return {"point": self.amount * points_per_ring, "ring": self.amount,
+                "total": self.amount / n_rings}[self.per]
+
 
 @dataclass(frozen=True)
 class Dynamics:

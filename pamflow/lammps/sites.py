@@ -50,9 +50,7 @@ def ring_charges(scene: Scene, n_rings: int) -> np.ndarray:
     """Charge of every ring (C): the scene's amount per point/ring/total, times its ring_map."""
     q = scene.charge
     assert q is not None
-    per_ring = {"point": q.amount * scene.lattice.points, "ring": q.amount,
-                "total": q.amount / n_rings}[q.per]
-    charges = np.full(n_rings, per_ring)
+    charges = np.full(n_rings, q.ring_charge(scene.lattice.points, n_rings))
     for ring, factor in q.ring_map.items():
         charges[ring - 1] *= factor
     return charges

@@ -157,10 +157,9 @@ def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
 
 def point_charge(scene: Scene, n_rings: int) -> float:
     """Charge on one point before any per-ring factor (C)."""
-    q = scene.charge
-    assert q is not None
+    assert scene.charge is not None
     npts = scene.lattice.points
-    return {"point": q.amount, "ring": q.amount / npts, "total": q.amount / (npts * n_rings)}[q.per]
+    return scene.charge.ring_charge(npts, n_rings) / npts
 
 
 def _charges(deck: Deck, scene: Scene, inp: StageInputs) -> None:
