@@ -22,26 +22,24 @@ FAIL_MARK = "PAMFLOW_FAIL"
 DONE_MARK = "PAMFLOW_DONE"
 
 
-def lmp_executable() -> str:
-    """The `lmp` launcher of the environment running pamflow (it sets the MPICH loader path)."""
-    local = Path(sys.executable).with_name("lmp")
+def _beside_or_on_path(name: str, beside: Path, what: str) -> str:
+    local = beside.with_name(name)
     if local.exists():
         return str(local)
-    found = shutil.which("lmp")
+    found = shutil.which(name)
     if found is None:
-        raise FileNotFoundError("LAMMPS 'lmp' not found: pip install 'lammps[mpi]'")
+        raise FileNotFoundError(f"{what} '{name}' not found: pip install 'lammps[mpi]'")
     return found
+
+
+def lmp_executable() -> str:
+    """The `lmp` launcher of the environment running pamflow (it sets the MPICH loader path)."""
+    return _beside_or_on_path("lmp", Path(sys.executable), "LAMMPS")
 
 
 def mpirun_executable() -> str:
     """The MPICH `mpirun` that came with the `lammps[mpi]` wheel (beside `lmp`)."""
-    local = Path(lmp_executable()).with_name("mpirun")
-    if local.exists():
-        return str(local)
-    found = shutil.which("mpirun")
-    if found is None:
-        raise FileNotFoundError("MPICH 'mpirun' not found: pip install 'lammps[mpi]'")
-    return found
+    return _beside_or_on_path("mpirun", Path(lmp_executable()), "MPICH")
 
 
 def lammps_command(deck: str, threads: int = 1, ranks: int = 1) -> list[str]:
