@@ -23,6 +23,7 @@ include: "workflow/rules/mechanics.smk"
 include: "workflow/rules/actuation.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/study.smk"
 
 
 # Light rules (analysis, tables, figures) run where snakemake runs, not as cluster jobs.
@@ -35,6 +36,7 @@ localrules:
     composite_figure,
     analyse_actuation,
     actuation_figures,
+    accuracy_cost,
 
 
 rule all:

@@ -132,3 +132,61 @@ figures:
   figure3:
     J4: {uncharged: j4_cell, charged: j4_charged}
     T6: {uncharged: t6_layer, charged: t6_charged}
+
+# Numerics presets (config/README.md, "Presets"): a scene picks one with `preset: <name>`;
+# its settings replace the scene's values for the keys it lists. They change numerics only
+# (timestep, charge model, cutoff), never the physics a scene defines (geometry, contact,
+# charge, TDAMP, rate). Errors and costs measured by `snakemake --cores 2 accuracy_cost`.
+presets:
+  paper:
+    description: the paper's numerics (Fig. 2 compression timestep 0.1 us, every point charged)
+    set: {dynamics.timestep: 0.1 us, effects.charge.model: points}
+  balanced:
+    description: 10x the paper's timestep, 12 (J4) / 18 (T6) charge sites per ring
+    set: {dynamics.timestep: 1 us, effects.charge.model: sites, effects.charge.n_sites: auto}
+  fast:
+    description: 20x the paper's timestep, 6 charge sites per ring, 5 cm Coulomb cutoff
+    set: {dynamics.timestep: 2 us, effects.charge.model: sites, effects.charge.n_sites: 6,
+          effects.charge.cutoff: 5 cm}
+
+# The accuracy-cost study (`snakemake --cores 2 accuracy_cost`, results/study/): the demo
+# cells below under the paper's loading physics (TDAMP 10 us, 1 cm/s), one knob at a time,
+# the most accurate setting of each sweep first; then the presets side by side.
+study:
+  protocol: compression
+  threads: 1
+  set: {dynamics.damping: 10 us, protocols.compression.rate: 1 cm/s}
+  presets: [paper, balanced, fast]
+  sweeps:
+    j4_cell:
+      timestep: {key: dynamics.timestep, values: [0.1 us, 0.25 us, 0.5 us, 1 us, 2 us]}
+      points: {key: lattice.points, values: [150, 100, 60, 40, 30]}
+      rate: {key: protocols.compression.rate, values: [0.25 cm/s, 0.5 cm/s, 1 cm/s, 2 cm/s, 5 cm/s]}
+      settle:
+        # 100 ms never settled: KE per ring stuck at 3.6e-9 J after 4e6 steps (measured)
+        labels: [10us, 100us, 1ms, 10ms]
+        values:
+          - {settle.damping: 10 us, settle.timestep: 1 us, settle.max_steps: 20000000}
+          - {settle.damping: 100 us, settle.timestep: 5 us, settle.max_steps: 4000000}
+          - {settle.damping: 1 ms}
+          - {settle.damping: 10 ms}
+    t6_layer:
+      timestep: {key: dynamics.timestep, values: [0.1 us, 0.25 us, 0.5 us, 1 us, 2 us]}
+      rate: {key: protocols.compression.rate, values: [0.25 cm/s, 0.5 cm/s, 1 cm/s, 2 cm/s, 5 cm/s]}
+    j4_charged:
+      charge:
+        labels: [points, sites24, sites12, sites8, sites6, sites4]
+        values:
+          - {effects.charge.model: points}
+          - {effects.charge.model: sites, effects.charge.n_sites: 24}
+          - {effects.charge.model: sites, effects.charge.n_sites: 12}
+          - {effects.charge.model: sites, effects.charge.n_sites: 8}
+          - {effects.charge.model: sites, effects.charge.n_sites: 6}
+          - {effects.charge.model: sites, effects.charge.n_sites: 4}
+      cutoff:
+        labels: [20cm, 5cm, 2cm, 1cm]
+        values:
+          - {effects.charge.model: sites, effects.charge.cutoff: 20 cm}
+          - {effects.charge.model: sites, effects.charge.cutoff: 5 cm}
+          - {effects.charge.model: sites, effects.charge.cutoff: 2 cm}
+          - {effects.charge.model: sites, effects.charge.cutoff: 1 cm}

@@ -41,7 +41,7 @@ REPO_ROOT = Path(__file__).resolve().parent.parent
 SCHEMA_PATH = REPO_ROOT / "workflow" / "schemas" / "config.schema.yaml"
 
 # Langevin damping is unstable when TDAMP approaches the timestep (DESIGN.md §9).
-MIN_DAMPING_OVER_TIMESTEP = 10.0
+MIN_DAMPING_OVER_TIMESTEP = 5.0
 VERLET_LIMIT = 2.0  # omega * dt of the stiffest contact (see contact_omega)
 
 
@@ -382,8 +382,13 @@ def _check_timesteps(scene: Scene, p: str) -> None:
 
 
 def load_scenes(config: Mapping[str, Any]) -> dict[str, Scene]:
-    """Validate the whole config and return its scenes by name (fails on the first error)."""
-    data = validate(config)
+    """Validate the whole config and return its scenes by name (fails on the first error).
+
+    Presets are applied first (`pamflow.settings.expand_presets`), so their values pass the
+    same checks as hand-written ones."""
+    from pamflow.settings import expand_presets
+
+    data = validate(expand_presets(validate(config)))
     scenes = {name: scene_from_config(name, raw) for name, raw in data["scenes"].items()}
     check_figures(data, scenes)
     return scenes

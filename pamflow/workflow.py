@@ -11,8 +11,8 @@ import traceback
 from pathlib import Path
 from typing import Any
 
-from pamflow.config import load_scenes
 from pamflow.errors import PamflowError
+from pamflow.study import all_scenes
 
 log = logging.getLogger("pamflow")
 
@@ -33,7 +33,7 @@ def _setup_logging(logfile: str | None) -> None:
 def _run(smk: Any, job) -> None:  # type: ignore[no-untyped-def]
     _setup_logging(smk.log[0] if smk.log else None)
     try:
-        scene = load_scenes(smk.config)[smk.wildcards.scene]
+        scene = all_scenes(smk.config)[smk.wildcards.scene]
         job(scene, smk)
     except PamflowError as exc:
         log.error("%s", exc)
@@ -144,7 +144,7 @@ def figure_job(smk: Any) -> None:
         if kind in ("figure2", "figure3"):
             getattr(figures, kind)(smk.params.selection, results, out)
         else:
-            scene = load_scenes(smk.config)[smk.wildcards.scene]
+            scene = all_scenes(smk.config)[smk.wildcards.scene]
             fn = figures.protocol_figure if kind == "protocol" else figures.snapshots_figure
             fn(scene, smk.wildcards.protocol, results, out)
         log.info("wrote %s", out)
@@ -162,3 +162,23 @@ def tables_job(smk: Any) -> None:
     stiff = stiffening_table(moduli, smk.params.figure3)
     stiff.to_csv(smk.output.stiffening, index=False)
     log.info("moduli.csv: %d rows; stiffening.csv: %d rows", len(moduli), len(stiff))
+
+
+def study_job(smk: Any) -> None:
+    """Tables and figures of the accuracy-cost study from its runs' outputs."""
+    from pamflow.analysis.study import preset_table, study_table
+    from pamflow.plots.study import plot_error_vs_time, plot_pareto
+
+    _setup_logging(smk.log[0] if smk.log else None)
+    try:
+        results = Path(smk.output.settings).parent.parent
+        table = study_table(smk.params.plan["points"], results, smk.params.plan["protocol"])
+        table.to_csv(smk.output.settings, index=False)
+        preset_table(table).to_csv(smk.output.presets, index=False)
+        plot_error_vs_time(table, Path(smk.output.error_vs_time))
+        plot_pareto(table, Path(smk.output.pareto))
+        log.info("study: %d settings in %d runs -> %s", len(table), table["run"].nunique(),
+                 Path(smk.output.settings).parent)
+    except PamflowError as exc:
+        log.error("%s", exc)
+        raise SystemExit(1) from None

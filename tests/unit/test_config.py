@@ -69,9 +69,11 @@ def test_timestep_not_positive():
 
 
 def test_timestep_too_close_to_damping():
-    refuse(
-        make_config(**{"dynamics.timestep": "20 us"}), "scenes.tiny.dynamics.damping", "unstable"
-    )
+    """dt > TDAMP/5 is refused (dt = TDAMP/5 was measured accurate: README, "Accuracy and
+    cost")."""
+    refuse(make_config(**{"dynamics.timestep": "5 us", "dynamics.damping": "24 us"}),
+           "scenes.tiny.dynamics.damping", "unstable")
+    load_scenes(make_config(**{"dynamics.timestep": "5 us", "dynamics.damping": "25 us"}))
 
 
 def test_unknown_effect():

@@ -6,6 +6,8 @@ rule actuation:
         **stage_outputs("actuation"),
     log:
         "logs/{scene}/actuation.log",
+    benchmark:
+        stage_benchmark("actuation")
     params:
         stage="actuation",
         settings=stage_settings("actuation"),

@@ -6,6 +6,8 @@ rule charge:
         **stage_outputs("charge"),
     log:
         "logs/{scene}/charge.log",
+    benchmark:
+        stage_benchmark("charge")
     params:
         stage="charge",
         settings=stage_settings("charge"),

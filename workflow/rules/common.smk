@@ -5,20 +5,26 @@ from pamflow import resources as stage_cost
 from pamflow.config import load_scenes
 from pamflow.scene import MECHANICAL
 from pamflow.stages.runner import STAGE_FILES
+from pamflow.study import plan_study, study_scenes
 
 # Structure, types and defaults (the same schema pamflow.config uses), then units and
 # physics, both before any job is scheduled: a bad value stops here with its key path.
 validate(config, schema="../schemas/config.schema.yaml")
 SCENES = load_scenes(config)
+# The accuracy-cost study's runs (config 'study'): scenes of their own, run by the same
+# rules, asked for only by the accuracy_cost target.
+STUDY = plan_study(config)
+STUDY_RUNS = study_scenes(config, STUDY)
+ALL_SCENES = SCENES | STUDY_RUNS
 RESULTS = config.get("results", "results")
 
 
 wildcard_constraints:
-    scene="|".join(sorted(SCENES)) or "NONE",
+    scene="|".join(sorted(ALL_SCENES)) or "NONE",
 
 
 def scene_of(wildcards):
-    return SCENES[wildcards.scene]
+    return ALL_SCENES[wildcards.scene]
 
 
 def stage_path(scene, stage, name):
@@ -34,7 +40,7 @@ def stage_inputs(stage):
     """Input function: the lattice, and the restart of the stage this one starts from."""
 
     def inputs(wildcards):
-        scene = SCENES[wildcards.scene]
+        scene = ALL_SCENES[wildcards.scene]
         files = {
             "data": stage_path(wildcards.scene, "lattice", "lattice.data"),
             "rings": stage_path(wildcards.scene, "lattice", "rings.csv"),
@@ -51,25 +57,36 @@ def stage_inputs(stage):
 def stage_settings(stage):
     """Params of a stage rule: the scene values it depends on, so that editing one reruns
     the stages that use it (Snakemake's params rerun trigger) and nothing else."""
-    return lambda wildcards: SCENES[wildcards.scene].stage_settings(stage)
+    return lambda wildcards: ALL_SCENES[wildcards.scene].stage_settings(stage)
 
 
 def stage_threads(stage):
-    """LAMMPS OpenMP threads of a stage: config 'threads' for the loading stages, 1 for the
-    settle (short, and 1 thread keeps it reproducible)."""
-    return config["threads"] if stage in ("compression", "shear", "charge", "actuation") else 1
+    """LAMMPS cores of a stage: config 'threads' for the loading stages, 1 for the settle
+    (short, and 1 thread keeps it reproducible); study runs use study.threads throughout."""
+
+    def threads(wildcards):
+        if wildcards.scene in STUDY_RUNS:
+            return config["study"]["threads"]
+        return config["threads"] if stage in ("compression", "shear", "charge", "actuation") else 1
+
+    return threads
+
+
+def stage_benchmark(stage):
+    """Snakemake's benchmark file of a stage job (wall and CPU time, memory)."""
+    return f"{RESULTS}/{{scene}}/{stage}/benchmark.tsv"
 
 
 def stage_mem_mb(stage):
     """Memory request (MB) of a stage job, from the scene's size and charge model
     (pamflow.resources.mem_mb)."""
-    return lambda wildcards: stage_cost.mem_mb(SCENES[wildcards.scene], stage)
+    return lambda wildcards: stage_cost.mem_mb(ALL_SCENES[wildcards.scene], stage)
 
 
 def stage_runtime(stage):
     """Wall-time request (minutes) of a stage job: its step count (cap, loading legs or
     duration) x the measured cost per step, with margin (pamflow.resources.runtime_min)."""
-    return lambda wildcards: stage_cost.runtime_min(SCENES[wildcards.scene], stage)
+    return lambda wildcards: stage_cost.runtime_min(ALL_SCENES[wildcards.scene], stage)
 
 
 def all_summaries():
@@ -106,3 +123,18 @@ def get_final_output():
                 out.append(f"{RESULTS}/figures/{name}_{protocol}_snapshots.png")
     out += [f"{RESULTS}/figures/{fig}.png" for fig in config["figures"]]
     return out
+
+
+def study_inputs(wildcards):
+    """Everything the accuracy_cost tables read: per run, the protocol's summary, each
+    stage's run.json and benchmark, and the settle's series."""
+    if STUDY is None:
+        raise ValueError("the accuracy_cost target needs a 'study' section in the config")
+    files = []
+    for name in sorted(STUDY.runs):
+        scene = STUDY_RUNS[name]
+        files.append(stage_path(name, STUDY.protocol, "summary.json"))
+        files.append(stage_path(name, "equilibrate", "thermo.csv"))
+        for stage in scene.preparation_stages + [STUDY.protocol]:
+            files += [stage_path(name, stage, "run.json"), stage_path(name, stage, "benchmark.tsv")]
+    return files

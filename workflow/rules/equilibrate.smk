@@ -5,6 +5,8 @@ rule equilibrate:
         **stage_outputs("equilibrate"),
     log:
         "logs/{scene}/equilibrate.log",
+    benchmark:
+        stage_benchmark("equilibrate")
     params:
         stage="equilibrate",
         settings=stage_settings("equilibrate"),

@@ -5,6 +5,8 @@ rule compression:
         **stage_outputs("compression"),
     log:
         "logs/{scene}/compression.log",
+    benchmark:
+        stage_benchmark("compression")
     params:
         stage="compression",
         settings=stage_settings("compression"),
@@ -25,6 +27,8 @@ rule shear:
         **stage_outputs("shear"),
     log:
         "logs/{scene}/shear.log",
+    benchmark:
+        stage_benchmark("shear")
     params:
         stage="shear",
         settings=stage_settings("shear"),

@@ -231,6 +231,69 @@ $defs:
           steps between the two alternating checkpoint restarts (checkpoint.a/.b.restart) a
           stage keeps in its folder; after a trip or a crash the newer one is the last good state
 
+  settings:
+    type: object
+    description: >
+      dotted scene keys -> values, e.g. {dynamics.timestep: 1 us, effects.charge.model: sites};
+      each replaces the value at that path of a scene
+    propertyNames: {pattern: "^[a-z_]+(\\.[a-z_]+)+$"}
+
+  preset:
+    type: object
+    additionalProperties: false
+    required: [set]
+    properties:
+      description: {type: string}
+      set: {$ref: "#/$defs/settings"}
+
+  knob:
+    type: object
+    additionalProperties: false
+    required: [values]
+    properties:
+      key: {type: string, pattern: "^[a-z_]+(\\.[a-z_]+)+$",
+            description: the dotted scene key this knob sets (omit when values are settings maps)}
+      values:
+        type: array
+        minItems: 2
+        description: >
+          the settings of the sweep, the most accurate first (the errors are measured against
+          it); a value is one value of 'key', or a settings map of several keys
+      labels:
+        type: array
+        items: {type: string, pattern: "^[A-Za-z0-9._+-]+$"}
+        description: names of the values in run names and plots (default from the values)
+
+  study:
+    type: object
+    additionalProperties: false
+    required: [sweeps]
+    properties:
+      protocol: {type: string, enum: [compression, shear], default: compression}
+      threads:
+        type: integer
+        minimum: 1
+        default: 1
+        description: >
+          LAMMPS threads of every study run (1: bit-reproducible, and the fastest for tiny
+          scenes; the study runs two jobs side by side on 2 cores)
+      set:
+        $ref: "#/$defs/settings"
+        default: {}
+        description: settings applied to every study run (the physics the study holds fixed)
+      presets:
+        type: array
+        items: {type: string}
+        default: []
+        description: presets run on every reference scene (their errors against the first)
+      sweeps:
+        type: object
+        description: "reference scene name -> {knob name -> knob}"
+        additionalProperties:
+          type: object
+          additionalProperties: {$ref: "#/$defs/knob"}
+          propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+
   charge_pair:
     type: object
     additionalProperties: false
@@ -245,6 +308,11 @@ $defs:
     required: [lattice]
     properties:
       description: {type: string}
+      preset:
+        type: string
+        description: >
+          name of a numerics preset from the top-level 'presets'; its settings replace the
+          scene's own values for the keys it lists (config/README.md, "Presets")
       paper:
         type: string
         enum: [figure2, figure3, T_shape, ladder]
@@ -303,6 +371,13 @@ properties:
     minProperties: 1
     additionalProperties: {$ref: "#/$defs/scene"}
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+  presets:
+    type: object
+    default: {}
+    additionalProperties: {$ref: "#/$defs/preset"}
+    propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+    description: named bundles of numerical settings (timestep, charge model, ...) a scene can pick
+  study: {$ref: "#/$defs/study"}
   results: {type: string, default: results}
   threads:
     type: integer

@@ -1,0 +1,126 @@
+"""Tables of the accuracy-cost study: each setting's results, cost and error.
+
+The error of a setting is measured against the first (most accurate) setting of its sweep,
+for the modulus, the peak stress and the hysteresis; the time is what Snakemake's
+`benchmark:` file recorded for the stage the setting acts on (the settle for settle.*
+settings, the loading cycle otherwise) and for the whole chain of the run.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from pamflow.study import PRESET_KNOB
+
+# Results compared between settings: summary-row column -> error column.
+COMPARED = {"modulus_MPa": "err_modulus", "peak_stress_MPa": "err_peak_stress",
+            "hysteresis_kJ_m3": "err_hysteresis"}
+SETTLE_COMPARED = {"settle_height_m": "err_settle_height", "settle_pe_J": "err_settle_pe"}
+
+
+def read_benchmark(path: Path) -> dict[str, float]:
+    """Wall seconds, CPU seconds and peak memory of one Snakemake benchmark file."""
+    row = pd.read_csv(path, sep="\t").iloc[-1]
+    return {"wall_s": float(row["s"]), "cpu_s": float(row["cpu_time"]),
+            "max_rss_mb": float(row["max_rss"]) if row["max_rss"] != "-" else float("nan")}
+
+
+def _stages(run_dir: Path, protocol: str) -> list[str]:
+    return [s for s in ("equilibrate", "charge", protocol) if (run_dir / s / "run.json").exists()]
+
+
+def run_row(results: Path, run: str, protocol: str) -> dict[str, Any]:
+    """What one study run measured: the protocol's summary row, the settle's final state,
+    steps and benchmark times per stage."""
+    run_dir = Path(results) / run
+    summary = json.loads((run_dir / protocol / "summary.json").read_text())["row"]
+    row: dict[str, Any] = {k: summary[k] for k in (*COMPARED, "modulus_r2", "loss_ratio",
+                                                   "catenation_intact")}
+    settle = pd.read_csv(run_dir / "equilibrate" / "thermo.csv").iloc[-1]
+    row["settle_height_m"] = float(settle["zmax_m"] - settle["zmin_m"])
+    row["settle_pe_J"] = float(settle["pe_J"])
+    total_wall = total_cpu = 0.0
+    for stage in _stages(run_dir, protocol):
+        info = json.loads((run_dir / stage / "run.json").read_text())
+        bench = read_benchmark(run_dir / stage / "benchmark.tsv")
+        key = "protocol" if stage == protocol else stage
+        row[f"{key}_steps"] = int(info["steps"])
+        row[f"{key}_timestep_s"] = float(info["timestep_s"])
+        row[f"{key}_wall_s"] = bench["wall_s"]
+        row[f"{key}_cpu_s"] = bench["cpu_s"]
+        total_wall += bench["wall_s"]
+        total_cpu += bench["cpu_s"]
+    row["total_wall_s"] = total_wall
+    row["total_cpu_s"] = total_cpu
+    return row
+
+
+def _relative(values: pd.Series, ref: float) -> pd.Series:
+    if not np.isfinite(ref) or ref == 0:
+        return pd.Series(np.nan, index=values.index)
+    return (values - ref).abs() / abs(ref)
+
+
+def study_table(points: list[dict[str, Any]], results: Path, protocol: str) -> pd.DataFrame:
+    """One row per study point (reference scene, knob, setting) with results, times and
+    relative errors against the sweep's first setting."""
+    cache: dict[str, dict[str, Any]] = {}
+    rows = []
+    for p in points:
+        if p["run"] not in cache:
+            cache[p["run"]] = run_row(results, p["run"], protocol)
+        settings = p.get("settings", {})
+        acts_on = "equilibrate" if settings and all(k.startswith("settle.")
+                                                    for k in settings) else "protocol"
+        row = {"reference": p["reference"], "knob": p["knob"], "label": p["label"],
+               "order": p["order"], "run": p["run"], "acts_on": acts_on,
+               "settings": json.dumps(settings, default=str)} | cache[p["run"]]
+        row["knob_wall_s"] = row[f"{acts_on}_wall_s"]
+        rows.append(row)
+    table = pd.DataFrame(rows)
+    for column in [*COMPARED.values(), *SETTLE_COMPARED.values()]:
+        table[column] = np.nan
+    for _, group in table.groupby(["reference", "knob"], sort=False):
+        ref = group.loc[group["order"].idxmin()]
+        for value, err in (COMPARED | SETTLE_COMPARED).items():
+            table.loc[group.index, err] = _relative(group[value], float(ref[value]))
+        table.loc[group.index, "speedup_knob"] = float(ref["knob_wall_s"]) / group["knob_wall_s"]
+        table.loc[group.index, "speedup_protocol"] = (float(ref["protocol_wall_s"])
+                                                      / group["protocol_wall_s"])
+    table["err_max"] = table[list(COMPARED.values())].max(axis=1)
+    return table
+
+
+def preset_table(table: pd.DataFrame) -> pd.DataFrame:
+    """The presets' rows: results, errors against the first preset and speed-ups per
+    strain cycle (the protocol stage) and per whole chain."""
+    rows = table[table["knob"] == PRESET_KNOB].copy()
+    if rows.empty:
+        return rows
+    for ref_name, group in rows.groupby("reference", sort=False):
+        ref = group.loc[group["order"].idxmin()]
+        rows.loc[group.index, "speedup_total"] = float(ref["total_wall_s"]) / group["total_wall_s"]
+        rows.loc[group.index, "compared_with"] = ref["label"]
+        del ref_name
+    keep = ["reference", "label", "compared_with", "modulus_MPa", "peak_stress_MPa",
+            "hysteresis_kJ_m3", "err_modulus", "err_peak_stress", "err_hysteresis",
+            "protocol_timestep_s", "protocol_steps", "protocol_wall_s", "speedup_protocol",
+            "total_wall_s", "speedup_total", "catenation_intact", "run"]
+    return rows[keep].rename(columns={"label": "preset"})
+
+
+def pareto_front(time: np.ndarray, error: np.ndarray) -> np.ndarray:
+    """Indices of the settings no other setting beats in both time and error (ascending
+    time): the cheapest way to each accuracy."""
+    order = np.argsort(time, kind="stable")
+    front, best = [], np.inf
+    for i in order:
+        if np.isfinite(error[i]) and error[i] < best:
+            front.append(int(i))
+            best = error[i]
+    return np.array(front, dtype=int)

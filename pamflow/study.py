@@ -1,0 +1,168 @@
+"""The accuracy-cost study: which runs a config's `study` section asks for.
+
+Each reference scene is varied one knob at a time (a sweep: the most accurate value first)
+and run once per preset. A run is an ordinary scene (named study_<scene>_<knob>_<label>)
+that goes through the same rules as any other; runs that come out identical after the
+settings are applied (a knob value equal to the scene's own) are simulated once and shared.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+from pamflow.config import load_scenes, scene_from_config, validate
+from pamflow.errors import ConfigError
+from pamflow.scene import Scene
+from pamflow.settings import apply_settings, expand_presets
+
+PRESET_KNOB = "preset"  # the knob name of the preset comparison
+
+
+@dataclass(frozen=True)
+class StudyPoint:
+    """One setting of one knob of one reference scene, and the run that measures it."""
+
+    reference: str  # the reference scene's name
+    knob: str  # knob name, or PRESET_KNOB
+    label: str  # the setting's name
+    order: int  # position in the sweep; 0 is the most accurate (the errors' reference)
+    run: str  # name of the scene that is run for it
+    settings: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class StudyPlan:
+    protocol: str
+    threads: int
+    points: list[StudyPoint]
+    runs: dict[str, dict[str, Any]]  # run name -> raw scene config (settings applied)
+
+    def as_params(self) -> dict[str, Any]:
+        """What the accuracy_cost rule needs (Snakemake params: plain data)."""
+        return {"protocol": self.protocol, "points": [asdict(p) for p in self.points]}
+
+
+def _label(value: Any) -> str:
+    text = re.sub(r"\s+", "", str(value)).replace("/", "_")
+    if not re.fullmatch(r"[A-Za-z0-9._+-]+", text):
+        raise ValueError(text)
+    return text
+
+
+def _run_name(reference: str, knob: str, label: str) -> str:
+    return f"study_{reference}_{knob}_{label.replace('.', 'p').replace('+', '')}"
+
+
+def _canonical(raw: Mapping[str, Any], presets: Mapping[str, Any]) -> str:
+    """The run's scene in SI as text: equal text, equal simulation (so `n_sites: auto` and
+    12 on a J4 ring, or '1 cm/s' and '10 mm/s', are one run)."""
+    data = validate(expand_presets({"scenes": {"x": dict(raw)}, "presets": dict(presets)}))
+    scene = asdict(scene_from_config("x", data["scenes"]["x"]))
+    return json.dumps({k: v for k, v in scene.items() if k not in ("name", "description")},
+                      sort_keys=True, default=str)
+
+
+def plan_study(config: Mapping[str, Any]) -> StudyPlan | None:
+    """The study's runs and points, or None when the config has no `study` section."""
+    data = validate(config)
+    study = data.get("study")
+    if not study:
+        return None
+    presets = data.get("presets", {})
+    base_scenes = expand_presets(data)["scenes"]
+    protocol = study["protocol"]
+    points: list[StudyPoint] = []
+    runs: dict[str, dict[str, Any]] = {}
+    by_text: dict[str, str] = {}
+
+    def add(reference: str, knob: str, label: str, order: int, raw: dict[str, Any],
+            settings: dict[str, Any], where: str) -> None:
+        name = _run_name(reference, knob, label)
+        try:
+            text = _canonical(raw, presets)
+        except ConfigError as exc:
+            raise ConfigError(where, f"gives an invalid scene: {exc}") from None
+        run = by_text.setdefault(text, name)
+        if run == name:
+            runs[name] = raw
+        points.append(StudyPoint(reference, knob, label, order, run, settings))
+
+    for reference, knobs in study["sweeps"].items():
+        where = f"study.sweeps.{reference}"
+        if reference not in base_scenes:
+            raise ConfigError(where, f"no scene named '{reference}' (scenes: "
+                                     f"{', '.join(sorted(base_scenes))})")
+        scene_raw = base_scenes[reference]
+        if protocol not in scene_raw.get("protocols", {}):
+            raise ConfigError(where, f"scene '{reference}' has no {protocol} protocol, which "
+                                     "the study measures")
+        base = apply_settings({k: v for k, v in scene_raw.items() if k != "preset"},
+                              study["set"], "study.set")
+        base["description"] = f"accuracy-cost study run of scene '{reference}'"
+        for knob, spec in knobs.items():
+            kw = f"{where}.{knob}"
+            labels = spec.get("labels")
+            values = spec["values"]
+            if labels is not None and len(labels) != len(values):
+                raise ConfigError(f"{kw}.labels", f"{len(labels)} labels for "
+                                                  f"{len(values)} values")
+            if len(set(labels or [])) != len(labels or []):
+                raise ConfigError(f"{kw}.labels", "labels must differ from each other")
+            for i, value in enumerate(values):
+                if isinstance(value, Mapping):
+                    settings = dict(value)
+                elif "key" in spec:
+                    settings = {spec["key"]: value}
+                else:
+                    raise ConfigError(f"{kw}.values.{i}", "give the knob's 'key', or make "
+                                                          "each value a settings map")
+                if labels is not None:
+                    label = labels[i]
+                else:
+                    try:
+                        label = _label(value)
+                    except ValueError:
+                        raise ConfigError(f"{kw}.labels", "give labels: the values do not "
+                                                          "make names") from None
+                add(reference, knob, label, i, apply_settings(base, settings, f"{kw}.values.{i}"),
+                    settings, f"{kw}.values.{i}")
+        for i, preset in enumerate(study["presets"]):
+            pw = f"study.presets.{i}"
+            if preset not in presets:
+                raise ConfigError(pw, f"no preset named '{preset}' (presets: "
+                                      f"{', '.join(sorted(presets)) or 'none defined'})")
+            add(reference, PRESET_KNOB, preset, i, base | {"preset": preset},
+                dict(presets[preset]["set"]), pw)
+    labels_seen: dict[tuple[str, str], set[str]] = {}
+    for p in points:
+        seen = labels_seen.setdefault((p.reference, p.knob), set())
+        if p.label in seen:
+            raise ConfigError(f"study.sweeps.{p.reference}.{p.knob}",
+                              f"two values have the label '{p.label}'; give distinct labels")
+        seen.add(p.label)
+    return StudyPlan(protocol=protocol, threads=study["threads"], points=points, runs=runs)
+
+
+def study_scenes(config: Mapping[str, Any], plan: StudyPlan | None = None) -> dict[str, Scene]:
+    """The study's runs as scenes (empty without a study)."""
+    plan = plan if plan is not None else plan_study(config)
+    if plan is None:
+        return {}
+    data = validate(expand_presets(validate({"scenes": plan.runs,
+                                             "presets": dict(config.get("presets") or {})})))
+    return {name: scene_from_config(name, raw) for name, raw in data["scenes"].items()}
+
+
+def all_scenes(config: Mapping[str, Any]) -> dict[str, Scene]:
+    """The config's scenes and the study's runs: every scene a stage rule may be asked for."""
+    scenes = load_scenes(config)
+    runs = study_scenes(config)
+    clash = sorted(set(scenes) & set(runs))
+    if clash:
+        raise ConfigError(f"scenes.{clash[0]}", "the name is taken by a study run; rename "
+                                                 "the scene (study runs are study_<scene>_...)")
+    return scenes | runs

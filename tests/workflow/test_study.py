@@ -1,0 +1,73 @@
+"""`snakemake accuracy_cost` end to end on a tiny study: runs, benchmarks, tables, plots."""
+
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+
+from tests.workflow.test_snakemake import snakemake
+
+pytestmark = pytest.mark.workflow
+
+STUDY = """
+scenes:
+  cell:
+    lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
+    dynamics: {timestep: 1 us, damping: 100 us}
+    settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J}
+    protocols:
+      compression: {strain: 0.04, rate: 20 cm/s, output_every: 20}
+presets:
+  fine: {set: {dynamics.timestep: 0.5 us}}
+  same: {set: {dynamics.timestep: 1 us}}
+study:
+  set: {protocols.compression.rate: 40 cm/s}
+  presets: [fine, same]
+  sweeps:
+    cell:
+      timestep: {key: dynamics.timestep, values: [0.5 us, 1 us]}
+      settle:
+        labels: [20ms, 5ms]
+        values: [{settle.damping: 20 ms}, {settle.damping: 5 ms}]
+"""
+
+
+@pytest.fixture(scope="module")
+def study_run(tmp_path_factory):
+    wd = tmp_path_factory.mktemp("study")
+    (wd / "study.yaml").write_text(STUDY)
+    proc = snakemake(wd, "--configfile", str(wd / "study.yaml"), "accuracy_cost")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return wd
+
+
+def test_tables_plots_and_shared_runs(study_run):
+    out = study_run / "results" / "study"
+    table = pd.read_csv(out / "settings.csv")
+    assert len(table) == 6  # 2 timesteps + 2 settles + 2 presets
+    # 0.5 us = preset fine; 1 us = preset same = settle 20 ms (the scene's own): 3 runs
+    assert table["run"].nunique() == 3
+    for run in table["run"].unique():
+        for stage in ("equilibrate", "compression"):
+            assert (study_run / "results" / run / stage / "benchmark.tsv").exists()
+    first = table[table["order"] == 0]
+    assert (first["err_modulus"] == 0).all() and (first["err_hysteresis"] == 0).all()
+    assert (table["protocol_wall_s"] > 0).all()
+    assert (table["protocol_timestep_s"].isin([0.5e-6, 1e-6])).all()
+    # the settle knob is timed on the settle and compares the settled state
+    settle = table[table["knob"] == "settle"]
+    assert (settle["acts_on"] == "equilibrate").all()
+    assert settle["err_settle_height"].notna().all()
+    presets = pd.read_csv(out / "presets.csv")
+    assert list(presets["preset"]) == ["fine", "same"]
+    assert presets["speedup_protocol"].iloc[1] > 1.0  # twice the timestep, fewer steps
+    for png in ("error_vs_time.png", "pareto.png"):
+        assert (out / png).stat().st_size > 10_000
+
+
+def test_the_main_target_does_not_run_the_study(study_run):
+    proc = snakemake(study_run, "--configfile", str(study_run / "study.yaml"), "-n")
+    assert proc.returncode == 0
+    text = proc.stdout + proc.stderr
+    assert "scene=cell" in text  # the default target plans the config's own scene ...
+    assert "scene=study_" not in text  # ... and none of the study's runs
