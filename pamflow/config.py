@@ -31,6 +31,7 @@ from pamflow.scene import (
     HealthSpec,
     LatticeSpec,
     Protocol,
+    QuasistaticSpec,
     Scene,
     SettleSpec,
     ShearSpec,
@@ -216,6 +217,17 @@ def _actuation(spec: Mapping[str, Any], pp: str, charged: bool) -> ActuationSpec
     )
 
 
+def _quasistatic(spec: Mapping[str, Any], pp: str, output_every: int) -> QuasistaticSpec:
+    return QuasistaticSpec(
+        increments=int(spec["increments"]),
+        ke_per_ring=_qpos(spec, "ke_per_ring", "energy", pp),
+        calm_checks=int(spec["calm_checks"]),
+        check_every=int(spec.get("check_every", output_every)),
+        max_steps=int(spec["max_steps"]),
+        damping=_qpos(spec, "damping", "time", pp) if "damping" in spec else None,
+    )
+
+
 def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
     """Build one Scene from its validated, default-filled config section."""
     p = f"scenes.{name}"
@@ -300,7 +312,9 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
             dump_every=spec["dump_every"],
         )
         if proto == "compression":
-            protocols[proto] = CompressionSpec(**common)
+            qs = _quasistatic(spec["quasistatic"], f"{pp}.quasistatic", spec["output_every"]) \
+                if "quasistatic" in spec else None
+            protocols[proto] = CompressionSpec(**common, quasistatic=qs)
         else:
             protocols[proto] = ShearSpec(direction=spec["direction"], layer=spec["layer"],
                                          to_failure=bool(spec["to_failure"]),
@@ -358,9 +372,12 @@ def _check_timesteps(scene: Scene, p: str) -> None:
         dt = scene.timestep(stage)
         damping = scene.damping(stage)
         if damping < MIN_DAMPING_OVER_TIMESTEP * dt:
+            own = stage not in PREPARATION_STAGES and \
+                getattr(scene.protocols[stage], "damping", None) is not None
             key = (f"{p}.settle.damping" if stage in PREPARATION_STAGES else
-                   f"{p}.protocols.actuation.damping" if stage == "actuation"
-                   and scene.protocols[stage].damping is not None else f"{p}.dynamics.damping")
+                   f"{p}.protocols.actuation.damping" if stage == "actuation" and own else
+                   f"{p}.protocols.compression.quasistatic.damping" if stage == "compression"
+                   and own else f"{p}.dynamics.damping")
             raise ConfigError(
                 key,
                 f"damping time {damping:.3g} s is less than {MIN_DAMPING_OVER_TIMESTEP:g} x the "

@@ -88,12 +88,30 @@ class ChargingSpec:
 
 
 @dataclass(frozen=True)
+class QuasistaticSpec:
+    """A compression in small strain steps, each relaxed before its state is sampled."""
+
+    increments: int  # strain steps per leg
+    ke_per_ring: float  # J: relaxed below this ...
+    calm_checks: int  # ... for this many consecutive checks
+    check_every: int  # steps between checks
+    max_steps: int  # relaxation cap per increment: the stage fails past it
+    damping: float | None = None  # Langevin TDAMP, s (None: dynamics.damping)
+
+
+@dataclass(frozen=True)
 class CompressionSpec:
     strain: float
     rate: float  # m/s
     timestep: float | None
     output_every: int
     dump_every: int
+    quasistatic: QuasistaticSpec | None = None  # None: the continuous cycle
+
+    @property
+    def damping(self) -> float | None:
+        """Langevin TDAMP of the stage, s (None: dynamics.damping)."""
+        return self.quasistatic.damping if self.quasistatic is not None else None
 
 
 @dataclass(frozen=True)
@@ -210,5 +228,7 @@ class Scene:
                      "charging": asdict(self.charging)}
         if stage in PROTOCOLS:
             settings[stage] = asdict(self.protocols[stage])
+            if settings[stage].get("quasistatic", 0) is None:  # continuous: params as before
+                del settings[stage]["quasistatic"]
         return settings
 

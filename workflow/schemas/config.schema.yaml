@@ -157,6 +157,25 @@ $defs:
       timestep: {$ref: "#/$defs/quantity", description: overrides dynamics.timestep}
       output_every: {type: integer, minimum: 1, default: 100}
       dump_every: {type: integer, minimum: 1, default: 2000}
+      quasistatic: {$ref: "#/$defs/quasistatic"}
+
+  quasistatic:
+    type: object
+    additionalProperties: false
+    description: >
+      quasi-static compression: the strain in 'increments' steps per leg, the top wall moved
+      at 'rate' and then held until the sample is at rest; the stress is sampled only in the
+      relaxed states (absent: one continuous cycle at constant speed)
+    properties:
+      increments: {type: integer, minimum: 2, default: 20, description: strain steps per leg}
+      ke_per_ring: {$ref: "#/$defs/quantity", default: "1e-12 J",
+                    description: relaxed when the kinetic energy per ring is below this}
+      calm_checks: {type: integer, minimum: 1, default: 2, description: consecutive checks below threshold}
+      check_every: {type: integer, minimum: 1,
+                    description: steps between relaxation checks (default the protocol's output_every)}
+      max_steps: {type: integer, minimum: 1, default: 200000,
+                  description: relaxation cap per increment; the stage fails if it is reached}
+      damping: {$ref: "#/$defs/quantity", description: Langevin TDAMP (default dynamics.damping)}
 
   shear:
     type: object
