@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pamflow import __version__
 from pamflow.lammps import effects as fx
 from pamflow.lammps.deck import Deck, num
-from pamflow.scene import ActuationSpec, CompressionSpec, Scene, ShearSpec
+from pamflow.scene import ActuationSpec, CompressionSpec, QuasistaticSpec, Scene, ShearSpec
 from pamflow.stages.resume import ResumeFrom
 
 FAIL_MARK = "PAMFLOW_FAIL"
@@ -244,6 +244,8 @@ def _protocol_measure(deck: Deck, resume: ResumeFrom | None = None) -> None:
 def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     spec = scene.protocols["compression"]
     assert isinstance(spec, CompressionSpec)
+    if spec.quasistatic is not None:
+        return quasistatic_compression_deck(scene, inp)
     c = scene.contact
     dt = scene.timestep("compression")
     deck = Deck(
@@ -311,6 +313,156 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         "variable        leg equal -1",
         "run             $(2*v_nleg) upto",
     )
+    fx.finish_block(deck)
+    return deck
+
+
+def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: bool) -> None:
+    """One leg of a quasi-static compression: `increments` x (move, hold, relax, sample).
+
+    LAMMPS loops: the increment loop `k<leg>` holds the relaxation loop `chunk`, which either
+    jumps out when calm or runs out (then FAIL_MARK and exit code 3)."""
+    name = "load" if loading else "unload"
+    k = f"k{name}"
+    n = qs.increments
+    thr = num(qs.ke_per_ring)
+    chunks = max(1, -(-qs.max_steps // qs.check_every))
+    # wall target after increment k: down k*dz (loading), up to (n-k)*dz below ztop0 (unloading)
+    start, target = (f"v_ztop0-(v_{k}-1)*v_dz", f"v_ztop0-v_{k}*v_dz") if loading else \
+        (f"v_ztop0-({n}-v_{k}+1)*v_dz", f"v_ztop0-({n}-v_{k})*v_dz")
+    # at constant speed until the target, then there (LAMMPS has no max/min of two numbers)
+    move = "ternary(v_zmove>v_ztarget,v_zmove,v_ztarget)" if loading else \
+        "ternary(v_zmove<v_ztarget,v_zmove,v_ztarget)"
+    sign = "-" if loading else "+"
+    what = "Loading" if loading else "Unloading"
+    deck.add(
+        f"{what}: {n} increments of strain {spec.strain / n:.10g} "
+        + ("down" if loading else "back up") + ". Each increment:\n"
+        f"  1. move the top wall by dz at {num(spec.rate)} m/s ({'down' if loading else 'up'}; "
+        "it stops at the target, ${nmove} steps in all),\n"
+        "  2. hold it there (position frozen with $(...)) and relax in chunks of "
+        f"{qs.check_every} steps until KE per ring < {thr} J\n"
+        f"     for {qs.calm_checks} checks in a row; fail after {qs.max_steps} steps "
+        "(an unrelaxed state is never reported as quasi-static),\n"
+        f"  3. sample: one more {spec.output_every}-step chunk with v_sample = 1; its series "
+        "row is the relaxed state\n"
+        "     (v_relaxed = 1 if KE per ring is still below the threshold there; "
+        "otherwise relax again)",
+        f"variable        leg equal {1 if loading else -1}",
+        f"variable        {k} loop {n}",
+        f"label           qs_{name}_step",
+        f"variable        zstart equal $({start})",
+        f"variable        ztarget equal $({target})",
+        "variable        s0 equal $(step)",
+        f"variable        zmove equal v_zstart{sign}v_rate*dt*(step-v_s0)",
+        f"variable        ztop equal {move}",
+        "run             ${nmove} post no",
+        "variable        ztop equal $(v_ztarget)",
+        "variable        calm equal 0",
+        f"label           qs_{name}_relax",
+        f"variable        chunk loop {chunks}",
+        f"  run           {qs.check_every} post no",
+        f'  if "${{ke_ring}} < {thr}" then '
+        '"variable calm equal $(v_calm+1)" else "variable calm equal 0"',
+        f'  if "${{calm}} >= {qs.calm_checks}" then "jump SELF qs_{name}_calm"',
+        "next            chunk",
+        f"jump            SELF qs_{name}_relax",
+        f'print           "{FAIL_MARK} quasi-static compression did not relax: {what.lower()} '
+        f'increment ${{{k}}} of {n} still has KE per ring ${{ke_ring}} J > {thr} J after '
+        f'{qs.max_steps} steps (step $(step)); raise quasistatic.max_steps or ke_per_ring"',
+        "quit            3",
+        f"label           qs_{name}_calm",
+        "variable        sample equal 1",
+        f"run             {spec.output_every} post no",
+        "variable        sample equal 0",
+        f'if "${{ke_ring}} >= {thr}" then "variable calm equal 0" "jump SELF qs_{name}_relax"',
+        f'print           "PAMFLOW_RELAXED {name} increment ${{{k}}} step $(step) '
+        'strain $(v_strain) stress $(v_stress) ke_ring ${ke_ring}"',
+        "variable        chunk delete",
+        f"next            {k}",
+        f"jump            SELF qs_{name}_step",
+    )
+
+
+def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
+    """The compression in small strain steps, each relaxed before its state is sampled.
+
+    With a strong Langevin drag (small TDAMP) the stress of a continuous cycle is partly
+    drag on the moving rings; in a relaxed state the rings are at rest and the wall force is
+    the structure's alone. No mid-loop resume: the runner starts an interrupted quasi-static
+    stage from scratch."""
+    spec = scene.protocols["compression"]
+    assert isinstance(spec, CompressionSpec) and spec.quasistatic is not None
+    if inp.resume is not None:
+        raise ValueError("a quasi-static compression cannot resume from a checkpoint (its "
+                         "increment loops do not restart mid-way); run the stage from scratch")
+    qs = spec.quasistatic
+    c = scene.contact
+    dt = scene.timestep("compression")
+    n = qs.increments
+    deck = Deck(
+        _header(
+            scene,
+            "compression",
+            f"Quasi-static loading-unloading cycle to strain {spec.strain:g} in {n} increments "
+            f"per leg, each moved at {num(spec.rate)} m/s and relaxed to KE per ring < "
+            f"{num(qs.ke_per_ring)} J; stress sampled in the relaxed states (v_relaxed = 1).",
+        )
+    )
+    _common(deck, scene, inp, restart=True)
+    fx.timestep_block(deck, dt)
+    _protocol_measure(deck)
+    deck.add(
+        "Top wall: starts one wall sigma above the highest point (no first-step kick), moves\n"
+        f"down in {n} increments of dz = strain*h0/{n} and back up the same way; the bottom "
+        "wall stays at z = 0",
+        f"variable        rate equal {num(spec.rate)}",
+        f"variable        ztop0 equal $(v_zmax0+{num(c.wall_sigma)})",
+        f"variable        dz equal $({spec.strain / n:.10g}*v_h0)",
+        # steps per move, rounded up to whole output intervals (the wall stops at its target)
+        f"variable        nmove equal $(ceil(v_dz/(v_rate*dt)/{spec.output_every})*"
+        f"{spec.output_every})",
+        "variable        ztop equal v_ztop0",
+        "variable        disp equal v_ztop0-v_ztop",
+        "variable        strain equal v_disp/v_h0",
+    )
+    fx.gravity_block(deck, scene)
+    wall = fx.floor_block(deck, scene, top_variable="ztop")
+    fx.rigid_block(deck, scene, scene.damping("compression"), scene.dynamics.seed + 2)
+    _ke_variable(deck, inp.n_rings)
+    deck.add(
+        "Stress on the top wall: compressive force / footprint at protocol start (Pa)",
+        "variable        t equal time",
+        f"variable        fwall equal f_{wall}[2]  # force of the sample on the top wall, up",
+        "variable        stress equal v_fwall/v_area0",
+        "variable        leg equal 1",
+    )
+    deck.add(
+        "Relaxed states: while the wall moves, or the rings still move, the wall force holds\n"
+        "drag and inertia; only the sample taken after an increment relaxed is the structure's\n"
+        "quasi-static stress. v_relaxed = 1 marks that row (the analysis keeps only those)",
+        "variable        sample equal 0",
+        f"variable        relaxed equal v_sample*(v_ke_ring<{num(qs.ke_per_ring)})",
+    )
+    series, traj = _outputs(inp)
+    fx.series_block(
+        deck,
+        spec.output_every,
+        ["v_t", "v_leg", "v_ztop", "v_strain", "v_fwall", "v_stress", f"f_{wall}[1]",
+         "v_ke_ring", "v_relaxed"],
+        series,
+    )
+    fx.health_block(deck, scene, spec.output_every, dt)
+    fx.trajectory_block(deck, spec.dump_every, traj)
+    deck.add(
+        "Protocol geometry, for the analysis",
+        'print           """{"h0": ${h0}, "area0": ${area0}, "zmin0": ${zmin0}, '
+        '"zmax0": ${zmax0}, "ztop0": ${ztop0}, "quasistatic": true, '
+        f'"increments": {n}, "dz": ${{dz}}, "steps_per_move": ${{nmove}}, '
+        '"timestep": $(dt)}""" file protocol.json',
+    )
+    _qs_leg(deck, spec, qs, loading=True)
+    _qs_leg(deck, spec, qs, loading=False)
     fx.finish_block(deck)
     return deck
 

@@ -24,6 +24,7 @@ COLUMNS = {
     "v_ftop": "force_N",
     "v_fnorm": "normal_force_N",
     "v_stress": "stress_Pa",
+    "v_relaxed": "relaxed",  # quasi-static compression: 1 in the relaxed-state samples
     "v_xmin": "xmin_m",
     "v_xmax": "xmax_m",
     "v_ymin": "ymin_m",
