@@ -35,6 +35,7 @@ UNLOADING = "unloading"
 # Columns a thermo table must have for a stress-strain curve (both compression and shear).
 _THERMO_COLUMNS = ("step", "time_s", "leg", "strain", "stress_Pa")
 _CURVE_COLUMNS = ("strain", "stress_Pa", "branch", "time_s")
+RELAXED = "relaxed"  # quasi-static compression: 1 in the rows sampled in a relaxed state
 
 # Strains are computed as displacement / height, so a sample meant to sit exactly at the fit
 # limit can land a few ulps above it; this relative slack keeps "inclusive" meaning inclusive.
@@ -62,10 +63,22 @@ def stress_strain(thermo: pd.DataFrame) -> pd.DataFrame:
     "loading" for ``leg == 1`` and "unloading" for ``leg == -1``. Refuses non-finite values,
     unknown leg codes and a leg sequence other than one loading leg then at most one unloading
     leg, because any of those means the run is not a single clean cycle.
+
+    A quasi-static compression's table has a ``relaxed`` column: the curve is then its first
+    row (the start state, strain 0) and the rows with ``relaxed == 1`` only; the others were
+    taken while the wall or the rings moved (drag and inertia in the stress).
     """
     _require_columns(thermo, _THERMO_COLUMNS, "thermo table")
     if len(thermo) == 0:
         raise AnalysisError("thermo table has no rows")
+    if RELAXED in thermo.columns:
+        flag = pd.to_numeric(thermo[RELAXED], errors="coerce").to_numpy(dtype=float)
+        keep = flag == 1.0
+        keep[0] = True
+        if keep.sum() < 2:
+            raise AnalysisError("quasi-static thermo table has no relaxed rows (column "
+                                f"'{RELAXED}' is never 1)")
+        thermo = thermo[keep].reset_index(drop=True)
 
     steps = thermo["step"].to_numpy()
     numeric: dict[str, np.ndarray] = {}
@@ -155,7 +168,8 @@ def fit_modulus(curve: pd.DataFrame, strain_max: float = 0.02) -> ModulusFit:
     if n < 3:
         raise AnalysisError(
             f"modulus fit needs at least 3 loading points with strain <= {strain_max:g}, "
-            f"found {n}; use a smaller thermo output interval or a larger strain_max"
+            f"found {n}; use a smaller thermo output interval (quasi-static: more "
+            "increments) or a larger strain_max"
         )
     dx = x - x.mean()
     sxx = float(dx @ dx)
