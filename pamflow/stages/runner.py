@@ -258,6 +258,14 @@ def _run(scene: Scene, stage: str, results: Path, out: Path, inputs: StageInputs
                     "limits": health.limits(scene, scene.timestep(stage))}
     fp = resume.fingerprint(deck, out / inputs.source)
     point = resume.resume_point(out, stage, fp)
+    spec = scene.protocols.get(stage)
+    if point is not None and getattr(spec, "quasistatic", None) is not None:
+        # its increment loops cannot restart mid-way: the deck would redo the whole cycle
+        # from the checkpoint's state with the start geometry of the first attempt
+        log.warning("scene %s, stage %s: quasi-static compression interrupted at %s; "
+                    "restarting from scratch (no mid-loop resume)", scene.name, stage,
+                    point.checkpoint)
+        point = None
     resumed_from = None
     try:
         if point is None:
