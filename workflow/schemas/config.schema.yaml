@@ -168,8 +168,9 @@ $defs:
       relaxed states (absent: one continuous cycle at constant speed)
     properties:
       increments: {type: integer, minimum: 2, default: 20, description: strain steps per leg}
-      ke_per_ring: {$ref: "#/$defs/quantity", default: "1e-12 J",
-                    description: relaxed when the kinetic energy per ring is below this}
+      ke_per_ring: {$ref: "#/$defs/quantity", default: "1e-10 J",
+                    description: "relaxed when the kinetic energy per ring is below this (the
+                      settle default: relaxed states as calm as the settled start state)"}
       calm_checks: {type: integer, minimum: 1, default: 2, description: consecutive checks below threshold}
       check_every: {type: integer, minimum: 1,
                     description: steps between relaxation checks (default the protocol's output_every)}
