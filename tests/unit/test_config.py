@@ -162,3 +162,47 @@ def test_timestep_past_the_wall_stability_limit_names_the_settle_timestep():
     assert err.value.key == "scenes.tiny.settle.timestep"
     assert "wall_epsilon" in err.value.reason
     load_scenes(make_config(**{"lattice.mass": "1 g", "effects.contact.wall_epsilon": "0.1 J"}))
+
+
+QS = "protocols.compression.quasistatic"
+
+
+def test_quasistatic_defaults_are_filled():
+    spec = load_scenes(make_config(**{QS: {}}))["tiny"].protocols["compression"]
+    qs = spec.quasistatic
+    assert qs is not None
+    assert qs.increments == 20 and qs.calm_checks == 2 and qs.max_steps == 200000
+    assert qs.ke_per_ring == pytest.approx(1e-10)
+    assert qs.check_every == spec.output_every  # default: the protocol's output interval
+    assert qs.damping is None and spec.damping is None  # dynamics.damping
+
+
+def test_continuous_compression_has_no_quasistatic_and_unchanged_params():
+    scene = load_scenes(make_config())["tiny"]
+    assert scene.protocols["compression"].quasistatic is None
+    # Snakemake params of a continuous compression are what they were before the key existed
+    assert "quasistatic" not in scene.stage_settings("compression")["compression"]
+
+
+def test_quasistatic_damping_is_the_stage_damping():
+    scene = load_scenes(make_config(**{QS: {"damping": "1 ms", "check_every": 200}}))["tiny"]
+    assert scene.damping("compression") == pytest.approx(1e-3)
+    assert scene.damping("shear") == pytest.approx(scene.dynamics.damping)
+    assert scene.protocols["compression"].quasistatic.check_every == 200
+
+
+def test_quasistatic_needs_two_increments():
+    refuse(make_config(**{QS: {"increments": 1}}),
+           "scenes.tiny.protocols.compression.quasistatic.increments", "minimum")
+
+
+def test_quasistatic_damping_too_close_to_the_timestep():
+    refuse(make_config(**{QS: {"damping": "5 us"}}),
+           "scenes.tiny.protocols.compression.quasistatic.damping", "unstable")
+
+
+def test_quasistatic_bad_threshold_refused():
+    refuse(make_config(**{QS: {"ke_per_ring": "0 J"}}),
+           "scenes.tiny.protocols.compression.quasistatic.ke_per_ring", "> 0")
+    refuse(make_config(**{QS: {"ke_per_ring": "1 mm"}}),
+           "scenes.tiny.protocols.compression.quasistatic.ke_per_ring", "")

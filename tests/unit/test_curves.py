@@ -12,6 +12,7 @@ import pytest
 from scipy import stats
 
 from pamflow.analysis.curves import (
+    AnalysisError,
     ModulusFit,
     fit_modulus,
     hysteresis,
@@ -298,3 +299,33 @@ def test_summarize_flat_row(protocol: str) -> None:
     assert row["onset_strain"] == pytest.approx(0.1 * eps_max)
     assert all(not (isinstance(v, float) and math.isnan(v)) for v in row.values())
     pd.DataFrame([row])  # one CSV row
+
+
+def test_quasistatic_table_keeps_the_first_row_and_the_relaxed_rows() -> None:
+    # loading in 4 increments of 0.01, each: moving rows (drag in the stress), then one
+    # relaxed row on the line E*strain; unloading back the same way
+    strains, stresses, legs, flags = [0.0], [0.0], [1], [0]
+    for leg, targets in ((1, [0.01, 0.02, 0.03, 0.04]), (-1, [0.03, 0.02, 0.01, 0.0])):
+        for target in targets:
+            strains += [target - leg * 0.005, target, target]
+            stresses += [E * target + 5e4 * leg, E * target + 1e3, E * target]
+            legs += [leg] * 3
+            flags += [0, 0, 1]
+    n = len(strains)
+    thermo = pd.DataFrame({"step": np.arange(n) * EVERY, "time_s": np.arange(n) * EVERY * DT,
+                           "leg": legs, "strain": strains, "stress_Pa": stresses,
+                           "ke_per_ring_J": np.full(n, 1e-12), "relaxed": flags})
+    curve = stress_strain(thermo)
+    assert len(curve) == 1 + 8
+    assert curve["strain"].tolist() == pytest.approx([0, 0.01, 0.02, 0.03, 0.04,
+                                                      0.03, 0.02, 0.01, 0.0])
+    assert curve["stress_Pa"].to_numpy() == pytest.approx(E * curve["strain"].to_numpy())
+    assert list(curve["branch"]) == ["loading"] * 5 + ["unloading"] * 4
+    fit = fit_modulus(curve, strain_max=0.02)
+    assert fit.n_points == 3 and fit.modulus_Pa == pytest.approx(E)
+    assert hysteresis(curve)["area_J_m3"] == pytest.approx(0.0, abs=1e-6)
+    with pytest.raises(AnalysisError, match="at least 3"):
+        fit_modulus(curve, strain_max=0.01)  # only strain 0 and 0.01 in range
+    thermo["relaxed"] = 0
+    with pytest.raises(AnalysisError, match="no relaxed rows"):
+        stress_strain(thermo)

@@ -180,3 +180,58 @@ def test_actuation_inserts_the_charges_itself_from_the_settled_state():
     assert has(act, "compute         gyr points gyration")
     assert has(act, "fix             rings all rigid/small molecule langevin 0 0 0.0001")
     assert not any("zhi" in c for c in act)  # no walls but the floor
+
+
+QS = {"increments": 4, "ke_per_ring": "1e-9 J", "max_steps": 5000, "check_every": 100}
+
+
+def test_quasistatic_deck_loops_relaxes_and_fails_loudly():
+    scene = load_scenes(make_config(**{"protocols.compression.quasistatic": QS}))["tiny"]
+    deck = DECK_BUILDERS["compression"](scene, INPUTS)
+    cmds = [" ".join(c.split()) for c in deck.commands()]
+    text = deck.render()
+    for name in ("load", "unload"):  # one increment loop per leg, unique labels
+        assert f"variable k{name} loop 4" in cmds
+        assert f"label qs_{name}_step" in cmds and f"jump SELF qs_{name}_step" in cmds
+        assert text.count(f"label           qs_{name}_relax\n") == 1
+    assert cmds.count("variable chunk loop 50") == 2  # ceil(max_steps / check_every) chunks
+    assert cmds.count("run 100 post no") == 2  # relaxation chunks of check_every steps
+    assert any(c.startswith('if "${ke_ring} < 1e-09" then') for c in cmds)
+    assert any(c.startswith('if "${calm} >= 2" then "jump SELF qs_load_calm"') for c in cmds)
+    fails = [c for c in cmds if c.startswith("print") and "PAMFLOW_FAIL" in c]
+    assert len(fails) == 2 and all("did not relax" in c for c in fails)
+    assert cmds.count("quit 3") == 2
+    # the wall is held (frozen) after each move; the relaxed flag is in the series
+    assert cmds.count("variable ztop equal $(v_ztarget)") == 2
+    assert "variable relaxed equal v_sample*(v_ke_ring<1e-09)" in cmds
+    series = next(c for c in cmds if c.startswith("fix series"))
+    assert "v_relaxed" in series and "v_leg" in series
+    assert "variable leg equal 1" in cmds and "variable leg equal -1" in cmds
+    assert "relaxed" in text.lower() and "drag" in text  # the why, for a LAMMPS reader
+
+
+def test_continuous_compression_deck_has_no_quasistatic_commands():
+    d = decks(make_config())["compression"]
+    assert not any("relaxed" in c or "loop" in c or "jump" in c for c in d)
+    runs = [" ".join(c.split()) for c in d if c.startswith("run")]
+    assert runs == ["run ${nleg} upto", "run $(2*v_nleg) upto"]
+    assert "fix rings all rigid/small molecule langevin 0 0 0.0001 12347" in [
+        " ".join(c.split()) for c in d]
+
+
+def test_quasistatic_damping_sets_the_langevin_drag():
+    qs = {**QS, "damping": "1 ms"}
+    scene = load_scenes(make_config(**{"protocols.compression.quasistatic": qs}))["tiny"]
+    cmds = DECK_BUILDERS["compression"](scene, INPUTS).commands()
+    assert has(cmds, "fix             rings all rigid/small molecule langevin 0 0 0.001 ")
+
+
+def test_quasistatic_deck_refuses_a_mid_loop_resume():
+    from dataclasses import replace
+
+    from pamflow.stages.resume import ResumeFrom
+
+    scene = load_scenes(make_config(**{"protocols.compression.quasistatic": QS}))["tiny"]
+    resume = ResumeFrom("checkpoint.a.restart", {"h0": 0.01})
+    with pytest.raises(ValueError, match="cannot resume"):
+        DECK_BUILDERS["compression"](scene, replace(INPUTS, resume=resume))
