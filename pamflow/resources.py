@@ -15,7 +15,10 @@ limit costs more than one that waited a little longer in the queue.
 - steps of a stage: the step cap of a settle or relax (settle.max_steps, charging.max_steps:
   the stage fails loudly there, so it never runs longer), the loading legs of a protocol
   (2 x strain x height / (rate x dt); 3 legs for a shear to failure: the probe comes first),
-  or an actuation's duration / dt. Height: the unsettled lattice (an upper bound);
+  or an actuation's duration / dt. A quasi-static compression: 2 x increments x (move
+  steps + one output chunk + relaxation), the relaxation `QS_RELAX_S` of simulated time
+  but never more than quasistatic.max_steps (the stage fails there). Height: the unsettled
+  lattice (an upper bound);
 - runtime = `MARGIN` x steps x cost per step on one core (no credit for threads) + `STARTUP_MIN`;
 - memory: `BASE_MB` (Python, LAMMPS, MPI) + `ATOM_KB` per atom + 8 bytes per Coulomb pair
   (a neighbour list entry, with `MARGIN`).
@@ -37,6 +40,11 @@ MARGIN = 3.0  # on every estimate
 STARTUP_MIN = 10  # minutes: Python, snakemake, deck writing, analysis of the series
 BASE_MB = 1000
 ATOM_KB = 8.0
+
+# Simulated time an increment of a quasi-static compression takes to relax: measured on
+# j4_cell (6 rings, TDAMP 10 us, dt 0.25 us, strain steps of 0.005, KE per ring < 1e-10 J):
+# 0.06-0.13 s per loading increment (overdamped creep of the stress); unloading is faster.
+QS_RELAX_S = 0.1
 
 LAMMPS_STAGES = ("equilibrate", "charge", "compression", "shear", "actuation")
 
@@ -84,6 +92,12 @@ def stage_steps(scene: Scene, size: SceneSize, stage: str) -> int:
     dt = scene.timestep(stage)
     if stage == "actuation":
         return math.ceil(spec.duration / dt)
+    qs = getattr(spec, "quasistatic", None)
+    if qs is not None:
+        every = spec.output_every
+        move = math.ceil(spec.strain / qs.increments * size.height_m / (spec.rate * dt) / every)
+        relax = min(qs.max_steps, math.ceil(QS_RELAX_S / dt))
+        return 2 * qs.increments * (move * every + every + relax)
     legs = 3 if getattr(spec, "to_failure", False) else 2
     return math.ceil(legs * spec.strain * size.height_m / (spec.rate * dt))
 

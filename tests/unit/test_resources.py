@@ -104,3 +104,17 @@ def test_layout_follows_the_measurement(paper):
     assert r.lammps_layout(2, cube, "compression") == (1, 2)  # OpenMP: a tie, kept
     assert r.lammps_layout(2, charged, "compression") == (2, 1)  # MPI: 18 % faster
     assert r.lammps_layout(2, charged, "equilibrate") == (1, 2)  # charges not on yet
+
+
+def test_quasistatic_steps_are_increments_of_move_and_relaxation():
+    qs = {"increments": 10, "max_steps": 50000}
+    scene = load_scenes(make_config(**{"protocols.compression.quasistatic": qs}))["tiny"]
+    cont = load_scenes(make_config())["tiny"]
+    size = r.SceneSize.of(scene)
+    spec = scene.protocols["compression"]
+    dt = scene.timestep("compression")
+    move = math.ceil(spec.strain / 10 * size.height_m / (spec.rate * dt) / 50) * 50
+    relax = min(50000, math.ceil(r.QS_RELAX_S / dt))  # the cap: 0.1 s is 1e5 steps of 1 us
+    assert r.stage_steps(scene, size, "compression") == 2 * 10 * (move + 50 + relax)
+    assert r.stage_steps(scene, size, "compression") > 10 * r.stage_steps(cont, size,
+                                                                         "compression")
