@@ -166,8 +166,8 @@ def tables_job(smk: Any) -> None:
 
 def study_job(smk: Any) -> None:
     """Tables and figures of the accuracy-cost study from its runs' outputs."""
-    from pamflow.analysis.study import preset_table, study_table
-    from pamflow.plots.study import plot_error_vs_time, plot_pareto
+    from pamflow.analysis.study import drag_table, preset_table, study_table
+    from pamflow.plots.study import plot_drag, plot_error_vs_time, plot_pareto
 
     _setup_logging(smk.log[0] if smk.log else None)
     try:
@@ -177,6 +177,9 @@ def study_job(smk: Any) -> None:
         preset_table(table).to_csv(smk.output.presets, index=False)
         plot_error_vs_time(table, Path(smk.output.error_vs_time))
         plot_pareto(table, Path(smk.output.pareto))
+        drag = drag_table(table)
+        drag.to_csv(smk.output.drag, index=False)
+        plot_drag(table, drag, Path(smk.output.drag_plot))
         log.info("study: %d settings in %d runs -> %s", len(table), table["run"].nunique(),
                  Path(smk.output.settings).parent)
     except PamflowError as exc:

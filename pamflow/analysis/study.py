@@ -124,3 +124,52 @@ def pareto_front(time: np.ndarray, error: np.ndarray) -> np.ndarray:
             front.append(int(i))
             best = error[i]
     return np.array(front, dtype=int)
+
+
+RATE_KEY = "protocols.compression.rate"
+QUASISTATIC_KEY = "protocols.compression.quasistatic"
+
+
+def _rate(settings: dict[str, Any]) -> float:
+    """Wall speed of a setting (m/s), NaN if the setting is not a rate; 0 for quasi-static."""
+    from pamflow.units import to_si
+
+    if QUASISTATIC_KEY in settings:
+        return 0.0
+    if RATE_KEY in settings:
+        return to_si(settings[RATE_KEY], "speed", RATE_KEY)
+    return float("nan")
+
+
+def drag_table(table: pd.DataFrame, paper_rate: float = 0.01) -> pd.DataFrame:
+    """Drag vs geometry, per reference scene with a rate sweep: a straight line through
+    hysteresis, peak stress and modulus vs wall speed (Langevin drag is linear in speed, the
+    contact response is not rate-dependent once slow), its value at zero speed, and that
+    value over the one at `paper_rate` (m/s): the fraction that survives the quasi-static
+    limit. A quasi-static run in the sweep (rate 0) is reported beside the extrapolation,
+    not used in the fit."""
+    rows = []
+    for (ref, knob), g in table.groupby(["reference", "knob"], sort=False):
+        rates = np.array([_rate(json.loads(s)) for s in g["settings"]])
+        moving = np.isfinite(rates) & (rates > 0)
+        if moving.sum() < 2:
+            continue
+        for value in COMPARED:
+            y = g[value].to_numpy(dtype=float)
+            x = rates[moving]
+            slope, intercept = np.polyfit(x, y[moving], 1)
+            fit = intercept + slope * x
+            at_paper = y[moving][np.isclose(x, paper_rate)]
+            paper = float(at_paper[0]) if at_paper.size else intercept + slope * paper_rate
+            qs = y[rates == 0.0]
+            rows.append({
+                "reference": ref, "knob": knob, "quantity": value,
+                "rates_m_s": " ".join(f"{r:g}" for r in x),
+                "zero_rate_extrapolation": intercept, "slope_per_m_s": slope,
+                "fit_rms": float(np.sqrt(np.mean((y[moving] - fit) ** 2))),
+                "at_paper_rate": paper,
+                "fraction_surviving": intercept / paper if paper else np.nan,
+                "quasistatic_run": float(qs[0]) if qs.size else np.nan,
+                "quasistatic_fraction": float(qs[0]) / paper if qs.size and paper else np.nan,
+            })
+    return pd.DataFrame(rows)

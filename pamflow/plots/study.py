@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import matplotlib
@@ -86,6 +87,44 @@ def plot_pareto(table: pd.DataFrame, path: Path) -> None:
         ax.set_ylabel("largest error (%)")
         ax.set_title(ref, fontsize=10)
         ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def plot_drag(table: pd.DataFrame, drag: pd.DataFrame, path: Path) -> None:
+    """Per reference scene with a rate sweep: modulus, peak stress and hysteresis vs wall
+    speed, the straight-line fit and its zero-speed value (open circle), and the
+    quasi-static run if there is one (star at speed 0)."""
+    from pamflow.analysis.study import _rate
+
+    refs = list(dict.fromkeys(drag["reference"])) if len(drag) else []
+    quantities = [("modulus_MPa", "modulus (MPa)"), ("peak_stress_MPa", "peak stress (MPa)"),
+                  ("hysteresis_kJ_m3", "hysteresis (kJ/m³)")]
+    fig, axes = plt.subplots(max(1, len(refs)), 3, figsize=(11, 3.0 * max(1, len(refs))),
+                             squeeze=False)
+    for row, ref in zip(axes, refs, strict=False):
+        d = drag[drag["reference"] == ref]
+        g = table[(table["reference"] == ref) & (table["knob"] == d["knob"].iloc[0])]
+        rates = np.array([_rate(json.loads(s)) for s in g["settings"]])
+        for ax, (q, name) in zip(row, quantities, strict=True):
+            fit = d[d["quantity"] == q].iloc[0]
+            y = g[q].to_numpy(dtype=float)
+            moving = rates > 0
+            ax.plot(rates[moving] * 100, y[moving], "o", label="runs")
+            x = np.linspace(0, rates[moving].max(), 20)
+            ax.plot(x * 100, fit["zero_rate_extrapolation"] + fit["slope_per_m_s"] * x, "k-",
+                    lw=0.9, label="linear fit")
+            ax.plot([0], [fit["zero_rate_extrapolation"]], "o", mfc="none", mec="k", ms=8,
+                    label=f"speed 0: {fit['fraction_surviving']:.0%} of 1 cm/s")
+            if np.any(rates == 0):
+                ax.plot([0], y[rates == 0], "*", ms=12, color="C3", label="quasi-static run")
+            ax.set_xlabel("wall speed (cm/s)")
+            ax.set_ylabel(name)
+            ax.set_title(ref, fontsize=9)
+            ax.legend(fontsize=7)
+    fig.suptitle("Drag vs geometry: compression results vs loading rate (TDAMP 10 µs)",
+                 fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

@@ -93,3 +93,30 @@ def test_plots_are_written(study, tmp_path):
     plot_pareto(t, tmp_path / "p.png")
     assert (tmp_path / "e.png").stat().st_size > 10_000
     assert (tmp_path / "p.png").stat().st_size > 10_000
+
+
+def test_drag_table_extrapolates_to_zero_speed(tmp_path):
+    from pamflow.analysis.study import drag_table
+    from pamflow.plots.study import plot_drag
+
+    points = []
+    for i, cm_s in enumerate([0.5, 1.0, 2.0]):
+        v = cm_s / 100
+        fake_run(tmp_path, f"r{i}", 1.0 + 100 * v, 0.5 + 50 * v, 10.0 + 400 * v, wall=1 / v)
+        points.append(point("rate", f"{cm_s}cm_s", i, f"r{i}",
+                            {"protocols.compression.rate": f"{cm_s} cm/s"}))
+    fake_run(tmp_path, "qs", 1.2, 0.6, 11.0, wall=500.0)
+    points.insert(0, point("rate", "quasistatic", 0, "qs",
+                           {"protocols.compression.quasistatic": {"increments": 10}}))
+    for p in points[1:]:
+        p["order"] += 1
+    table = study_table(points, tmp_path, "compression")
+    drag = drag_table(table).set_index("quantity")
+    h = drag.loc["hysteresis_kJ_m3"]
+    assert h["zero_rate_extrapolation"] == pytest.approx(10.0)
+    assert h["at_paper_rate"] == pytest.approx(14.0)
+    assert h["fraction_surviving"] == pytest.approx(10.0 / 14.0)
+    assert h["quasistatic_fraction"] == pytest.approx(11.0 / 14.0)
+    assert drag.loc["modulus_MPa", "slope_per_m_s"] == pytest.approx(100.0)
+    plot_drag(table, drag_table(table), tmp_path / "d.png")
+    assert (tmp_path / "d.png").stat().st_size > 10_000

@@ -21,6 +21,16 @@ rule accuracy_cost:
             caption="../report/study_error_vs_time.rst",
             category="Accuracy-cost study",
         ),
+        drag=report(
+            f"{RESULTS}/study/drag.csv",
+            caption="../report/study_drag.rst",
+            category="Accuracy-cost study",
+        ),
+        drag_plot=report(
+            f"{RESULTS}/study/drag.png",
+            caption="../report/study_drag.rst",
+            category="Accuracy-cost study",
+        ),
         pareto=report(
             f"{RESULTS}/study/pareto.png",
             caption="../report/study_pareto.rst",
