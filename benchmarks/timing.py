@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
-from pamflow.lammps.run import run_deck
+from pamflow.lammps.run import loop_times, run_deck
 from pamflow.scene import Scene
 from pamflow.stages.decks import DECK_BUILDERS
 from pamflow.stages.runner import build_inputs, write_stage_files
@@ -27,9 +26,8 @@ def short_deck(text: str, steps: int) -> str:
 
 def ms_per_step(log: str) -> float:
     """Milliseconds per step of the last run in a LAMMPS log ("Loop time of ...")."""
-    m = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", log)
-    t, n = m[-1]
-    return 1e3 * float(t) / int(n)
+    t, n = loop_times(log)[-1]
+    return 1e3 * t / n
 
 
 def time_stage(scene: Scene, stage: str, res: Path, steps: int, threads: int = 1,

@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from pamflow.lammps.run import loop_times
 from pamflow.study import PRESET_KNOB
 
 # Results compared between settings: summary-row column -> error column.
@@ -53,6 +54,8 @@ def run_row(results: Path, run: str, protocol: str) -> dict[str, Any]:
         row[f"{key}_timestep_s"] = float(info["timestep_s"])
         row[f"{key}_wall_s"] = bench["wall_s"]
         row[f"{key}_cpu_s"] = bench["cpu_s"]
+        row[f"{key}_loop_s"] = sum(t for t, _ in loop_times((run_dir / stage / "log.lammps")
+                                                           .read_text()))
         total_wall += bench["wall_s"]
         total_cpu += bench["cpu_s"]
     row["total_wall_s"] = total_wall
@@ -92,6 +95,8 @@ def study_table(points: list[dict[str, Any]], results: Path, protocol: str) -> p
         table.loc[group.index, "speedup_knob"] = float(ref["knob_wall_s"]) / group["knob_wall_s"]
         table.loc[group.index, "speedup_protocol"] = (float(ref["protocol_wall_s"])
                                                       / group["protocol_wall_s"])
+        table.loc[group.index, "speedup_protocol_loop"] = (float(ref["protocol_loop_s"])
+                                                           / group["protocol_loop_s"])
     table["err_max"] = table[list(COMPARED.values())].max(axis=1)
     return table
 
@@ -110,6 +115,7 @@ def preset_table(table: pd.DataFrame) -> pd.DataFrame:
     keep = ["reference", "label", "compared_with", "modulus_MPa", "peak_stress_MPa",
             "hysteresis_kJ_m3", "err_modulus", "err_peak_stress", "err_hysteresis",
             "protocol_timestep_s", "protocol_steps", "protocol_wall_s", "speedup_protocol",
+            "protocol_loop_s", "speedup_protocol_loop",
             "total_wall_s", "speedup_total", "catenation_intact", "run"]
     return rows[keep].rename(columns={"label": "preset"})
 

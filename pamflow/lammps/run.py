@@ -149,3 +149,11 @@ def _thermo_lines(text: str) -> str:
         ):
             keep.append(line)
     return "\n".join(keep)
+
+
+def loop_times(log: str) -> list[tuple[float, int]]:
+    """(seconds, steps) of every `run` in a LAMMPS log, from its "Loop time of ..." lines:
+    the time LAMMPS spent integrating, without start-up, file output after the run or
+    pamflow's checks."""
+    found = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", log)
+    return [(float(t), int(n)) for t, n in found]

@@ -21,6 +21,9 @@ def fake_run(res: Path, run: str, modulus: float, peak: float, hyst: float, wall
         d = res / run / stage
         d.mkdir(parents=True)
         (d / "run.json").write_text(json.dumps({"steps": 1000, "timestep_s": 1e-6}))
+        (d / "log.lammps").write_text(
+            f"Loop time of {0.3 * seconds} on 1 procs for 600 steps with 360 atoms\n"
+            f"Loop time of {0.5 * seconds} on 1 procs for 400 steps with 360 atoms\n")
         (d / "benchmark.tsv").write_text(BENCH_HEADER + f"{seconds}\t0:00:01\t50\t60\t40\t45"
                                          f"\t0\t0\t90\t{0.9 * seconds}\n")
     pd.DataFrame({"zmin_m": [0.0, 0.001], "zmax_m": [0.01, 0.001 + height],
@@ -60,6 +63,8 @@ def test_errors_are_relative_to_the_first_setting(study):
     assert ts.loc["2us", "err_peak_stress"] == pytest.approx(0.5)
     assert ts.loc["2us", "err_max"] == pytest.approx(0.5)
     assert ts.loc["2us", "speedup_protocol"] == pytest.approx(10.0)
+    assert ts.loc["2us", "protocol_loop_s"] == pytest.approx(0.8 * 4.0)  # LAMMPS loops only
+    assert ts.loc["2us", "speedup_protocol_loop"] == pytest.approx(10.0)
 
 
 def test_settle_knobs_are_timed_on_the_settle_and_compare_the_settled_state(study):
