@@ -157,22 +157,56 @@ study:
   threads: 1
   set: {dynamics.damping: 10 us, protocols.compression.rate: 1 cm/s}
   presets: [paper, balanced, fast]
+  # the charged cell is not among them: its loading response is a series of ring contacts
+  # whose timing no setting reproduces (README, "Accuracy and cost"); its charge knobs
+  # compare the charged equilibrium instead, and benchmarks/preset_cost.py times its presets
+  preset_scenes: [j4_cell, t6_layer]
   sweeps:
     j4_cell:
       timestep: {key: dynamics.timestep, values: [0.1 us, 0.25 us, 0.5 us, 1 us, 2 us]}
       points: {key: lattice.points, values: [150, 100, 60, 40, 30]}
-      rate: {key: protocols.compression.rate, values: [0.25 cm/s, 0.5 cm/s, 1 cm/s, 2 cm/s, 5 cm/s]}
-      settle:
-        # 100 ms never settled: KE per ring stuck at 3.6e-9 J after 4e6 steps (measured)
-        labels: [10us, 100us, 1ms, 10ms]
+      rate:
+        # first the quasi-static limit: 10 strain steps per leg, each relaxed (TDAMP 100 us
+        # while relaxing; at 10 us, or to 1e-10 J per ring, the 6-ring cell kept creeping
+        # past 1e6 steps in an increment) to 1e-9 J per ring
+        labels: [quasistatic, 0.25cm_s, 0.5cm_s, 1cm_s, 2cm_s, 5cm_s]
         values:
-          - {settle.damping: 10 us, settle.timestep: 1 us, settle.max_steps: 20000000}
+          - protocols.compression.quasistatic: {increments: 10, ke_per_ring: 1e-9 J,
+                                                check_every: 1000, max_steps: 3000000,
+                                                damping: 100 us}
+          - {protocols.compression.rate: 0.25 cm/s}
+          - {protocols.compression.rate: 0.5 cm/s}
+          - {protocols.compression.rate: 1 cm/s}
+          - {protocols.compression.rate: 2 cm/s}
+          - {protocols.compression.rate: 5 cm/s}
+      settle:
+        # The reference is the paper's TDAMP, 10 us, settled properly: at 10 us a ring creeps
+        # at <= g TDAMP = 0.1 mm/s, i.e. KE per ring <= 5e-11 J, below the default 1e-10 J
+        # threshold from the first check, so it needs a far lower one. 100 ms never settled
+        # (KE per ring stuck at 3.6e-9 J after 4e6 steps, measured).
+        labels: [10us, 30us, 100us, 1ms, 10ms]
+        values:
+          - {settle.damping: 10 us, settle.timestep: 2 us, settle.ke_per_ring: 1e-14 J,
+             settle.check_every: 10000, settle.max_steps: 30000000}
+          - {settle.damping: 30 us, settle.timestep: 5 us, settle.ke_per_ring: 1e-14 J,
+             settle.check_every: 10000, settle.max_steps: 10000000}
           - {settle.damping: 100 us, settle.timestep: 5 us, settle.max_steps: 4000000}
           - {settle.damping: 1 ms}
           - {settle.damping: 10 ms}
     t6_layer:
       timestep: {key: dynamics.timestep, values: [0.1 us, 0.25 us, 0.5 us, 1 us, 2 us]}
-      rate: {key: protocols.compression.rate, values: [0.25 cm/s, 0.5 cm/s, 1 cm/s, 2 cm/s, 5 cm/s]}
+      rate:
+        # first the quasi-static limit: 10 strain steps per leg, each relaxed (TDAMP 100 us
+        # while relaxing: at 10 us the relaxation is an overdamped creep) to 1e-10 J per ring
+        labels: [quasistatic, 0.25cm_s, 0.5cm_s, 1cm_s, 2cm_s, 5cm_s]
+        values:
+          - protocols.compression.quasistatic: {increments: 10, check_every: 1000,
+                                                max_steps: 1000000, damping: 100 us}
+          - {protocols.compression.rate: 0.25 cm/s}
+          - {protocols.compression.rate: 0.5 cm/s}
+          - {protocols.compression.rate: 1 cm/s}
+          - {protocols.compression.rate: 2 cm/s}
+          - {protocols.compression.rate: 5 cm/s}
     j4_charged:
       charge:
         labels: [points, sites24, sites12, sites8, sites6, sites4]

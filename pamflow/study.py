@@ -130,13 +130,18 @@ def plan_study(config: Mapping[str, Any]) -> StudyPlan | None:
                                                           "make names") from None
                 add(reference, knob, label, i, apply_settings(base, settings, f"{kw}.values.{i}"),
                     settings, f"{kw}.values.{i}")
-        for i, preset in enumerate(study["presets"]):
+        preset_scenes = study.get("preset_scenes", list(study["sweeps"]))
+        for i, preset in enumerate(study["presets"] if reference in preset_scenes else []):
             pw = f"study.presets.{i}"
             if preset not in presets:
                 raise ConfigError(pw, f"no preset named '{preset}' (presets: "
                                       f"{', '.join(sorted(presets)) or 'none defined'})")
             add(reference, PRESET_KNOB, preset, i, base | {"preset": preset},
                 dict(presets[preset]["set"]), pw)
+    for i, name in enumerate(study.get("preset_scenes", [])):
+        if name not in study["sweeps"]:
+            raise ConfigError(f"study.preset_scenes.{i}", f"'{name}' is not a reference scene "
+                                                          "of study.sweeps")
     labels_seen: dict[tuple[str, str], set[str]] = {}
     for p in points:
         seen = labels_seen.setdefault((p.reference, p.knob), set())

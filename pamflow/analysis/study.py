@@ -21,7 +21,10 @@ from pamflow.study import PRESET_KNOB
 # Results compared between settings: summary-row column -> error column.
 COMPARED = {"modulus_MPa": "err_modulus", "peak_stress_MPa": "err_peak_stress",
             "hysteresis_kJ_m3": "err_hysteresis"}
-SETTLE_COMPARED = {"settle_height_m": "err_settle_height", "settle_pe_J": "err_settle_pe"}
+# The states the preparation stages end in: the settled one, and the charged equilibrium
+# (a well-conditioned comparison of charge models, whose loading response may not be).
+SETTLE_COMPARED = {"settle_height_m": "err_settle_height", "settle_pe_J": "err_settle_pe",
+                   "charged_height_m": "err_charged_height", "charged_pe_J": "err_charged_pe"}
 
 
 def read_benchmark(path: Path) -> dict[str, float]:
@@ -42,9 +45,13 @@ def run_row(results: Path, run: str, protocol: str) -> dict[str, Any]:
     summary = json.loads((run_dir / protocol / "summary.json").read_text())["row"]
     row: dict[str, Any] = {k: summary[k] for k in (*COMPARED, "modulus_r2", "loss_ratio",
                                                    "catenation_intact")}
-    settle = pd.read_csv(run_dir / "equilibrate" / "thermo.csv").iloc[-1]
-    row["settle_height_m"] = float(settle["zmax_m"] - settle["zmin_m"])
-    row["settle_pe_J"] = float(settle["pe_J"])
+    for stage, prefix in (("equilibrate", "settle"), ("charge", "charged")):
+        if (run_dir / stage / "thermo.csv").exists():
+            last = pd.read_csv(run_dir / stage / "thermo.csv").iloc[-1]
+            row[f"{prefix}_height_m"] = float(last["zmax_m"] - last["zmin_m"])
+            row[f"{prefix}_pe_J"] = float(last["pe_J"])
+        else:
+            row[f"{prefix}_height_m"] = row[f"{prefix}_pe_J"] = float("nan")
     total_wall = total_cpu = 0.0
     for stage in _stages(run_dir, protocol):
         info = json.loads((run_dir / stage / "run.json").read_text())

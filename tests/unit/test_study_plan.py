@@ -108,3 +108,16 @@ def test_demo_study_plans():
     refs = {p.reference for p in plan.points}
     assert refs <= {"j4_cell", "t6_layer", "j4_charged"}
     assert len(plan.runs) < len(plan.points)  # shared runs are simulated once
+
+
+def test_presets_run_only_on_preset_scenes():
+    cfg = study_config()
+    cfg["scenes"]["other"] = cfg["scenes"]["tiny"]
+    cfg["study"]["sweeps"]["other"] = cfg["study"]["sweeps"]["tiny"]
+    cfg["study"]["preset_scenes"] = ["other"]
+    plan = plan_study(cfg)
+    assert {p.reference for p in plan.points if p.knob == PRESET_KNOB} == {"other"}
+    cfg["study"]["preset_scenes"] = ["nope"]
+    with pytest.raises(ConfigError) as err:
+        plan_study(cfg)
+    assert err.value.key == "study.preset_scenes.0"

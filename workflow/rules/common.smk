@@ -126,15 +126,15 @@ def get_final_output():
 
 
 def study_inputs(wildcards):
-    """Everything the accuracy_cost tables read: per run, the protocol's summary, each
-    stage's run.json and benchmark, and the settle's series."""
+    """Everything the accuracy_cost tables read: per run, the protocol's summary, and each
+    stage's run.json, benchmark, series and LAMMPS log (its loop times)."""
     if STUDY is None:
         raise ValueError("the accuracy_cost target needs a 'study' section in the config")
     files = []
     for name in sorted(STUDY.runs):
         scene = STUDY_RUNS[name]
         files.append(stage_path(name, STUDY.protocol, "summary.json"))
-        files.append(stage_path(name, "equilibrate", "thermo.csv"))
         for stage in scene.preparation_stages + [STUDY.protocol]:
-            files += [stage_path(name, stage, "run.json"), stage_path(name, stage, "benchmark.tsv")]
+            files += [stage_path(name, stage, f)
+                      for f in ("run.json", "benchmark.tsv", "thermo.csv", "log.lammps")]
     return files

@@ -306,6 +306,10 @@ $defs:
         items: {type: string}
         default: []
         description: presets run on every reference scene (their errors against the first)
+      preset_scenes:
+        type: array
+        items: {type: string}
+        description: the reference scenes the presets run on (default every one in sweeps)
       sweeps:
         type: object
         description: "reference scene name -> {knob name -> knob}"
