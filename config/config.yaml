@@ -138,16 +138,21 @@ figures:
 # (timestep, charge model, cutoff), never the physics a scene defines (geometry, contact,
 # charge, TDAMP, rate). Errors and costs measured by `snakemake --cores 2 accuracy_cost`.
 presets:
+  # Each samples the compression every 100 us and dumps every 2 ms of simulated time, so
+  # their curves are compared at the same instants.
   paper:
     description: the paper's numerics (Fig. 2 compression timestep 0.1 us, every point charged)
-    set: {dynamics.timestep: 0.1 us, effects.charge.model: points}
+    set: {dynamics.timestep: 0.1 us, effects.charge.model: points,
+          protocols.compression.output_every: 1000, protocols.compression.dump_every: 20000}
   balanced:
     description: 10x the paper's timestep, 12 (J4) / 18 (T6) charge sites per ring
-    set: {dynamics.timestep: 1 us, effects.charge.model: sites, effects.charge.n_sites: auto}
+    set: {dynamics.timestep: 1 us, effects.charge.model: sites, effects.charge.n_sites: auto,
+          protocols.compression.output_every: 100, protocols.compression.dump_every: 2000}
   fast:
     description: 20x the paper's timestep, 6 charge sites per ring, 5 cm Coulomb cutoff
     set: {dynamics.timestep: 2 us, effects.charge.model: sites, effects.charge.n_sites: 6,
-          effects.charge.cutoff: 5 cm}
+          effects.charge.cutoff: 5 cm, protocols.compression.output_every: 50,
+          protocols.compression.dump_every: 1000}
 
 # The accuracy-cost study (`snakemake --cores 2 accuracy_cost`, results/study/): the demo
 # cells below under the paper's loading physics (TDAMP 10 us, 1 cm/s), one knob at a time,
@@ -163,7 +168,22 @@ study:
   preset_scenes: [j4_cell, t6_layer]
   sweeps:
     j4_cell:
-      timestep: {key: dynamics.timestep, values: [0.1 us, 0.25 us, 0.5 us, 1 us, 2 us]}
+      timestep:
+        # output and dumps at the same simulated times for every timestep (100 us, 2 ms):
+        # sampled every 100 steps instead, the 0.1 us run catches the wall's start transient
+        # (a 10 us stress spike) and the 1-2 us runs do not, which biased the modulus fit
+        labels: [0.1us, 0.25us, 0.5us, 1us, 2us]
+        values:
+          - {dynamics.timestep: 0.1 us, protocols.compression.output_every: 1000,
+             protocols.compression.dump_every: 20000}
+          - {dynamics.timestep: 0.25 us, protocols.compression.output_every: 400,
+             protocols.compression.dump_every: 8000}
+          - {dynamics.timestep: 0.5 us, protocols.compression.output_every: 200,
+             protocols.compression.dump_every: 4000}
+          - {dynamics.timestep: 1 us, protocols.compression.output_every: 100,
+             protocols.compression.dump_every: 2000}
+          - {dynamics.timestep: 2 us, protocols.compression.output_every: 50,
+             protocols.compression.dump_every: 1000}
       points: {key: lattice.points, values: [150, 100, 60, 40, 30]}
       rate:
         # first the quasi-static limit: 10 strain steps per leg, each relaxed (TDAMP 100 us
@@ -180,21 +200,37 @@ study:
           - {protocols.compression.rate: 2 cm/s}
           - {protocols.compression.rate: 5 cm/s}
       settle:
-        # The reference is the paper's TDAMP, 10 us, settled properly: at 10 us a ring creeps
-        # at <= g TDAMP = 0.1 mm/s, i.e. KE per ring <= 5e-11 J, below the default 1e-10 J
-        # threshold from the first check, so it needs a far lower one. 100 ms never settled
-        # (KE per ring stuck at 3.6e-9 J after 4e6 steps, measured).
-        labels: [10us, 30us, 100us, 1ms, 10ms]
+        # The paper's TDAMP (10 us) does not settle this cell in reach: a ring creeps at
+        # <= g TDAMP = 0.1 mm/s (KE per ring <= 5e-11 J, under the default threshold from
+        # the first check), and with a 1e-14 J threshold it was still creeping at 30 um/s,
+        # 1.7 mm above the 10 ms height, after 3e7 steps of 2 us (9 min); 30 us failed the
+        # same way after 1e7 steps; 100 ms never came to rest (KE per ring stuck at 3.6e-9 J
+        # after 4e6 steps). So the reference here is 100 us, the heaviest damping that
+        # settles within 4e6 steps (README, "Accuracy and cost").
+        labels: [100us, 300us, 1ms, 3ms, 10ms]
         values:
-          - {settle.damping: 10 us, settle.timestep: 2 us, settle.ke_per_ring: 1e-14 J,
-             settle.check_every: 10000, settle.max_steps: 30000000}
-          - {settle.damping: 30 us, settle.timestep: 5 us, settle.ke_per_ring: 1e-14 J,
-             settle.check_every: 10000, settle.max_steps: 10000000}
           - {settle.damping: 100 us, settle.timestep: 5 us, settle.max_steps: 4000000}
+          - {settle.damping: 300 us, settle.max_steps: 2000000}
           - {settle.damping: 1 ms}
+          - {settle.damping: 3 ms}
           - {settle.damping: 10 ms}
     t6_layer:
-      timestep: {key: dynamics.timestep, values: [0.1 us, 0.25 us, 0.5 us, 1 us, 2 us]}
+      timestep:
+        # output and dumps at the same simulated times for every timestep (100 us, 2 ms):
+        # sampled every 100 steps instead, the 0.1 us run catches the wall's start transient
+        # (a 10 us stress spike) and the 1-2 us runs do not, which biased the modulus fit
+        labels: [0.1us, 0.25us, 0.5us, 1us, 2us]
+        values:
+          - {dynamics.timestep: 0.1 us, protocols.compression.output_every: 1000,
+             protocols.compression.dump_every: 20000}
+          - {dynamics.timestep: 0.25 us, protocols.compression.output_every: 400,
+             protocols.compression.dump_every: 8000}
+          - {dynamics.timestep: 0.5 us, protocols.compression.output_every: 200,
+             protocols.compression.dump_every: 4000}
+          - {dynamics.timestep: 1 us, protocols.compression.output_every: 100,
+             protocols.compression.dump_every: 2000}
+          - {dynamics.timestep: 2 us, protocols.compression.output_every: 50,
+             protocols.compression.dump_every: 1000}
       rate:
         # first the quasi-static limit: 10 strain steps per leg, each relaxed (TDAMP 100 us
         # while relaxing: at 10 us the relaxation is an overdamped creep) to 1e-10 J per ring

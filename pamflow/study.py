@@ -162,10 +162,21 @@ def study_scenes(config: Mapping[str, Any], plan: StudyPlan | None = None) -> di
     return {name: scene_from_config(name, raw) for name, raw in data["scenes"].items()}
 
 
-def all_scenes(config: Mapping[str, Any]) -> dict[str, Scene]:
+def scene_named(config: Mapping[str, Any], name: str) -> Scene:
+    """The scene a job runs: one of the config's, or else a study run (planning the study,
+    ~2 s on the demo config, only for study jobs)."""
+    if name in (config.get("scenes") or {}):
+        return load_scenes(config)[name]
+    runs = study_scenes(config)
+    if name not in runs:
+        raise ConfigError("scenes", f"no scene or study run named '{name}'")
+    return runs[name]
+
+
+def all_scenes(config: Mapping[str, Any], plan: StudyPlan | None = None) -> dict[str, Scene]:
     """The config's scenes and the study's runs: every scene a stage rule may be asked for."""
     scenes = load_scenes(config)
-    runs = study_scenes(config)
+    runs = study_scenes(config, plan)
     clash = sorted(set(scenes) & set(runs))
     if clash:
         raise ConfigError(f"scenes.{clash[0]}", "the name is taken by a study run; rename "

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from pamflow.errors import PamflowError
-from pamflow.study import all_scenes
+from pamflow.study import scene_named
 
 log = logging.getLogger("pamflow")
 
@@ -33,7 +33,7 @@ def _setup_logging(logfile: str | None) -> None:
 def _run(smk: Any, job) -> None:  # type: ignore[no-untyped-def]
     _setup_logging(smk.log[0] if smk.log else None)
     try:
-        scene = all_scenes(smk.config)[smk.wildcards.scene]
+        scene = scene_named(smk.config, smk.wildcards.scene)
         job(scene, smk)
     except PamflowError as exc:
         log.error("%s", exc)
@@ -144,7 +144,7 @@ def figure_job(smk: Any) -> None:
         if kind in ("figure2", "figure3"):
             getattr(figures, kind)(smk.params.selection, results, out)
         else:
-            scene = all_scenes(smk.config)[smk.wildcards.scene]
+            scene = scene_named(smk.config, smk.wildcards.scene)
             fn = figures.protocol_figure if kind == "protocol" else figures.snapshots_figure
             fn(scene, smk.wildcards.protocol, results, out)
         log.info("wrote %s", out)

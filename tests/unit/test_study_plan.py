@@ -121,3 +121,22 @@ def test_presets_run_only_on_preset_scenes():
     with pytest.raises(ConfigError) as err:
         plan_study(cfg)
     assert err.value.key == "study.preset_scenes.0"
+
+
+def test_a_job_finds_its_scene_or_study_run():
+    from pamflow.study import scene_named
+
+    cfg = study_config()
+    assert scene_named(cfg, "tiny").name == "tiny"
+    assert scene_named(cfg, "study_tiny_rate_10cm_s").protocols["compression"].rate == \
+        pytest.approx(0.1)
+    with pytest.raises(ConfigError):
+        scene_named(cfg, "study_tiny_rate_3cm_s")
+
+
+def test_a_scene_named_like_a_study_run_is_refused():
+    cfg = study_config()
+    cfg["scenes"]["study_tiny_rate_10cm_s"] = cfg["scenes"]["tiny"]
+    with pytest.raises(ConfigError) as err:
+        all_scenes(cfg)
+    assert "taken by a study run" in str(err.value)

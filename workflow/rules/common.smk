@@ -5,7 +5,7 @@ from pamflow import resources as stage_cost
 from pamflow.config import load_scenes
 from pamflow.scene import MECHANICAL
 from pamflow.stages.runner import STAGE_FILES
-from pamflow.study import plan_study, study_scenes
+from pamflow.study import all_scenes, plan_study
 
 # Structure, types and defaults (the same schema pamflow.config uses), then units and
 # physics, both before any job is scheduled: a bad value stops here with its key path.
@@ -14,8 +14,8 @@ SCENES = load_scenes(config)
 # The accuracy-cost study's runs (config 'study'): scenes of their own, run by the same
 # rules, asked for only by the accuracy_cost target.
 STUDY = plan_study(config)
-STUDY_RUNS = study_scenes(config, STUDY)
-ALL_SCENES = SCENES | STUDY_RUNS
+ALL_SCENES = all_scenes(config, STUDY)  # refuses a scene named like a study run
+STUDY_RUNS = {name: s for name, s in ALL_SCENES.items() if name not in SCENES}
 RESULTS = config.get("results", "results")
 
 
