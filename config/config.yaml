@@ -145,14 +145,19 @@ presets:
     set: {dynamics.timestep: 0.1 us, effects.charge.model: points,
           protocols.compression.output_every: 1000, protocols.compression.dump_every: 20000}
   balanced:
-    description: 10x the paper's timestep, 12 (J4) / 18 (T6) charge sites per ring
-    set: {dynamics.timestep: 1 us, effects.charge.model: sites, effects.charge.n_sites: auto,
-          protocols.compression.output_every: 100, protocols.compression.dump_every: 2000}
+    description: >
+      20x the paper's timestep (TDAMP/5 at the paper's 10 us), 12 (J4) / 18 (T6) charge
+      sites per ring
+    set: {dynamics.timestep: 2 us, effects.charge.model: sites, effects.charge.n_sites: auto,
+          protocols.compression.output_every: 50, protocols.compression.dump_every: 1000}
   fast:
-    description: 20x the paper's timestep, 6 charge sites per ring, 5 cm Coulomb cutoff
+    description: >
+      balanced, with 6 charge sites per ring, a 5 cm Coulomb cutoff and a looser settle
+      (KE per ring 1e-9 J once instead of 1e-10 J three checks in a row)
     set: {dynamics.timestep: 2 us, effects.charge.model: sites, effects.charge.n_sites: 6,
           effects.charge.cutoff: 5 cm, protocols.compression.output_every: 50,
-          protocols.compression.dump_every: 1000}
+          protocols.compression.dump_every: 1000, settle.ke_per_ring: 1e-9 J,
+          settle.calm_checks: 1}
 
 # The accuracy-cost study (`snakemake --cores 2 accuracy_cost`, results/study/): the demo
 # cells below under the paper's loading physics (TDAMP 10 us, 1 cm/s), one knob at a time,

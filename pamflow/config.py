@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import copy
 import math
+from functools import lru_cache
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -61,7 +62,18 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
 
 
 def load_schema() -> dict[str, Any]:
+    return copy.deepcopy(_schema())
+
+
+@lru_cache(maxsize=1)
+def _schema() -> dict[str, Any]:
     return yaml.safe_load(SCHEMA_PATH.read_text())
+
+
+@lru_cache(maxsize=1)
+def _validator() -> jsonschema.Draft202012Validator:
+    """One default-filling validator per process (a study validates each of its runs)."""
+    return _default_setting_validator()(_schema())
 
 
 def _default_setting_validator() -> type:
@@ -82,8 +94,7 @@ def _default_setting_validator() -> type:
 def validate(config: Mapping[str, Any]) -> dict[str, Any]:
     """Return a validated deep copy of `config` with defaults filled in."""
     data = copy.deepcopy(dict(config))
-    validator = _default_setting_validator()(load_schema())
-    errors = sorted(validator.iter_errors(data), key=lambda e: list(e.absolute_path))
+    errors = sorted(_validator().iter_errors(data), key=lambda e: list(e.absolute_path))
     if errors:
         err = min(errors, key=lambda e: len(e.absolute_path))
         err = _deepest(err)

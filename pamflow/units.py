@@ -38,6 +38,20 @@ def to_si(value: object, dimension: str, key: str) -> float:
     `key` is the config path used in the error message (e.g. "scenes.j4.lattice.R").
     A bare number is refused: units are part of the value.
     """
+    if isinstance(value, str):  # parsed once per process (a study parses each run's values)
+        try:
+            return _string_to_si(value, dimension)
+        except ConfigError as exc:
+            raise ConfigError(key, exc.reason) from None
+    return _to_si(value, dimension, key)
+
+
+@lru_cache(maxsize=4096)
+def _string_to_si(value: str, dimension: str) -> float:
+    return _to_si(value, dimension, "")
+
+
+def _to_si(value: object, dimension: str, key: str) -> float:
     ureg = registry()
     if isinstance(value, bool) or not isinstance(value, (str, int, float)):
         raise ConfigError(key, f"expected a quantity with units, got {value!r}")

@@ -199,7 +199,7 @@ def test_quasistatic_needs_two_increments():
 
 
 def test_quasistatic_damping_too_close_to_the_timestep():
-    refuse(make_config(**{QS: {"damping": "5 us"}}),
+    refuse(make_config(**{QS: {"damping": "4 us"}}),
            "scenes.tiny.protocols.compression.quasistatic.damping", "unstable")
 
 
