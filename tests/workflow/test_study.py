@@ -36,7 +36,7 @@ study:
 def study_run(tmp_path_factory):
     wd = tmp_path_factory.mktemp("study")
     (wd / "study.yaml").write_text(STUDY)
-    proc = snakemake(wd, "--configfile", str(wd / "study.yaml"), "accuracy_cost")
+    proc = snakemake(wd, "accuracy_cost", "--configfile", str(wd / "study.yaml"))
     assert proc.returncode == 0, proc.stderr[-3000:]
     return wd
 
