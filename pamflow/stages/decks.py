@@ -241,6 +241,23 @@ def _protocol_measure(deck: Deck, resume: ResumeFrom | None = None) -> None:
     )
 
 
+def _compression_walls(deck: Deck, scene: Scene, inp: StageInputs) -> str:
+    """Gravity, the floor and the driven top wall (v_ztop), damped rigid rings, and the
+    stress on the top wall; returns the wall fix's name."""
+    fx.gravity_block(deck, scene)
+    wall = fx.floor_block(deck, scene, top_variable="ztop")
+    fx.rigid_block(deck, scene, scene.damping("compression"), scene.dynamics.seed + 2)
+    _ke_variable(deck, inp.n_rings)
+    deck.add(
+        "Stress on the top wall: compressive force / footprint at protocol start (Pa)",
+        "variable        t equal time",
+        f"variable        fwall equal f_{wall}[2]  # force of the sample on the top wall, up",
+        "variable        stress equal v_fwall/v_area0",
+        "variable        leg equal 1",
+    )
+    return wall
+
+
 def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     spec = scene.protocols["compression"]
     assert isinstance(spec, CompressionSpec)
@@ -276,17 +293,7 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         "variable        disp equal v_ztop0-v_ztop",
         "variable        strain equal v_disp/v_h0",
     )
-    fx.gravity_block(deck, scene)
-    wall = fx.floor_block(deck, scene, top_variable="ztop")
-    fx.rigid_block(deck, scene, scene.dynamics.damping, scene.dynamics.seed + 2)
-    _ke_variable(deck, inp.n_rings)
-    deck.add(
-        "Stress on the top wall: compressive force / footprint at protocol start (Pa)",
-        "variable        t equal time",
-        f"variable        fwall equal f_{wall}[2]  # force of the sample on the top wall, up",
-        "variable        stress equal v_fwall/v_area0",
-        "variable        leg equal 1",
-    )
+    wall = _compression_walls(deck, scene, inp)
     series, traj = _outputs(inp)
     fx.series_block(
         deck,
@@ -426,17 +433,7 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         "variable        disp equal v_ztop0-v_ztop",
         "variable        strain equal v_disp/v_h0",
     )
-    fx.gravity_block(deck, scene)
-    wall = fx.floor_block(deck, scene, top_variable="ztop")
-    fx.rigid_block(deck, scene, scene.damping("compression"), scene.dynamics.seed + 2)
-    _ke_variable(deck, inp.n_rings)
-    deck.add(
-        "Stress on the top wall: compressive force / footprint at protocol start (Pa)",
-        "variable        t equal time",
-        f"variable        fwall equal f_{wall}[2]  # force of the sample on the top wall, up",
-        "variable        stress equal v_fwall/v_area0",
-        "variable        leg equal 1",
-    )
+    wall = _compression_walls(deck, scene, inp)
     deck.add(
         "Relaxed states: while the wall moves, or the rings still move, the wall force holds\n"
         "drag and inertia; only the sample taken after an increment relaxed is the structure's\n"
