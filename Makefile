@@ -6,10 +6,14 @@ SMK    := $(VENV)/bin/snakemake
 CORES  ?= 2
 CONFIG ?= config/config.yaml
 
-.PHONY: run test lint install clean-results regression-reference
+.PHONY: run test study lint install clean-results regression-reference
 
 run: install
 	$(SMK) --cores $(CORES) --configfile $(CONFIG)
+
+# The accuracy-cost study of the config's `study` section (README, "Accuracy and cost").
+study: install
+	$(SMK) --cores $(CORES) --configfile $(CONFIG) accuracy_cost
 
 test: install
 	$(VENV)/bin/ruff check pamflow scripts tests
