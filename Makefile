@@ -13,7 +13,7 @@ run: install
 
 # The accuracy-cost study of the config's `study` section (README, "Accuracy and cost").
 study: install
-	$(SMK) --cores $(CORES) --configfile $(CONFIG) accuracy_cost
+	$(SMK) accuracy_cost --cores $(CORES) --configfile $(CONFIG)
 
 test: install
 	$(VENV)/bin/ruff check pamflow scripts tests
