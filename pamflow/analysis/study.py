@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from pamflow.lammps.data_file import read_data_atoms
 from pamflow.lammps.run import loop_times
 from pamflow.study import PRESET_KNOB
 
@@ -23,8 +24,11 @@ COMPARED = {"modulus_MPa": "err_modulus", "peak_stress_MPa": "err_peak_stress",
             "hysteresis_kJ_m3": "err_hysteresis"}
 # The states the preparation stages end in: the settled one, and the charged equilibrium
 # (a well-conditioned comparison of charge models, whose loading response may not be).
-SETTLE_COMPARED = {"settle_height_m": "err_settle_height", "settle_pe_J": "err_settle_pe",
-                   "charged_height_m": "err_charged_height", "charged_pe_J": "err_charged_pe"}
+# Heights: of the sample (point z-span) and of its centre of mass (the gravitational
+# potential energy per ring is m g times it); pe_J is the pair energy (contacts, Coulomb).
+SETTLE_COMPARED = {"settle_height_m": "err_settle_height", "settle_com_z_m": "err_settle_com_z",
+                   "settle_pe_J": "err_settle_pe", "charged_height_m": "err_charged_height",
+                   "charged_com_z_m": "err_charged_com_z", "charged_pe_J": "err_charged_pe"}
 
 
 def read_benchmark(path: Path) -> dict[str, float]:
@@ -36,6 +40,21 @@ def read_benchmark(path: Path) -> dict[str, float]:
 
 def _stages(run_dir: Path, protocol: str) -> list[str]:
     return [s for s in ("equilibrate", "charge", protocol) if (run_dir / s / "run.json").exists()]
+
+
+def _points_mean_z(run_dir: Path, stage: str) -> float:
+    """Mean height of the surface points in a stage's final state (equal point masses: the
+    centre of mass), or NaN without a final.data."""
+    data = run_dir / stage / "final.data"
+    if not data.exists():
+        return float("nan")
+    n_points = len(pd.read_csv(run_dir / "lattice" / "rings.csv")) * _points_per_ring(run_dir)
+    return float(read_data_atoms(data, max_id=n_points)[3][:, 2].mean())
+
+
+def _points_per_ring(run_dir: Path) -> int:
+    """Surface points per ring, from the lattice's topology.json."""
+    return int(json.loads((run_dir / "lattice" / "topology.json").read_text())["points_per_ring"])
 
 
 def run_row(results: Path, run: str, protocol: str) -> dict[str, Any]:
@@ -50,8 +69,10 @@ def run_row(results: Path, run: str, protocol: str) -> dict[str, Any]:
             last = pd.read_csv(run_dir / stage / "thermo.csv").iloc[-1]
             row[f"{prefix}_height_m"] = float(last["zmax_m"] - last["zmin_m"])
             row[f"{prefix}_pe_J"] = float(last["pe_J"])
+            row[f"{prefix}_com_z_m"] = _points_mean_z(run_dir, stage)
         else:
             row[f"{prefix}_height_m"] = row[f"{prefix}_pe_J"] = float("nan")
+            row[f"{prefix}_com_z_m"] = float("nan")
     total_wall = total_cpu = 0.0
     for stage in _stages(run_dir, protocol):
         info = json.loads((run_dir / stage / "run.json").read_text())

@@ -58,6 +58,11 @@ def test_tables_plots_and_shared_runs(study_run):
     settle = table[table["knob"] == "settle"]
     assert (settle["acts_on"] == "equilibrate").all()
     assert settle["err_settle_height"].notna().all()
+    assert settle["err_settle_com_z"].notna().all()
+    # the centre of mass lies between the floor (points rest ~wall sigma 0.89 mm above z = 0)
+    # and the top of the sample
+    com = table["settle_com_z_m"]
+    assert ((com > 0.0008) & (com < table["settle_height_m"] + 0.0009)).all()
     presets = pd.read_csv(out / "presets.csv")
     assert list(presets["preset"]) == ["fine", "same"]
     assert presets["speedup_protocol"].iloc[1] > 1.0  # twice the timestep, fewer steps

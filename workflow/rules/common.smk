@@ -127,14 +127,15 @@ def get_final_output():
 
 def study_inputs(wildcards):
     """Everything the accuracy_cost tables read: per run, the protocol's summary, and each
-    stage's run.json, benchmark, series and LAMMPS log (its loop times)."""
+    stage's run.json, benchmark, series, LAMMPS log (its loop times) and final state."""
     if STUDY is None:
         raise ValueError("the accuracy_cost target needs a 'study' section in the config")
     files = []
     for name in sorted(STUDY.runs):
         scene = STUDY_RUNS[name]
         files.append(stage_path(name, STUDY.protocol, "summary.json"))
+        files += [stage_path(name, "lattice", f) for f in ("rings.csv", "topology.json")]
         for stage in scene.preparation_stages + [STUDY.protocol]:
-            files += [stage_path(name, stage, f)
-                      for f in ("run.json", "benchmark.tsv", "thermo.csv", "log.lammps")]
+            files += [stage_path(name, stage, f) for f in
+                      ("run.json", "benchmark.tsv", "thermo.csv", "log.lammps", "final.data")]
     return files
