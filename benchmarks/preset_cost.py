@@ -25,7 +25,7 @@ import yaml
 from timing import time_stage  # benchmarks/timing.py
 
 from pamflow.config import load_scenes, validate
-from pamflow.lammps.data_file import read_data_atoms
+from pamflow.lammps.data_file import surface_point_positions
 from pamflow.lammps.run import loop_times
 from pamflow.lattice_files import build_lattice_files
 from pamflow.settings import apply_settings
@@ -61,9 +61,8 @@ def main() -> None:
             for stage in scene.preparation_stages:
                 run_stage(scene, stage, res, threads=args.threads)
             prev = res / name / scene.preparation_stages[-1]
-            n_points = len(pd.read_csv(res / name / "lattice" / "rings.csv")) * \
-                scene.lattice.points
-            z = read_data_atoms(prev / "final.data", max_id=n_points)[3][:, 2]
+            z = surface_point_positions(prev / "final.data", res / name / "lattice",
+                                        scene.lattice.points)[:, 2]
             spec = scene.protocols[args.protocol]
             dt = scene.timestep(args.protocol)
             steps = 2 * math.ceil(spec.strain * float(z.max() - z.min()) / (spec.rate * dt))

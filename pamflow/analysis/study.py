@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from pamflow.lammps.data_file import read_data_atoms
+from pamflow.lammps.data_file import surface_point_positions
 from pamflow.lammps.run import loop_times
 from pamflow.study import PRESET_KNOB
 
@@ -48,8 +48,8 @@ def _points_mean_z(run_dir: Path, stage: str) -> float:
     data = run_dir / stage / "final.data"
     if not data.exists():
         return float("nan")
-    n_points = len(pd.read_csv(run_dir / "lattice" / "rings.csv")) * _points_per_ring(run_dir)
-    return float(read_data_atoms(data, max_id=n_points)[3][:, 2].mean())
+    return float(surface_point_positions(data, run_dir / "lattice",
+                                         _points_per_ring(run_dir))[:, 2].mean())
 
 
 def _points_per_ring(run_dir: Path) -> int:

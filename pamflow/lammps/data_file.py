@@ -9,6 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from pamflow.lammps.deck import num
 
@@ -91,3 +92,10 @@ def read_data_atoms(path: Path, max_id: int | None = None
     if max_id is not None:
         a = a[a[:, 0] <= max_id]
     return a[:, 0].astype(int), a[:, 1].astype(int), a[:, 3], a[:, 4:7]
+
+
+def surface_point_positions(state: Path, lattice_dir: Path, points_per_ring: int) -> np.ndarray:
+    """Positions (n, 3) of the rings' surface points in a stage's data file: atom ids up to
+    rings x points per ring (rings.csv of the lattice), never the charge sites after them."""
+    n_points = len(pd.read_csv(Path(lattice_dir) / "rings.csv")) * points_per_ring
+    return read_data_atoms(state, max_id=n_points)[3]

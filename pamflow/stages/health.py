@@ -19,7 +19,7 @@ import pandas as pd
 from pamflow.analysis.structure import edges_from_rings_csv, ring_poses
 from pamflow.geometry.linking import linking_matrix_check
 from pamflow.geometry.torus import centreline_radius
-from pamflow.lammps.data_file import read_data_atoms
+from pamflow.lammps.data_file import surface_point_positions
 from pamflow.scene import Scene
 
 HEALTH_FILE = "health.json"
@@ -63,8 +63,7 @@ def last_checkpoint(out: Path) -> str | None:
 
 def final_catenation(scene: Scene, lattice_dir: Path, state: Path) -> dict:
     """Linking number of every lattice edge (and of every other near pair) in a final state."""
-    n_points = len(pd.read_csv(lattice_dir / "rings.csv")) * scene.lattice.points
-    _, _, _, xyz = read_data_atoms(state, max_id=n_points)  # not the charge sites
+    xyz = surface_point_positions(state, lattice_dir, scene.lattice.points)
     centres, normals = ring_poses(xyz, scene.lattice.points)
     edges = edges_from_rings_csv(lattice_dir / "rings.csv")
     Rm = centreline_radius(scene.lattice.R, scene.lattice.d)
