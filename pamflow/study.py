@@ -39,7 +39,7 @@ class StudyPlan:
     protocol: str
     threads: int
     points: list[StudyPoint]
-    runs: dict[str, dict[str, Any]]  # run name -> raw scene config (settings applied)
+    runs: dict[str, Scene]  # run name -> its scene (settings applied, validated)
 
     def as_params(self) -> dict[str, Any]:
         """What the accuracy_cost rule needs (Snakemake params: plain data)."""
@@ -57,13 +57,15 @@ def _run_name(reference: str, knob: str, label: str) -> str:
     return f"study_{reference}_{knob}_{label.replace('.', 'p').replace('+', '')}"
 
 
-def _canonical(raw: Mapping[str, Any], presets: Mapping[str, Any]) -> str:
-    """The run's scene in SI as text: equal text, equal simulation (so `n_sites: auto` and
-    12 on a J4 ring, or '1 cm/s' and '10 mm/s', are one run)."""
-    data = validate(expand_presets({"scenes": {"x": dict(raw)}, "presets": dict(presets)}))
-    scene = asdict(scene_from_config("x", data["scenes"]["x"]))
-    return json.dumps({k: v for k, v in scene.items() if k not in ("name", "description")},
+def _build(name: str, raw: Mapping[str, Any], presets: Mapping[str, Any]) -> tuple[Scene, str]:
+    """The run's scene (validated like any config scene) and its SI content as text: equal
+    text, equal simulation (so `n_sites: auto` and 12 on a J4 ring, or '1 cm/s' and
+    '10 mm/s', are one run)."""
+    data = validate(expand_presets({"scenes": {name: dict(raw)}, "presets": dict(presets)}))
+    scene = scene_from_config(name, data["scenes"][name])
+    text = json.dumps({k: v for k, v in asdict(scene).items() if k not in ("name", "description")},
                       sort_keys=True, default=str)
+    return scene, text
 
 
 def plan_study(config: Mapping[str, Any]) -> StudyPlan | None:
@@ -76,19 +78,19 @@ def plan_study(config: Mapping[str, Any]) -> StudyPlan | None:
     base_scenes = expand_presets(data)["scenes"]
     protocol = study["protocol"]
     points: list[StudyPoint] = []
-    runs: dict[str, dict[str, Any]] = {}
+    runs: dict[str, Scene] = {}
     by_text: dict[str, str] = {}
 
     def add(reference: str, knob: str, label: str, order: int, raw: dict[str, Any],
             settings: dict[str, Any], where: str) -> None:
         name = _run_name(reference, knob, label)
         try:
-            text = _canonical(raw, presets)
+            scene, text = _build(name, raw, presets)
         except ConfigError as exc:
             raise ConfigError(where, f"gives an invalid scene: {exc}") from None
         run = by_text.setdefault(text, name)
         if run == name:
-            runs[name] = raw
+            runs[name] = scene
         points.append(StudyPoint(reference, knob, label, order, run, settings))
 
     for reference, knobs in study["sweeps"].items():
@@ -155,11 +157,7 @@ def plan_study(config: Mapping[str, Any]) -> StudyPlan | None:
 def study_scenes(config: Mapping[str, Any], plan: StudyPlan | None = None) -> dict[str, Scene]:
     """The study's runs as scenes (empty without a study)."""
     plan = plan if plan is not None else plan_study(config)
-    if plan is None:
-        return {}
-    data = validate(expand_presets(validate({"scenes": plan.runs,
-                                             "presets": dict(config.get("presets") or {})})))
-    return {name: scene_from_config(name, raw) for name, raw in data["scenes"].items()}
+    return dict(plan.runs) if plan is not None else {}
 
 
 def scene_named(config: Mapping[str, Any], name: str) -> Scene:
