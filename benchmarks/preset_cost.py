@@ -73,11 +73,11 @@ def main() -> None:
                 ms = 1e3 * sum(t for t, _ in loops) / steps
             else:
                 ms = time_stage(scene, args.protocol, res, args.steps, args.threads)
+            q = scene.charge
+            charge = "none" if q is None else f"{q.model} {q.n_sites or ''}".strip()
             rows.append({"preset": preset, "timestep_us": dt * 1e6, "ms_per_step": ms,
                          "steps_per_cycle": steps, "s_per_cycle": ms * steps / 1e3,
-                         "charge": (f"{scene.charge.model}"
-                                    + (f" {scene.charge.n_sites}" if scene.charge.n_sites
-                                       else "")) if scene.charge else "none"})
+                         "charge": charge})
             print(f"{preset:10s} {ms:9.4f} ms/step at dt {dt * 1e6:g} us "
                   f"-> {ms * steps / 1e3:9.1f} s per cycle", flush=True)
     table = pd.DataFrame(rows)

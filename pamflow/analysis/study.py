@@ -18,6 +18,7 @@ import pandas as pd
 from pamflow.lammps.data_file import surface_point_positions
 from pamflow.lammps.run import loop_times
 from pamflow.study import PRESET_KNOB
+from pamflow.units import to_si
 
 # Results compared between settings: summary-row column -> error column.
 COMPARED = {"modulus_MPa": "err_modulus", "peak_stress_MPa": "err_peak_stress",
@@ -135,11 +136,10 @@ def preset_table(table: pd.DataFrame) -> pd.DataFrame:
     rows = table[table["knob"] == PRESET_KNOB].copy()
     if rows.empty:
         return rows
-    for ref_name, group in rows.groupby("reference", sort=False):
+    for _, group in rows.groupby("reference", sort=False):
         ref = group.loc[group["order"].idxmin()]
         rows.loc[group.index, "speedup_total"] = float(ref["total_wall_s"]) / group["total_wall_s"]
         rows.loc[group.index, "compared_with"] = ref["label"]
-        del ref_name
     keep = ["reference", "label", "compared_with", "modulus_MPa", "peak_stress_MPa",
             "hysteresis_kJ_m3", "err_modulus", "err_peak_stress", "err_hysteresis",
             "protocol_timestep_s", "protocol_steps", "protocol_wall_s", "speedup_protocol",
@@ -164,10 +164,8 @@ RATE_KEY = "protocols.compression.rate"
 QUASISTATIC_KEY = "protocols.compression.quasistatic"
 
 
-def _rate(settings: dict[str, Any]) -> float:
+def setting_rate(settings: dict[str, Any]) -> float:
     """Wall speed of a setting (m/s), NaN if the setting is not a rate; 0 for quasi-static."""
-    from pamflow.units import to_si
-
     if QUASISTATIC_KEY in settings:
         return 0.0
     if RATE_KEY in settings:
@@ -184,7 +182,7 @@ def drag_table(table: pd.DataFrame, paper_rate: float = 0.01) -> pd.DataFrame:
     not used in the fit."""
     rows = []
     for (ref, knob), g in table.groupby(["reference", "knob"], sort=False):
-        rates = np.array([_rate(json.loads(s)) for s in g["settings"]])
+        rates = np.array([setting_rate(json.loads(s)) for s in g["settings"]])
         moving = np.isfinite(rates) & (rates > 0)
         if moving.sum() < 2:
             continue

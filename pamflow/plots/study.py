@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from pamflow.analysis.study import pareto_front  # noqa: E402
+from pamflow.analysis.study import pareto_front, setting_rate  # noqa: E402
 from pamflow.study import PRESET_KNOB  # noqa: E402
 
 FLOOR = 1e-4  # errors below 0.01 % are drawn at 0.01 % (a log axis has no zero)
@@ -96,8 +96,6 @@ def plot_drag(table: pd.DataFrame, drag: pd.DataFrame, path: Path) -> None:
     """Per reference scene with a rate sweep: modulus, peak stress and hysteresis vs wall
     speed, the straight-line fit and its zero-speed value (open circle), and the
     quasi-static run if there is one (star at speed 0)."""
-    from pamflow.analysis.study import _rate
-
     refs = list(dict.fromkeys(drag["reference"])) if len(drag) else []
     quantities = [("modulus_MPa", "modulus (MPa)"), ("peak_stress_MPa", "peak stress (MPa)"),
                   ("hysteresis_kJ_m3", "hysteresis (kJ/m³)")]
@@ -106,7 +104,7 @@ def plot_drag(table: pd.DataFrame, drag: pd.DataFrame, path: Path) -> None:
     for row, ref in zip(axes, refs, strict=False):
         d = drag[drag["reference"] == ref]
         g = table[(table["reference"] == ref) & (table["knob"] == d["knob"].iloc[0])]
-        rates = np.array([_rate(json.loads(s)) for s in g["settings"]])
+        rates = np.array([setting_rate(json.loads(s)) for s in g["settings"]])
         for ax, (q, name) in zip(row, quantities, strict=True):
             fit = d[d["quantity"] == q].iloc[0]
             y = g[q].to_numpy(dtype=float)
