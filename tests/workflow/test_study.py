@@ -65,7 +65,13 @@ def test_tables_plots_and_shared_runs(study_run):
     assert ((com > 0.0008) & (com < table["settle_height_m"] + 0.0009)).all()
     presets = pd.read_csv(out / "presets.csv")
     assert list(presets["preset"]) == ["fine", "same"]
-    assert presets["speedup_protocol"].iloc[1] > 1.0  # twice the timestep, fewer steps
+    # twice the timestep, half the steps. The speed-up is a ratio of measured wall times and
+    # this tiny scene is start-up dominated, so only its arithmetic is pinned, not its size
+    # (a "> 1" check failed once on a loaded CI machine: 0.79).
+    assert presets["protocol_steps"].iloc[0] == 2 * presets["protocol_steps"].iloc[1]
+    fine, same = presets["protocol_wall_s"]
+    assert presets["speedup_protocol"].iloc[1] == pytest.approx(fine / same)
+    assert presets["speedup_protocol"].iloc[0] == pytest.approx(1.0)
     for png in ("error_vs_time.png", "pareto.png"):
         assert (out / png).stat().st_size > 10_000
 
