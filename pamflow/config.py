@@ -239,6 +239,31 @@ def _quasistatic(spec: Mapping[str, Any], pp: str, output_every: int) -> Quasist
     )
 
 
+DEFAULT_KE_PER_RING = "1e-10 J"
+
+
+def _rest_threshold(s: Mapping[str, Any], sp: str, mass: float, gravity: GravitySpec | None,
+                    damping: float) -> float:
+    """The settle's KE-per-ring threshold (J): given, or from `residual_force` f.
+
+    Under Langevin drag a ring that is still pushed by a net force F drifts at F TDAMP / m,
+    so a fixed KE threshold means a residual force that grows as 1/TDAMP: 1e-10 J on a 10 g
+    ring leaves 14 % of its weight unbalanced at TDAMP 100 us and 0.14 % at 10 ms (and at
+    10 us the settle stops at once). `residual_force` fixes the force instead: KE < 1/2 m
+    (f g TDAMP)^2."""
+    if "residual_force" not in s:
+        return _qpos(dict(s) | {"ke_per_ring": s.get("ke_per_ring", DEFAULT_KE_PER_RING)},
+                     "ke_per_ring", "energy", sp)
+    if "ke_per_ring" in s:
+        raise ConfigError(f"{sp}.residual_force", "give ke_per_ring or residual_force, not "
+                                                  "both (each sets the rest threshold)")
+    if gravity is None:
+        raise ConfigError(f"{sp}.residual_force", "is a fraction of the ring's weight and the "
+                                                  "scene has no gravity; give ke_per_ring")
+    f = float(s["residual_force"])
+    return 0.5 * mass * (f * gravity.g * damping) ** 2
+
+
 def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
     """Build one Scene from its validated, default-filled config section."""
     p = f"scenes.{name}"
@@ -293,11 +318,14 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
     )
     s = raw["settle"]
     sp = f"{p}.settle"
+    settle_damping = _qpos(s, "damping", "time", sp)
     settle = SettleSpec(
-        damping=_qpos(s, "damping", "time", sp),
+        damping=settle_damping,
         timestep=_qpos(s, "timestep", "time", sp) if "timestep" in s else None,
         contact_law=s.get("contact_law"),
-        ke_per_ring=_qpos(s, "ke_per_ring", "energy", sp),
+        ke_per_ring=_rest_threshold(s, sp, _qpos(raw["lattice"], "mass", "mass", f"{p}.lattice"),
+                                    gravity, settle_damping),
+        residual_force=float(s["residual_force"]) if "residual_force" in s else None,
         check_every=s["check_every"],
         calm_checks=s["calm_checks"],
         min_steps=s["min_steps"],

@@ -79,6 +79,8 @@ class SettleSpec:
     max_steps: int
     dump_every: int
     contact_law: str | None = None  # None: the scene's contact law
+    # the fraction of a ring's weight ke_per_ring was derived from (None: ke_per_ring given)
+    residual_force: float | None = None
 
 
 @dataclass(frozen=True)
@@ -218,9 +220,12 @@ class Scene:
         settings: dict[str, Any] = {"lattice": asdict(self.lattice)}
         if stage == "lattice":
             return settings
+        settle = asdict(self.settle)
+        if settle["residual_force"] is None:  # ke_per_ring given: params as before
+            del settle["residual_force"]
         settings |= {"contact": asdict(self.contact),
                      "gravity": asdict(self.gravity) if self.gravity else None,
-                     "dynamics": asdict(self.dynamics), "settle": asdict(self.settle),
+                     "dynamics": asdict(self.dynamics), "settle": settle,
                      "health": asdict(self.health)}
         if stage == "equilibrate":
             return settings

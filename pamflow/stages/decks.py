@@ -89,10 +89,14 @@ def _settle_loop(
     Stops the stage with FAIL_MARK and exit code 3 if max_steps pass without settling."""
     s = scene.settle
     chunks = max(1, -(-max_steps // s.check_every))
+    why = ("" if s.residual_force is None else
+           f" (settle.residual_force {num(s.residual_force)}: the KE of a ring drifting at "
+           f"{num(s.residual_force)} g TDAMP, where Langevin drag balances that fraction of "
+           "its weight)")
     deck.add(
         f"{what}: run in chunks of {s.check_every} steps until KE per ring < "
-        f"{num(s.ke_per_ring)} J for {s.calm_checks} checks in a row (after >= {min_steps} "
-        f"steps); fail after {max_steps} steps",
+        f"{num(s.ke_per_ring)} J{why} for {s.calm_checks} checks in a row (after >= "
+        f"{min_steps} steps); fail after {max_steps} steps",
         "variable        calm equal 0",
         "label           settle_loop",
         f"variable        chunk loop {chunks}",

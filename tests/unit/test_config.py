@@ -208,3 +208,36 @@ def test_quasistatic_bad_threshold_refused():
            "scenes.tiny.protocols.compression.quasistatic.ke_per_ring", "> 0")
     refuse(make_config(**{QS: {"ke_per_ring": "1 mm"}}),
            "scenes.tiny.protocols.compression.quasistatic.ke_per_ring", "")
+
+
+def test_settle_ke_threshold_defaults_to_1e_10_joule():
+    scene = load_scenes(make_config(**{"settle.ke_per_ring": None}))["tiny"]
+    assert scene.settle.ke_per_ring == pytest.approx(1e-10)
+    assert scene.settle.residual_force is None
+    assert "residual_force" not in scene.stage_settings("equilibrate")["settle"]
+
+
+def test_residual_force_sets_the_ke_threshold_from_weight_and_damping():
+    # a 10 g ring at TDAMP 100 us with 1 % of its weight unbalanced drifts at
+    # 0.01 * 9.81 m/s^2 * 100 us = 9.81 um/s: KE = 0.5 * 0.01 kg * (9.81e-6 m/s)^2
+    scene = load_scenes(make_config(**{"settle.ke_per_ring": None,
+                                       "settle.residual_force": 0.01,
+                                       "settle.damping": "100 us"}))["tiny"]
+    assert scene.settle.ke_per_ring == pytest.approx(0.5 * 0.01 * (0.01 * 9.81 * 100e-6) ** 2)
+    assert scene.settle.residual_force == 0.01
+    assert scene.stage_settings("equilibrate")["settle"]["residual_force"] == 0.01
+    # ten times the damping, the same force: a hundred times the KE
+    slow = load_scenes(make_config(**{"settle.ke_per_ring": None,
+                                      "settle.residual_force": 0.01,
+                                      "settle.damping": "1 ms"}))["tiny"]
+    assert slow.settle.ke_per_ring == pytest.approx(100 * scene.settle.ke_per_ring)
+
+
+def test_residual_force_refuses_a_second_threshold_and_a_weightless_scene():
+    refuse(make_config(**{"settle.residual_force": 0.01}),  # TINY_SCENE gives ke_per_ring
+           "scenes.tiny.settle.residual_force", "not both")
+    refuse(make_config(**{"settle.ke_per_ring": None, "settle.residual_force": 0.01,
+                          "effects.gravity": None}),
+           "scenes.tiny.settle.residual_force", "no gravity")
+    refuse(make_config(**{"settle.ke_per_ring": None, "settle.residual_force": 1.5}),
+           "scenes.tiny.settle.residual_force", "")

@@ -125,6 +125,15 @@ def test_settle_loop_fails_loudly_at_the_step_cap():
     assert "quit            3" in eq
 
 
+def test_residual_force_threshold_reaches_the_settle_loop():
+    eq = decks(make_config(**{"settle.ke_per_ring": None, "settle.residual_force": 0.01,
+                              "settle.damping": "100 us"}))["equilibrate"]
+    ke = 0.5 * 0.01 * (0.01 * 9.81 * 100e-6) ** 2  # 4.81e-13 J
+    tests = [c for c in eq if c.lstrip().startswith('if "${ke_ring} <')]
+    assert len(tests) == 1
+    assert float(tests[0].split("<")[1].split('"')[0]) == pytest.approx(ke, rel=1e-6)
+
+
 SITES_INPUTS = StageInputs(source="SOURCE", n_rings=6, ring_extent=7e-3, points_per_ring=40,
                            top_rings=(5, 6), bottom_rings=(1, 2),
                            site_type=2, site_mass=1e-9)

@@ -141,7 +141,20 @@ $defs:
           contact law while settling and charging (default: the scene's law). eq1 has no rest
           state in discrete time (its force jumps by 12 eps/sigma at r = sigma, so resting
           contacts chatter and the KE never reaches the threshold): eq1 scenes settle with wca
-      ke_per_ring: {$ref: "#/$defs/quantity", default: "1e-10 J"}
+      ke_per_ring:
+        $ref: "#/$defs/quantity"
+        description: >
+          rest threshold on the kinetic energy per ring (default 1e-10 J; give this or
+          residual_force, not both)
+      residual_force:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        description: >
+          rest threshold as the force left on a ring, a fraction of its weight: KE per ring
+          below 1/2 m (f g TDAMP)^2, the KE of a ring that Langevin drag holds at the drift
+          speed f g TDAMP. Means the same at every settle damping, unlike ke_per_ring
+          (needs gravity)
       check_every: {type: integer, minimum: 1, default: 1000}
       calm_checks: {type: integer, minimum: 1, default: 3, description: consecutive checks below threshold}
       min_steps: {type: integer, minimum: 0, default: 5000}
