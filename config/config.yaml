@@ -205,20 +205,24 @@ study:
           - {protocols.compression.rate: 2 cm/s}
           - {protocols.compression.rate: 5 cm/s}
       settle:
-        # The paper's TDAMP (10 us) does not settle this cell in reach: a ring creeps at
-        # <= g TDAMP = 0.1 mm/s (KE per ring <= 5e-11 J, under the default threshold from
-        # the first check), and with a 1e-14 J threshold it was still creeping at 30 um/s,
-        # 1.7 mm above the 10 ms height, after 3e7 steps of 2 us (9 min); 30 us failed the
-        # same way after 1e7 steps; 100 ms never came to rest (KE per ring stuck at 3.6e-9 J
-        # after 4e6 steps). So the reference here is 100 us, the heaviest damping that
-        # settles within 4e6 steps (README, "Accuracy and cost").
-        labels: [100us, 300us, 1ms, 3ms, 10ms]
+        # One rest criterion for every damping: the force left on a ring below 0.2 % of its
+        # weight (settle.residual_force; a fixed ke_per_ring stops a 100 us settle at 14 % of
+        # the weight unbalanced and a 10 us one at once). Overdamped (TDAMP <= 100 us here)
+        # the rings follow one path at a speed proportional to TDAMP, so 50 us and 100 us end
+        # in the state the paper's 10 us would reach after ~25x the steps of 100 us
+        # (config/settle_paths.yaml, README "Accuracy and cost"); 300 us and up do not.
+        # Checks every 0.05 s x 100 us / TDAMP of simulated time.
+        labels: [50us, 100us, 300us, 1ms, 3ms, 10ms]
         values:
-          - {settle.damping: 100 us, settle.timestep: 5 us, settle.max_steps: 4000000}
-          - {settle.damping: 300 us, settle.max_steps: 2000000}
-          - {settle.damping: 1 ms}
-          - {settle.damping: 3 ms}
-          - {settle.damping: 10 ms}
+          - {settle.damping: 50 us, settle.residual_force: 0.002, settle.check_every: 20000,
+             settle.max_steps: 20000000}
+          - {settle.damping: 100 us, settle.residual_force: 0.002, settle.check_every: 10000,
+             settle.max_steps: 10000000}
+          - {settle.damping: 300 us, settle.residual_force: 0.002, settle.check_every: 3300,
+             settle.max_steps: 4000000}
+          - {settle.damping: 1 ms, settle.residual_force: 0.002, settle.max_steps: 2000000}
+          - {settle.damping: 3 ms, settle.residual_force: 0.002, settle.max_steps: 2000000}
+          - {settle.damping: 10 ms, settle.residual_force: 0.002, settle.max_steps: 2000000}
     t6_layer:
       timestep:
         # output and dumps at the same simulated times for every timestep (100 us, 2 ms):
