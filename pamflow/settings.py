@@ -14,6 +14,12 @@ from typing import Any
 
 from pamflow.errors import ConfigError
 
+# Keys that say one thing two ways: setting one drops the other from the scene, so a preset's
+# `settle.ke_per_ring` replaces a scene's `settle.residual_force` (and back) instead of
+# clashing with it.
+ALTERNATIVES = {"settle.ke_per_ring": "settle.residual_force",
+                "settle.residual_force": "settle.ke_per_ring"}
+
 
 def apply_settings(raw_scene: Mapping[str, Any], settings: Mapping[str, Any],
                    where: str) -> dict[str, Any]:
@@ -21,7 +27,8 @@ def apply_settings(raw_scene: Mapping[str, Any], settings: Mapping[str, Any],
 
     Missing intermediate sections are created ({}), except an effect or a protocol: a
     setting never switches on what the scene does not have (an uncharged scene stays
-    uncharged, a compression setting gives a shear-only scene no compression).
+    uncharged, a compression setting gives a shear-only scene no compression). A key of
+    ALTERNATIVES replaces its alternative.
     `where` names the settings in errors (e.g. 'presets.balanced.set')."""
     out = copy.deepcopy(dict(raw_scene))
     for key, value in settings.items():
@@ -38,6 +45,14 @@ def apply_settings(raw_scene: Mapping[str, Any], settings: Mapping[str, Any],
                                   f"'{'.'.join(parts[:depth + 1])}' is not a section")
             node = node[part]
         node[parts[-1]] = copy.deepcopy(value)
+        other = ALTERNATIVES.get(key)
+        if other is not None and other not in settings:
+            section, leaf = other.rsplit(".", 1)
+            node = out
+            for part in section.split("."):
+                node = node.get(part, {}) if isinstance(node, dict) else {}
+            if isinstance(node, dict):
+                node.pop(leaf, None)
     return out
 
 

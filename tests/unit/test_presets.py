@@ -31,6 +31,20 @@ def test_settings_never_switch_on_an_effect_or_a_protocol():
     assert out == raw
 
 
+def test_a_rest_threshold_setting_replaces_the_other_kind():
+    raw = {"settle": {"residual_force": 0.002, "damping": "100 us"}}
+    out = apply_settings(raw, {"settle.ke_per_ring": "1e-9 J"}, "x")
+    assert out["settle"] == {"ke_per_ring": "1e-9 J", "damping": "100 us"}
+    back = apply_settings(out, {"settle.residual_force": 0.01}, "x")
+    assert back["settle"] == {"residual_force": 0.01, "damping": "100 us"}
+    # a preset with the KE threshold loads on a scene that rests on residual_force
+    config = make_config(**{"settle.ke_per_ring": None, "settle.residual_force": 0.002,
+                            "preset": "loose"})
+    config["presets"] = {"loose": {"set": {"settle.ke_per_ring": "1e-9 J"}}}
+    settle = load_scenes(config)["tiny"].settle
+    assert settle.ke_per_ring == pytest.approx(1e-9) and settle.residual_force is None
+
+
 def test_a_setting_through_a_value_is_refused_with_its_key():
     with pytest.raises(ConfigError) as err:
         apply_settings({"lattice": {"points": 40}}, {"lattice.points.n": 3}, "presets.p.set")
