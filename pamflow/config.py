@@ -252,7 +252,7 @@ def _rest_threshold(s: Mapping[str, Any], sp: str, mass: float, gravity: Gravity
     10 us the settle stops at once). `residual_force` fixes the force instead: KE < 1/2 m
     (f g TDAMP)^2."""
     if "residual_force" not in s:
-        return _qpos(dict(s) | {"ke_per_ring": s.get("ke_per_ring", DEFAULT_KE_PER_RING)},
+        return _qpos({"ke_per_ring": s.get("ke_per_ring", DEFAULT_KE_PER_RING)},
                      "ke_per_ring", "energy", sp)
     if "ke_per_ring" in s:
         raise ConfigError(f"{sp}.residual_force", "give ke_per_ring or residual_force, not "
