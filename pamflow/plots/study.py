@@ -11,6 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+from matplotlib.ticker import NullFormatter  # noqa: E402
 
 from pamflow.analysis.study import pareto_front, setting_rate  # noqa: E402
 from pamflow.study import PRESET_KNOB  # noqa: E402
@@ -43,6 +44,7 @@ def plot_error_vs_time(table: pd.DataFrame, path: Path) -> None:
                         fontsize=7, xytext=(3, 3), textcoords="offset points")
         ax.axhline(5.0, color="grey", lw=0.8, ls=":")
         ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(NullFormatter())  # a narrow decade: labels would overlap
         ax.set_yscale("log")
         stage = g["acts_on"].iloc[0]
         ax.set_xlabel(f"{'settle' if stage == 'equilibrate' else 'loading cycle'} wall time (s)")
@@ -82,6 +84,7 @@ def plot_pareto(table: pd.DataFrame, path: Path) -> None:
                         textcoords="offset points")
         ax.axhline(5.0, color="grey", lw=0.8, ls=":")
         ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(NullFormatter())  # a narrow decade: labels would overlap
         ax.set_yscale("log")
         ax.set_xlabel("wall time of the run, all stages (s)")
         ax.set_ylabel("largest error (%)")
