@@ -316,6 +316,8 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
         seed=int(dyn["seed"]),
         neighbor_skin=_qpos(dyn, "neighbor_skin", "length", dp),
     )
+    lattice = _lattice(raw["lattice"], f"{p}.lattice")
+    _check_geometry(lattice, contact, f"{p}.lattice")
     s = raw["settle"]
     sp = f"{p}.settle"
     settle_damping = _qpos(s, "damping", "time", sp)
@@ -323,8 +325,7 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
         damping=settle_damping,
         timestep=_qpos(s, "timestep", "time", sp) if "timestep" in s else None,
         contact_law=s.get("contact_law"),
-        ke_per_ring=_rest_threshold(s, sp, _qpos(raw["lattice"], "mass", "mass", f"{p}.lattice"),
-                                    gravity, settle_damping),
+        ke_per_ring=_rest_threshold(s, sp, lattice.mass, gravity, settle_damping),
         residual_force=float(s["residual_force"]) if "residual_force" in s else None,
         check_every=s["check_every"],
         calm_checks=s["calm_checks"],
@@ -358,8 +359,6 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
             protocols[proto] = ShearSpec(direction=spec["direction"], layer=spec["layer"],
                                          to_failure=bool(spec["to_failure"]),
                                          failure_margin=float(spec["failure_margin"]), **common)
-    lattice = _lattice(raw["lattice"], f"{p}.lattice")
-    _check_geometry(lattice, contact, f"{p}.lattice")
     scene = Scene(
         name=name,
         lattice=lattice,
