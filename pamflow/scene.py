@@ -60,6 +60,16 @@ class ChargeSpec:
                 "total": self.amount / n_rings}[self.per]
 
 
+# Optional fields added after results existed. Left out of a stage's params while unset, so
+# a scene that does not use them keeps its params and Snakemake reruns nothing.
+LATER_FIELDS = ("residual_force", "quasistatic")
+
+
+def _params(spec: Any) -> dict[str, Any]:
+    """A spec as Snakemake params: its fields, less the LATER_FIELDS it leaves unset."""
+    return {k: v for k, v in asdict(spec).items() if not (k in LATER_FIELDS and v is None)}
+
+
 @dataclass(frozen=True)
 class Dynamics:
     timestep: float  # s
@@ -220,20 +230,15 @@ class Scene:
         settings: dict[str, Any] = {"lattice": asdict(self.lattice)}
         if stage == "lattice":
             return settings
-        settle = asdict(self.settle)
-        if settle["residual_force"] is None:  # ke_per_ring given: params as before
-            del settle["residual_force"]
         settings |= {"contact": asdict(self.contact),
                      "gravity": asdict(self.gravity) if self.gravity else None,
-                     "dynamics": asdict(self.dynamics), "settle": settle,
+                     "dynamics": asdict(self.dynamics), "settle": _params(self.settle),
                      "health": asdict(self.health)}
         if stage == "equilibrate":
             return settings
         settings |= {"charge": asdict(self.charge) if self.charge else None,
                      "charging": asdict(self.charging)}
         if stage in PROTOCOLS:
-            settings[stage] = asdict(self.protocols[stage])
-            if settings[stage].get("quasistatic", 0) is None:  # continuous: params as before
-                del settings[stage]["quasistatic"]
+            settings[stage] = _params(self.protocols[stage])
         return settings
 
