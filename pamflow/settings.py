@@ -17,8 +17,8 @@ from pamflow.errors import ConfigError
 # Keys that say one thing two ways: setting one drops the other from the scene, so a preset's
 # `settle.ke_per_ring` replaces a scene's `settle.residual_force` (and back) instead of
 # clashing with it.
-ALTERNATIVES = {"settle.ke_per_ring": "settle.residual_force",
-                "settle.residual_force": "settle.ke_per_ring"}
+ALTERNATIVES = {"settle.ke_per_ring": "residual_force",  # dotted key -> sibling it replaces
+                "settle.residual_force": "ke_per_ring"}
 
 
 def apply_settings(raw_scene: Mapping[str, Any], settings: Mapping[str, Any],
@@ -45,14 +45,9 @@ def apply_settings(raw_scene: Mapping[str, Any], settings: Mapping[str, Any],
                                   f"'{'.'.join(parts[:depth + 1])}' is not a section")
             node = node[part]
         node[parts[-1]] = copy.deepcopy(value)
-        other = ALTERNATIVES.get(key)
-        if other is not None and other not in settings:
-            section, leaf = other.rsplit(".", 1)
-            node = out
-            for part in section.split("."):
-                node = node.get(part, {}) if isinstance(node, dict) else {}
-            if isinstance(node, dict):
-                node.pop(leaf, None)
+        sibling = ALTERNATIVES.get(key)
+        if sibling is not None and f"{key.rsplit('.', 1)[0]}.{sibling}" not in settings:
+            node.pop(sibling, None)
     return out
 
 
