@@ -5,7 +5,7 @@ from pamflow import resources as stage_cost
 from pamflow.config import load_scenes
 from pamflow.scene import MECHANICAL
 from pamflow.stages.runner import STAGE_FILES
-from pamflow.study import all_scenes, plan_study
+from pamflow.study import all_scenes, plan_study, study_scenes
 
 # Structure, types and defaults (the same schema pamflow.config uses), then units and
 # physics, both before any job is scheduled: a bad value stops here with its key path.
@@ -15,7 +15,7 @@ SCENES = load_scenes(config)
 # rules, asked for only by the accuracy_cost target.
 STUDY = plan_study(config)
 ALL_SCENES = all_scenes(config, STUDY)  # refuses a scene named like a study run
-STUDY_RUNS = {name: s for name, s in ALL_SCENES.items() if name not in SCENES}
+STUDY_RUNS = study_scenes(config, STUDY)  # the plan's own scenes, not built again
 RESULTS = config.get("results", "results")
 
 
