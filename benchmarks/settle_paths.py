@@ -27,8 +27,8 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import yaml  # noqa: E402
 
+from pamflow.analysis.study import points_mean_z  # noqa: E402
 from pamflow.config import load_scenes, validate  # noqa: E402
-from pamflow.lammps.data_file import surface_point_positions  # noqa: E402
 from pamflow.stages.series import read_series  # noqa: E402
 
 TAU_REF = 100e-6  # s: rescaled times are those of a TDAMP 100 us run
@@ -40,10 +40,7 @@ def run_state(stage_dir: Path, scene) -> dict:
     info = json.loads((stage_dir / "run.json").read_text()) if (stage_dir / "run.json").exists() \
         else {}
     last = series.iloc[-1]
-    com = float("nan")
-    if (stage_dir / "final.data").exists():
-        com = float(surface_point_positions(stage_dir / "final.data", stage_dir.parent / "lattice",
-                                            scene.lattice.points)[:, 2].mean())
+    com = points_mean_z(stage_dir.parent, stage_dir.name)  # NaN without a final state
     return {"scene": scene.name, "tdamp_s": scene.settle.damping,
             "timestep_s": scene.settle.timestep or scene.dynamics.timestep,
             "steps": int(last["step"]), "settled": bool(info.get("settled", False)),

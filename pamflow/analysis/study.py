@@ -43,7 +43,7 @@ def _stages(run_dir: Path, protocol: str) -> list[str]:
     return [s for s in ("equilibrate", "charge", protocol) if (run_dir / s / "run.json").exists()]
 
 
-def _points_mean_z(run_dir: Path, stage: str) -> float:
+def points_mean_z(run_dir: Path, stage: str) -> float:
     """Mean height of the surface points in a stage's final state (equal point masses: the
     centre of mass), or NaN without a final.data."""
     data = run_dir / stage / "final.data"
@@ -70,7 +70,7 @@ def run_row(results: Path, run: str, protocol: str) -> dict[str, Any]:
             last = pd.read_csv(run_dir / stage / "thermo.csv").iloc[-1]
             row[f"{prefix}_height_m"] = float(last["zmax_m"] - last["zmin_m"])
             row[f"{prefix}_pe_J"] = float(last["pe_J"])
-            row[f"{prefix}_com_z_m"] = _points_mean_z(run_dir, stage)
+            row[f"{prefix}_com_z_m"] = points_mean_z(run_dir, stage)
         else:
             row[f"{prefix}_height_m"] = row[f"{prefix}_pe_J"] = float("nan")
             row[f"{prefix}_com_z_m"] = float("nan")
