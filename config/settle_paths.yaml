@@ -1,6 +1,6 @@
 # Settle paths (README, "Accuracy and cost", Settling): the demo j4_cell settled at six
 # Langevin dampings to one rest criterion, the force left on a ring below 0.2 % of its
-# weight (settle.residual_force: 0.002), settle only. Checks come at equal rescaled times
+# weight (settle.residual_force: 0.002), settle only. Checks come at equal rescaled times, to 1 %
 # (every 0.05 s x 100 us / TDAMP of simulated time). Overdamped (TDAMP <= 100 us here) the
 # rings follow one path whatever TDAMP, at a speed proportional to TDAMP: heavier damping
 # costs steps, not accuracy. Run:
