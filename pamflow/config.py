@@ -12,11 +12,13 @@ from __future__ import annotations
 import copy
 import math
 from collections.abc import Mapping
+from dataclasses import replace
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
 import jsonschema
+import numpy as np
 import yaml
 
 from pamflow.errors import ConfigError
@@ -444,17 +446,51 @@ def load_scenes(config: Mapping[str, Any]) -> dict[str, Scene]:
     from pamflow.settings import expand_presets
 
     data = validate(expand_presets(validate(config)))
-    scenes = {name: scene_from_config(name, raw) for name, raw in data["scenes"].items()}
-    check_figures(data, scenes)
+    scenes: dict[str, Scene] = {}
+    for name, raw in data["scenes"].items():
+        for scene in replicas_of(scene_from_config(name, raw), raw["replicas"],
+                                 raw["replica_jitter"]):
+            if scene.name in scenes or scene.name in data["scenes"] and scene.name != name:
+                raise ConfigError(f"scenes.{name}.replicas", f"replica '{scene.name}' has the "
+                                  "name of another scene: rename one")
+            scenes[scene.name] = scene
+    check_figures(data, ensembles(scenes))
     return scenes
+
+
+def replica_seed(seed: int, replica: int) -> int:
+    """The lattice seed of replica `replica` (1-based) of a scene whose dynamics seed is
+    `seed`: distinct for every pair, reproducible."""
+    return int(np.random.SeedSequence([seed, replica]).generate_state(1)[0])
+
+
+def replicas_of(scene: Scene, n: int, jitter: float) -> list[Scene]:
+    """The scene itself (n = 1) or its n replicas <name>_r1 ... <name>_rn."""
+    if n == 1:
+        return [scene]
+    return [replace(scene, name=f"{scene.name}_r{i}", ensemble=scene.name, replica=i,
+                    lattice=replace(scene.lattice, replica_seed=replica_seed(
+                        scene.dynamics.seed, i), replica_jitter=jitter))
+            for i in range(1, n + 1)]
+
+
+def ensembles(scenes: Mapping[str, Scene]) -> dict[str, list[Scene]]:
+    """The scenes grouped by the config scene they realise (one each without replicas)."""
+    out: dict[str, list[Scene]] = {}
+    for scene in scenes.values():
+        out.setdefault(scene.ensemble_name, []).append(scene)
+    return out
 
 
 def load_config_file(path: str | Path) -> dict[str, Scene]:
     return load_scenes(load_yaml(path))
 
 
-def check_figures(data: Mapping[str, Any], scenes: Mapping[str, Scene]) -> dict[str, Any]:
-    """The composite figures may only name scenes that exist and run what the figure shows."""
+def check_figures(data: Mapping[str, Any], ensembles: Mapping[str, list[Scene]]
+                  ) -> dict[str, Any]:
+    """The composite figures may only name (config) scenes that exist and run what the figure
+    shows."""
+    scenes = {name: members[0] for name, members in ensembles.items()}
     figures = data.get("figures", {})
     needs = {"figure2": ("compression", "shear"), "figure3": ("compression",)}
     for fig, spec in figures.items():

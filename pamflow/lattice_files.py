@@ -6,6 +6,7 @@ topology.json (counts, link histogram, linking check, clearances) and lattice.pn
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 
@@ -13,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from pamflow.geometry import build_lattice, ring_points, verify_lattice
-from pamflow.geometry.lattice import Lattice
+from pamflow.geometry.lattice import Lattice, realise
 from pamflow.lammps.data_file import write_data_file
 from pamflow.plots.lattice import plot_lattice
 from pamflow.scene import LatticeSpec, Scene
@@ -39,17 +40,22 @@ def write_lattice(
     floor_gap: float,
     title: str,
     sigma: float | None = None,
+    phases: np.ndarray | None = None,
+    replica: dict | None = None,
 ) -> dict:
-    """Verify `lattice` and write the four lattice files into `out`; return the report."""
+    """Verify `lattice` (its rings' points turned by `phases` about their axes, if given)
+    and write the four lattice files into `out`; return the report."""
     out.mkdir(parents=True, exist_ok=True)
     lattice = lattice.place_on_floor(floor_gap)
-    points = ring_points(lattice, points_per_ring)
+    points = ring_points(lattice, points_per_ring, phases)
     # the discrete points sit slightly above the ideal torus bottom: lift to the exact gap
     dz = floor_gap - points[:, 2].min()
     lattice = lattice.translated(np.array([0.0, 0.0, dz]))
     points[:, 2] += dz
-    report = verify_lattice(lattice, points_per_ring)
+    report = verify_lattice(lattice, points_per_ring, phases)
     report["floor_gap_m"] = floor_gap
+    if replica is not None:
+        report["replica"] = replica
     if sigma is not None:
         report["contact_sigma_m"] = sigma
         report["initial_contacts"] = bool(report["min_point_distance_m"] < sigma)
@@ -89,14 +95,17 @@ def write_lattice(
 
 
 def build_lattice_files(scene: Scene, out: Path) -> dict:
+    """The lattice of a scene, or of one replica of it (`lattice.replica_seed`), in `out`."""
     spec = scene.lattice
     gap = spec.floor_gap if spec.floor_gap is not None else scene.contact.wall_sigma
-    return write_lattice(
-        lattice_from_spec(spec),
-        spec.points,
-        spec.mass,
-        out,
-        gap,
-        title=f"{scene.name} ({spec.topology})",
-        sigma=scene.contact.sigma,
-    )
+    lattice, phases, replica = lattice_from_spec(spec), None, None
+    if spec.replica_seed is not None:
+        r = realise(lattice, spec.points, spec.replica_seed, spec.replica_jitter)
+        lattice = dataclasses.replace(lattice, centres=lattice.centres + r.shifts)
+        phases = r.phases
+        replica = {"replica": scene.replica, "seed": r.seed, "jitter": r.jitter,
+                   "max_shift_m": float(np.linalg.norm(r.shifts, axis=1).max())}
+    report = write_lattice(lattice, spec.points, spec.mass, out, gap,
+                           title=f"{scene.name} ({spec.topology})", sigma=scene.contact.sigma,
+                           phases=phases, replica=replica)
+    return report

@@ -7,7 +7,9 @@ so what a scene does not list is never simulated.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field, replace
+import math
+import typing
+from dataclasses import MISSING, dataclass, field, fields, is_dataclass, replace
 from typing import Any
 
 # Stage order of the chain; protocols run from the last preparation stage's restart.
@@ -28,6 +30,9 @@ class LatticeSpec:
     trim: tuple[tuple[float, float, float], tuple[float, float, float]] | None = None
     edge_length: float | None = None  # None: clearance-maximising
     floor_gap: float | None = None  # None: the wall sigma
+    # a replica (pamflow.geometry.lattice.realise): None for the lattice as built
+    replica_seed: int | None = None
+    replica_jitter: float = 0.0  # fraction of half the smallest surface gap
 
 
 @dataclass(frozen=True)
@@ -58,16 +63,6 @@ class ChargeSpec:
         the whole structure."""
         return {"point": self.amount * points_per_ring, "ring": self.amount,
                 "total": self.amount / n_rings}[self.per]
-
-
-# Optional fields added after results existed. Left out of a stage's params while unset, so
-# a scene that does not use them keeps its params and Snakemake reruns nothing.
-LATER_FIELDS = ("residual_force", "quasistatic")
-
-
-def _params(spec: Any) -> dict[str, Any]:
-    """A spec as Snakemake params: its fields, less the LATER_FIELDS it leaves unset."""
-    return {k: v for k, v in asdict(spec).items() if not (k in LATER_FIELDS and v is None)}
 
 
 @dataclass(frozen=True)
@@ -167,12 +162,19 @@ class Scene:
     gravity: GravitySpec | None
     charge: ChargeSpec | None
     dynamics: Dynamics
-    settle: SettleSpec
-    charging: ChargingSpec
+    settle: SettleSpec | None  # None only in a stage view that does not read it
+    charging: ChargingSpec | None  # (idem)
     protocols: dict[str, Protocol]
-    health: HealthSpec = HealthSpec(min_distance=0.5)
+    health: HealthSpec | None = HealthSpec(min_distance=0.5)  # (idem)
     paper: str | None = None  # the paper figure this scene reproduces
     description: str = ""
+    ensemble: str | None = None  # the config scene this replica realises (None: itself)
+    replica: int | None = None  # 1-based replica number (None: a scene without replicas)
+
+    @property
+    def ensemble_name(self) -> str:
+        """The config scene's name, shared by all its replicas (tables group by it)."""
+        return self.ensemble or self.name
 
     @property
     def charged(self) -> bool:
@@ -221,24 +223,67 @@ class Scene:
         tdamp = getattr(spec, "damping", None) if spec is not None else None
         return tdamp if tdamp is not None else self.dynamics.damping
 
-    def stage_settings(self, stage: str) -> dict[str, Any]:
-        """The scene values a stage's run depends on, in SI (Snakemake `params`).
+    def stage_view(self, stage: str) -> Scene:
+        """The scene as `stage` reads it, and nothing more: the one value that both feeds the
+        stage's Snakemake params (its rerun trigger) and builds its deck.
 
-        Snakemake reruns a job whose params changed, so editing a protocol's rate reruns
-        that protocol (and its analysis) but not the settle before it; a change of units
-        spelling (`1 cm/s` vs `10 mm/s`) changes nothing here and reruns nothing."""
-        settings: dict[str, Any] = {"lattice": asdict(self.lattice)}
+        Parts the stage does not read are None, and charge values a settle does not use are
+        NaN (the deck writer refuses a NaN): a builder that reads one fails at once instead of
+        leaving a dependency out of the params. The settle reads the charge model and its
+        sites (a `sites` settle reserves their atom type), not the amount or the cutoff."""
         if stage == "lattice":
-            return settings
-        settings |= {"contact": asdict(self.contact),
-                     "gravity": asdict(self.gravity) if self.gravity else None,
-                     "dynamics": asdict(self.dynamics), "settle": _params(self.settle),
-                     "health": asdict(self.health)}
+            return replace(self, gravity=None, charge=None, dynamics=None, settle=None,
+                           charging=None, protocols={}, health=None, paper=None,
+                           description="")
+        view = replace(self.for_stage(stage), paper=None, description="")
         if stage == "equilibrate":
-            return settings
-        settings |= {"charge": asdict(self.charge) if self.charge else None,
-                     "charging": asdict(self.charging)}
-        if stage in PROTOCOLS:
-            settings[stage] = _params(self.protocols[stage])
-        return settings
+            charge = (None if self.charge is None else
+                      replace(self.charge, amount=math.nan, cutoff=math.nan, per="",
+                              ring_map={}))
+            return replace(view, charge=charge, charging=None, protocols={})
+        if stage == "charge":
+            return replace(view, protocols={})
+        if stage not in self.protocols:
+            raise ValueError(f"scene '{self.name}' has no stage '{stage}'")
+        charged = stage == "actuation" or "charge" in self.preparation_stages
+        return replace(view, charge=self.charge if charged else None, charging=None,
+                       protocols={stage: self.protocols[stage]})
 
+
+PROTOCOL_SPECS: dict[str, type] = {"compression": CompressionSpec, "shear": ShearSpec,
+                                   "actuation": ActuationSpec}
+
+
+def scene_params(scene: Scene) -> dict[str, Any]:
+    """A scene (or stage view) as plain Python values for Snakemake params; fields at their
+    default are left out, so adding a field with a default reruns nothing."""
+    return _plain(scene)
+
+
+def _plain(value: Any) -> Any:
+    if is_dataclass(value) and not isinstance(value, type):
+        return {f.name: _plain(getattr(value, f.name)) for f in fields(value)
+                if f.default is MISSING or getattr(value, f.name) != f.default}
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    return value
+
+
+def scene_from_params(params: dict[str, Any]) -> Scene:
+    """The scene (or stage view) `scene_params` made these params from."""
+    return _build(Scene, params)
+
+
+def _build(cls: type, values: dict[str, Any]) -> Any:
+    hints = typing.get_type_hints(cls)
+    kwargs = {}
+    for name, value in values.items():
+        if name == "protocols" and cls is Scene:
+            value = {k: _build(PROTOCOL_SPECS[k], v) for k, v in value.items()}
+        elif isinstance(value, dict):
+            target = next((t for t in typing.get_args(hints[name]) or (hints[name],)
+                           if is_dataclass(t)), None)
+            if target is not None:
+                value = _build(target, value)
+        kwargs[name] = value
+    return cls(**kwargs)

@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from pamflow.errors import PamflowError
+from pamflow.scene import scene_from_params
 from pamflow.study import scene_named
 
 log = logging.getLogger("pamflow")
@@ -43,6 +44,20 @@ def _run(smk: Any, job) -> None:  # type: ignore[no-untyped-def]
         raise
 
 
+def _run_view(smk: Any, job) -> None:  # type: ignore[no-untyped-def]
+    """A stage job: its scene is the stage view the rule hands it as params (the same value
+    Snakemake's rerun trigger compares), not a new read of the config."""
+    _setup_logging(smk.log[0] if smk.log else None)
+    try:
+        job(scene_from_params(smk.params.scene), smk)
+    except PamflowError as exc:
+        log.error("%s", exc)
+        raise SystemExit(1) from None
+    except Exception:
+        log.error("unexpected failure:\n%s", traceback.format_exc())
+        raise
+
+
 def lattice_job(smk: Any) -> None:
     from pamflow.lattice_files import build_lattice_files
 
@@ -57,20 +72,21 @@ def lattice_job(smk: Any) -> None:
             out,
         )
 
-    _run(smk, job)
+    _run_view(smk, job)
 
 
 def stage_job(smk: Any) -> None:
+    from pamflow.layout import StagePaths
     from pamflow.resources import lammps_layout
-    from pamflow.stages.runner import run_stage
+    from pamflow.stages.runner import run_stage_at
 
     def job(scene, smk):  # type: ignore[no-untyped-def]
         stage = smk.params.stage
-        results = Path(smk.output.run).parent.parent.parent
+        files = StagePaths.of(Path(smk.output.run).parent, dict(smk.input.items()))
         ranks, threads = lammps_layout(smk.threads, scene, stage)
         log.info("scene %s: running stage %s on %d core(s): %d MPI rank(s) x %d OpenMP "
                  "thread(s)", scene.name, stage, smk.threads, ranks, threads)
-        info = run_stage(scene, stage, results, threads=threads, ranks=ranks)
+        info = run_stage_at(scene, stage, files, threads=threads, ranks=ranks)
         log.info(
             "scene %s, stage %s: %d steps, %.4g s simulated, %.1f s wall",
             scene.name,
@@ -80,7 +96,7 @@ def stage_job(smk: Any) -> None:
             info["wall_time_s"],
         )
 
-    _run(smk, job)
+    _run_view(smk, job)
 
 
 def analysis_job(smk: Any) -> None:

@@ -226,9 +226,40 @@ def build_lattice(
     return lattice.place_on_floor(0.0)
 
 
-def ring_points(lattice: Lattice, Np: int) -> np.ndarray:
-    """Surface points of every ring, (N * Np, 3) m; ring i owns rows i*Np .. (i+1)*Np - 1."""
-    return place_rings(torus_points(lattice.R, lattice.d, Np), lattice.centres, lattice.normals)
+def ring_points(lattice: Lattice, Np: int, phases: np.ndarray | None = None) -> np.ndarray:
+    """Surface points of every ring, (N * Np, 3) m; ring i owns rows i*Np .. (i+1)*Np - 1,
+    turned by `phases[i]` (rad) about its own axis if given."""
+    return place_rings(torus_points(lattice.R, lattice.d, Np), lattice.centres, lattice.normals,
+                       phases)
+
+
+@dataclass(frozen=True)
+class Realisation:
+    """One replica of a lattice: every ring's points turned about its own axis by a random
+    phase (the points are an arbitrary sampling of the torus surface), and every ring centre
+    moved by a random vector inside a ball of radius `jitter` x half the smallest surface gap
+    between rings (an imperfect assembly that keeps every gap >= (1 - jitter) of the built
+    one, so the catenation and the start-gap check hold)."""
+
+    seed: int
+    jitter: float
+    phases: np.ndarray  # (N,) rad
+    shifts: np.ndarray  # (N, 3) m
+
+
+def realise(lattice: Lattice, Np: int, seed: int, jitter: float) -> Realisation:
+    """The replica of `lattice` drawn with `seed` (numpy's default generator)."""
+    if not 0.0 <= jitter < 1.0:
+        raise GeometryError(f"replica jitter must be in [0, 1), got {jitter}")
+    rng = np.random.default_rng(seed)
+    n = lattice.n_rings
+    phases = rng.uniform(0.0, 2.0 * math.pi, n)
+    gap = min_interring_point_distance(ring_points(lattice, Np, phases), Np)
+    direction = rng.normal(size=(n, 3))
+    direction /= np.linalg.norm(direction, axis=1, keepdims=True)
+    radius = 0.5 * jitter * gap * rng.uniform(0.0, 1.0, n) ** (1.0 / 3.0)  # uniform in a ball
+    return Realisation(seed=seed, jitter=jitter, phases=phases,
+                       shifts=direction * radius[:, None])
 
 
 def min_interring_point_distance(points: np.ndarray, Np: int) -> float:

@@ -155,10 +155,17 @@ def ring_frames(normals: np.ndarray) -> np.ndarray:
     return np.stack((e1, e2, nrm), axis=-1)
 
 
-def place_rings(local: np.ndarray, centres: np.ndarray, normals: np.ndarray) -> np.ndarray:
+def place_rings(local: np.ndarray, centres: np.ndarray, normals: np.ndarray,
+                phases: np.ndarray | None = None) -> np.ndarray:
     """The same ring-local points (K, 3) placed on N rings: (N * K, 3), ring i owning rows
-    i*K .. (i+1)*K - 1."""
+    i*K .. (i+1)*K - 1; `phases` (N,) rad turns ring i's points about its own axis first."""
     frames = ring_frames(normals)
+    if phases is not None:
+        c, s = np.cos(phases), np.sin(phases)
+        turn = np.zeros((len(frames), 3, 3))
+        turn[:, 0, 0], turn[:, 0, 1], turn[:, 1, 0], turn[:, 1, 1] = c, -s, s, c
+        turn[:, 2, 2] = 1.0
+        frames = frames @ turn
     placed = np.einsum("nij,kj->nki", frames, local) + np.asarray(centres, float)[:, None, :]
     return placed.reshape(-1, 3)
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from .errors import GeometryError
 from .lattice import Lattice, min_interring_point_distance, ring_points
 from .linking import linking_matrix_check
@@ -9,7 +11,7 @@ from .spacing import centreline_clearance
 from .torus import mean_point_spacing
 
 
-def verify_lattice(lattice: Lattice, Np: int) -> dict:
+def verify_lattice(lattice: Lattice, Np: int, phases: np.ndarray | None = None) -> dict:
     """Check catenation and spacing of ``lattice`` with ``Np`` points per ring; report as a dict.
 
     The report holds only plain ints, floats, bools, strings, lists and dicts (the
@@ -27,7 +29,7 @@ def verify_lattice(lattice: Lattice, Np: int) -> dict:
     for value in sorted(set(links.tolist())):
         hist[int(value)] = int((links == value).sum())
     clearance = centreline_clearance(lattice.centres, lattice.normals, Rm)
-    points = ring_points(lattice, Np)
+    points = ring_points(lattice, Np, phases)
     min_pd = min_interring_point_distance(points, Np)
     lo, hi = lattice.surface_extent()
 

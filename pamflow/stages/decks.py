@@ -56,18 +56,22 @@ def _header(scene: Scene, stage: str, purpose: str) -> list[str]:
         f"{lat.points} points/ring, ring mass {num(lat.mass)} kg",
         f"contact {scene.contact.law}: eps = {num(scene.contact.epsilon)} J, "
         f"sigma = {num(scene.contact.sigma)} m",
-        "effects: " + ", ".join(effect_names(scene)),
+        "effects: " + ", ".join(effect_names(scene, stage)),
         "Run by hand from this folder: lmp -in deck.lmp",
     ]
     return lines
 
 
-def effect_names(scene: Scene) -> list[str]:
+def effect_names(scene: Scene, stage: str) -> list[str]:
+    """The effects a stage simulates (a settle has no charges yet: at most reserved sites)."""
     names = ["contact"]
     if scene.gravity is not None:
         names.append(f"gravity {num(scene.gravity.g)} m/s^2")
-    if scene.charge is not None:
-        names.append(f"charge {num(scene.charge.amount)} C per {scene.charge.per}")
+    q = scene.charge
+    if q is not None and stage != "equilibrate":
+        names.append(f"charge {num(q.amount)} C per {q.per}")
+    elif q is not None and q.model == "sites":
+        names.append(f"charge sites reserved ({q.n_sites} per ring; charges come later)")
     return names
 
 

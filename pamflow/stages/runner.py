@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import platform
 import time
 from dataclasses import replace
@@ -24,28 +25,13 @@ from pamflow.lammps.effects import WALL_TABLE, eq1_hint
 from pamflow.lammps.run import lammps_version, run_deck
 from pamflow.lammps.sites import SITES_DATA, site_mass, site_type, write_sites_data
 from pamflow.lammps.tables import write_wall_table
+from pamflow.layout import StagePaths, stage_dir, stage_input_files
 from pamflow.scene import Scene, ShearSpec
 from pamflow.stages import health, resume
 from pamflow.stages.decks import DECK_BUILDERS, StageInputs
 from pamflow.stages.series import read_series
 
 log = logging.getLogger(__name__)
-
-# What every stage folder holds, by the names the Snakemake rules give them.
-STAGE_FILES = {
-    "deck": "deck.lmp",
-    "lammps_log": "log.lammps",
-    "thermo": "thermo.csv",
-    "traj": "traj.dcd",
-    "restart": "final.restart",
-    "state": "final.data",
-    "run": "run.json",
-}
-
-
-def stage_dir(results: Path, scene: str, stage: str) -> Path:
-    return Path(results) / scene / stage
-
 
 def ring_extent(scene: Scene) -> float:
     """Largest distance between two points of one ring (outer diameter of the torus)."""
@@ -68,20 +54,17 @@ def shear_layers(
     return top, bottom
 
 
-def build_inputs(scene: Scene, stage: str, results: Path) -> StageInputs:
-    lattice_dir = stage_dir(results, scene.name, "lattice")
-    n_rings = len(pd.read_csv(lattice_dir / "rings.csv"))
-    prev = scene.previous_stage(stage)
-    source = "../lattice/lattice.data" if prev == "lattice" else f"../{prev}/final.restart"
+def build_inputs(scene: Scene, stage: str, files: StagePaths) -> StageInputs:
+    n_rings = len(pd.read_csv(files.rings))
+    start = files.restart if files.restart is not None else files.data
+    source = os.path.relpath(start, files.out)  # relative: the tree can move
     top: list[int] = []
     bottom: list[int] = []
     if stage == "shear":
         spec = scene.protocols["shear"]
-        assert isinstance(spec, ShearSpec)
-        top, bottom = shear_layers(
-            stage_dir(results, scene.name, prev) / "final.data", scene.lattice.points, spec.layer,
-            n_rings * scene.lattice.points,
-        )
+        assert isinstance(spec, ShearSpec) and files.state is not None
+        top, bottom = shear_layers(files.state, scene.lattice.points, spec.layer,
+                                   n_rings * scene.lattice.points)
         if not top or not bottom or len(top) + len(bottom) >= n_rings:
             raise StageError(
                 scene.name,
@@ -91,7 +74,6 @@ def build_inputs(scene: Scene, stage: str, results: Path) -> StageInputs:
             )
     q = scene.charge
     sites = q is not None and q.model == "sites"
-    lattice_data = lattice_dir / "lattice.data"
     return StageInputs(
         source=source,
         n_rings=n_rings,
@@ -99,23 +81,21 @@ def build_inputs(scene: Scene, stage: str, results: Path) -> StageInputs:
         top_rings=tuple(top),
         bottom_rings=tuple(bottom),
         points_per_ring=scene.lattice.points,
-        site_type=site_type(lattice_data) if sites else 0,
-        site_mass=site_mass(lattice_data) if sites else 0.0,
+        site_type=site_type(files.data) if sites else 0,
+        site_mass=site_mass(files.data) if sites else 0.0,
         sites_file=SITES_DATA if sites and stage in ("charge", "actuation") else None,
     )
 
 
-def write_stage_files(scene: Scene, stage: str, results: Path, inputs: StageInputs) -> None:
+def write_stage_files(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs) -> None:
     """The files a stage deck reads besides its restart: the wall table, and in the charge
     stage of a `sites` scene the sites posed from the previous stage's final state."""
-    out = stage_dir(results, scene.name, stage)
     c = scene.contact
-    write_wall_table(out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
+    write_wall_table(files.out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
     if inputs.sites_file:
-        write_sites_data(out / inputs.sites_file, scene,
-                         stage_dir(results, scene.name, "lattice") / "lattice.data",
-                         stage_dir(results, scene.name, scene.previous_stage(stage))
-                         / "final.data", inputs.n_rings)
+        assert files.state is not None
+        write_sites_data(files.out / inputs.sites_file, scene, files.data, files.state,
+                         inputs.n_rings)
 
 
 def _log_text(out: Path) -> str:
@@ -217,18 +197,28 @@ def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
 
 def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1,
               ranks: int = 1) -> dict:
-    """Write the deck, run LAMMPS (`ranks` MPI ranks x `threads` OpenMP threads), convert the
-    series, write run.json; return run.json."""
+    """Run one stage of a scene in the standard layout under `results` (pamflow.layout);
+    see run_stage_at."""
     if stage not in scene.stages:
         raise StageError(scene.name, stage, f"not a stage of this scene ({scene.stages})")
+    files = StagePaths.of(stage_dir(results, scene.name, stage),
+                          stage_input_files(results, scene.name, scene.previous_stage(stage)))
+    return run_stage_at(scene.stage_view(stage), stage, files, threads, ranks)
+
+
+def run_stage_at(scene: Scene, stage: str, files: StagePaths, threads: int = 1,
+                 ranks: int = 1) -> dict:
+    """Write the deck of `scene` (the stage's view of its scene: Scene.stage_view), run
+    LAMMPS (`ranks` MPI ranks x `threads` OpenMP threads) in `files.out`, convert the series,
+    write run.json; return run.json."""
     scene = scene.for_stage(stage)
-    out = stage_dir(results, scene.name, stage)
+    out = files.out
     out.mkdir(parents=True, exist_ok=True)
-    inputs = build_inputs(scene, stage, results)
-    write_stage_files(scene, stage, results, inputs)  # shared by a shear probe and its cycle
+    inputs = build_inputs(scene, stage, files)
+    write_stage_files(scene, stage, files, inputs)  # shared by a shear probe and its cycle
     spec = scene.protocols.get(stage)
     if not (isinstance(spec, ShearSpec) and spec.to_failure):
-        return _run(scene, stage, results, out, inputs, threads, None, ranks)
+        return _run(scene, stage, files, inputs, threads, None, ranks)
     probe = _probe_failure(scene, inputs, out, threads, ranks)
     # the cycle replays the probe's loading below its limit; should it still trip (threads > 1
     # are not bit-reproducible), retry at a smaller amplitude
@@ -238,7 +228,7 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1,
         trial = replace(scene, protocols={**scene.protocols,
                                           "shear": replace(spec, strain=amplitude)})
         try:
-            return _run(trial, stage, results, out, inputs, threads,
+            return _run(trial, stage, files, inputs, threads,
                         probe | {"cycle_strain": amplitude, "cycle_margin": margin}, ranks)
         except StageError as err:
             if "health check tripped" not in err.cause or k == len(margins) - 1:
@@ -248,9 +238,10 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1,
     raise AssertionError("unreachable")
 
 
-def _run(scene: Scene, stage: str, results: Path, out: Path, inputs: StageInputs,
+def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
          threads: int, probe: dict | None, ranks: int = 1) -> dict:
     """One LAMMPS run of a stage (fresh or resumed), its checks and its run.json."""
+    out = files.out
     deck = DECK_BUILDERS[stage](scene, inputs).render()
     (out / "deck.lmp").write_text(deck)
     started = time.time()
@@ -286,7 +277,7 @@ def _run(scene: Scene, stage: str, results: Path, out: Path, inputs: StageInputs
     resume.finish(out)
     record |= health.series_extremes(series)
     record["catenation"] = health.final_catenation(
-        scene, stage_dir(results, scene.name, "lattice"), out / "final.data")
+        scene, files.lattice_dir, out / "final.data")
     if not record["catenation"]["intact"]:
         c = record["catenation"]
         cause = (f"catenation broke: {c['edges_total'] - c['edges_linked']} of "

@@ -11,7 +11,8 @@ import pytest
 
 from pamflow.config import load_scenes
 from pamflow.errors import StageError
-from pamflow.stages.runner import STAGE_FILES, run_stage
+from pamflow.layout import STAGE_FILES
+from pamflow.stages.runner import run_stage
 from tests.conftest import make_config, past_the_config_check, run_chain
 
 pytestmark = pytest.mark.lammps

@@ -6,6 +6,7 @@ import pytest
 
 from pamflow.config import load_scenes, load_yaml
 from pamflow.errors import ConfigError
+from pamflow.scene import scene_params
 from tests.conftest import make_config
 
 
@@ -182,8 +183,9 @@ def test_quasistatic_defaults_are_filled():
 def test_continuous_compression_has_no_quasistatic_and_unchanged_params():
     scene = load_scenes(make_config())["tiny"]
     assert scene.protocols["compression"].quasistatic is None
-    # Snakemake params of a continuous compression are what they were before the key existed
-    assert "quasistatic" not in scene.stage_settings("compression")["compression"]
+    # a field at its default stays out of the Snakemake params (adding it reran nothing)
+    params = scene_params(scene.stage_view("compression"))
+    assert "quasistatic" not in params["protocols"]["compression"]
 
 
 def test_quasistatic_damping_is_the_stage_damping():
@@ -214,7 +216,7 @@ def test_settle_ke_threshold_defaults_to_1e_10_joule():
     scene = load_scenes(make_config(**{"settle.ke_per_ring": None}))["tiny"]
     assert scene.settle.ke_per_ring == pytest.approx(1e-10)
     assert scene.settle.residual_force is None
-    assert "residual_force" not in scene.stage_settings("equilibrate")["settle"]
+    assert "residual_force" not in scene_params(scene.stage_view("equilibrate"))["settle"]
 
 
 def test_residual_force_sets_the_ke_threshold_from_weight_and_damping():
@@ -225,7 +227,7 @@ def test_residual_force_sets_the_ke_threshold_from_weight_and_damping():
                                        "settle.damping": "100 us"}))["tiny"]
     assert scene.settle.ke_per_ring == pytest.approx(0.5 * 0.01 * (0.01 * 9.81 * 100e-6) ** 2)
     assert scene.settle.residual_force == 0.01
-    assert scene.stage_settings("equilibrate")["settle"]["residual_force"] == 0.01
+    assert scene_params(scene.stage_view("equilibrate"))["settle"]["residual_force"] == 0.01
     # ten times the damping, the same force: a hundred times the KE
     slow = load_scenes(make_config(**{"settle.ke_per_ring": None,
                                       "settle.residual_force": 0.01,

@@ -114,6 +114,28 @@ def test_editing_a_protocol_reruns_that_protocol_only(workflow_run):
     assert not rules & {"lattice", "equilibrate", "shear"}, rules
 
 
+def test_editing_wall_sigma_reruns_the_lattice_and_all_after(workflow_run):
+    """The floor gap defaults to the wall sigma: the lattice is built from it."""
+    edited = workflow_run / "wall.yaml"
+    edited.write_text(TINY.replace("contact: {}", "contact: {wall_sigma: 1.0 mm}"))
+    proc = snakemake(workflow_run, "--configfile", str(edited), "-n")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    rules = planned_rules(proc)
+    assert {"lattice", "equilibrate", "actuation", "analyse_actuation"} <= rules, rules
+    assert not rules & {"compression", "shear"}, rules  # the other scene is untouched
+
+
+def test_switching_the_charge_model_reruns_the_settle(workflow_run):
+    """A sites settle reserves the sites' atom type: its deck is not a points settle's."""
+    edited = workflow_run / "model.yaml"
+    edited.write_text(TINY.replace("model: sites", "model: points"))
+    proc = snakemake(workflow_run, "--configfile", str(edited), "-n")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    rules = planned_rules(proc)
+    assert {"equilibrate", "actuation"} <= rules, rules
+    assert not rules & {"lattice", "compression", "shear"}, rules
+
+
 def test_respelling_a_unit_reruns_nothing(workflow_run):
     respelled = workflow_run / "respelled.yaml"
     respelled.write_text(TINY.replace("rate: 20 cm/s, output_every: 50}\n      shear",

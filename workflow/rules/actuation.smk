@@ -10,7 +10,7 @@ rule actuation:
         stage_benchmark("actuation")
     params:
         stage="actuation",
-        settings=stage_settings("actuation"),
+        scene=stage_params("actuation"),
     threads: stage_threads("actuation")
     resources:
         mem_mb=stage_mem_mb("actuation"),

@@ -10,7 +10,7 @@ rule charge:
         stage_benchmark("charge")
     params:
         stage="charge",
-        settings=stage_settings("charge"),
+        scene=stage_params("charge"),
     threads: stage_threads("charge")
     resources:
         mem_mb=stage_mem_mb("charge"),

@@ -4,7 +4,8 @@ from snakemake.utils import validate
 from pamflow import resources as stage_cost
 from pamflow.config import load_scenes
 from pamflow.scene import MECHANICAL
-from pamflow.stages.runner import STAGE_FILES
+from pamflow.layout import LATTICE_FILES, STAGE_FILES, stage_file, stage_input_files
+from pamflow.scene import scene_params
 from pamflow.study import all_scenes, plan_study, study_scenes
 
 # Structure, types and defaults (the same schema pamflow.config uses), then units and
@@ -23,17 +24,13 @@ wildcard_constraints:
     scene="|".join(sorted(ALL_SCENES)) or "NONE",
 
 
-def scene_of(wildcards):
-    return ALL_SCENES[wildcards.scene]
-
-
 def stage_path(scene, stage, name):
-    return f"{RESULTS}/{scene}/{stage}/{name}"
+    return stage_file(RESULTS, scene, stage, name)
 
 
 def stage_outputs(stage):
     """The files every stage folder holds (with the {scene} wildcard)."""
-    return {key: f"{RESULTS}/{{scene}}/{stage}/{name}" for key, name in STAGE_FILES.items()}
+    return {key: stage_path("{scene}", stage, name) for key, name in STAGE_FILES.items()}
 
 
 def stage_inputs(stage):
@@ -41,23 +38,16 @@ def stage_inputs(stage):
 
     def inputs(wildcards):
         scene = ALL_SCENES[wildcards.scene]
-        files = {
-            "data": stage_path(wildcards.scene, "lattice", "lattice.data"),
-            "rings": stage_path(wildcards.scene, "lattice", "rings.csv"),
-        }
-        prev = scene.previous_stage(stage)
-        if prev != "lattice":
-            files["restart"] = stage_path(wildcards.scene, prev, "final.restart")
-            files["state"] = stage_path(wildcards.scene, prev, "final.data")
-        return files
+        return stage_input_files(RESULTS, wildcards.scene, scene.previous_stage(stage))
 
     return inputs
 
 
-def stage_settings(stage):
-    """Params of a stage rule: the scene values it depends on, so that editing one reruns
-    the stages that use it (Snakemake's params rerun trigger) and nothing else."""
-    return lambda wildcards: ALL_SCENES[wildcards.scene].stage_settings(stage)
+def stage_params(stage):
+    """Params of a stage rule: the stage's view of its scene (Scene.stage_view), the one
+    value its job builds the deck from, so editing anything the stage reads reruns it
+    (Snakemake's params rerun trigger) and nothing else does."""
+    return lambda wildcards: scene_params(ALL_SCENES[wildcards.scene].stage_view(stage))
 
 
 def stage_threads(stage):

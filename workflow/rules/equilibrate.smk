@@ -9,7 +9,7 @@ rule equilibrate:
         stage_benchmark("equilibrate")
     params:
         stage="equilibrate",
-        settings=stage_settings("equilibrate"),
+        scene=stage_params("equilibrate"),
     threads: stage_threads("equilibrate")
     resources:
         mem_mb=stage_mem_mb("equilibrate"),

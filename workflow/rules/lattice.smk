@@ -1,10 +1,10 @@
 rule lattice:
     output:
-        data=f"{RESULTS}/{{scene}}/lattice/lattice.data",
-        rings=f"{RESULTS}/{{scene}}/lattice/rings.csv",
-        topology=f"{RESULTS}/{{scene}}/lattice/topology.json",
+        data=stage_path("{scene}", "lattice", LATTICE_FILES["data"]),
+        rings=stage_path("{scene}", "lattice", LATTICE_FILES["rings"]),
+        topology=stage_path("{scene}", "lattice", LATTICE_FILES["topology"]),
         picture=report(
-            f"{RESULTS}/{{scene}}/lattice/lattice.png",
+            stage_path("{scene}", "lattice", LATTICE_FILES["picture"]),
             caption="../report/lattice.rst",
             category="Lattices",
             subcategory="{scene}",
@@ -13,7 +13,7 @@ rule lattice:
         "logs/{scene}/lattice.log",
     params:
         stage="lattice",
-        settings=stage_settings("lattice"),
+        scene=stage_params("lattice"),
     threads: 1
     resources:
         mem_mb=2000,

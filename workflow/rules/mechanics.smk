@@ -9,7 +9,7 @@ rule compression:
         stage_benchmark("compression")
     params:
         stage="compression",
-        settings=stage_settings("compression"),
+        scene=stage_params("compression"),
     threads: stage_threads("compression")
     resources:
         mem_mb=stage_mem_mb("compression"),
@@ -31,7 +31,7 @@ rule shear:
         stage_benchmark("shear")
     params:
         stage="shear",
-        settings=stage_settings("shear"),
+        scene=stage_params("shear"),
     threads: stage_threads("shear")
     resources:
         mem_mb=stage_mem_mb("shear"),

@@ -356,6 +356,21 @@ $defs:
         description: >
           the paper figure this scene reproduces (its reported values join moduli.csv), or the
           paper's actuation scene (T_shape, ladder: its actuation time joins the summary)
+      replicas:
+        type: integer
+        minimum: 1
+        default: 1
+        description: >
+          independent realisations of the scene, each an ordinary scene <name>_r1 ...
+          <name>_rN: every ring's points turned about its own axis by a random phase and every
+          ring centre moved within a ball of replica_jitter x half the smallest surface gap
+          (seeded by dynamics.seed and the replica number); tables give mean and CI over them
+      replica_jitter:
+        type: number
+        minimum: 0
+        exclusiveMaximum: 1
+        default: 0.1
+        description: ring-centre jitter of a replica, as a fraction of half the smallest gap
       lattice: {$ref: "#/$defs/lattice"}
       effects: {$ref: "#/$defs/effects", default: {contact: {}, gravity: {}}}
       dynamics: {$ref: "#/$defs/dynamics", default: {}}

@@ -1,0 +1,99 @@
+"""A stage's view of its scene holds everything the stage reads: its deck rendered from the
+view equals the one rendered from the whole scene, for every scene of the shipped configs."""
+
+from __future__ import annotations
+
+import math
+import pickle
+from pathlib import Path
+
+import pytest
+import yaml
+
+from pamflow.config import load_scenes
+from pamflow.scene import scene_from_params, scene_params
+from pamflow.stages.decks import DECK_BUILDERS, StageInputs
+from tests.conftest import make_config
+
+MAIN_CONFIGS = [Path("config") / n for n in ("config.yaml", "ci.yaml", "paper.yaml")]
+
+
+def inputs(scene, stage) -> StageInputs:
+    sites = scene.charge is not None and scene.charge.model == "sites"
+    return StageInputs(source="SOURCE", n_rings=6, ring_extent=7e-3, top_rings=(5, 6),
+                       bottom_rings=(1, 2), points_per_ring=scene.lattice.points,
+                       site_type=2 if sites else 0, site_mass=1e-9 if sites else 0.0,
+                       sites_file="sites.data" if sites and stage in ("charge", "actuation")
+                       else None)
+
+
+def scenes_of(path: Path):
+    return load_scenes(yaml.safe_load(path.read_text())).values()
+
+
+@pytest.mark.parametrize("path", MAIN_CONFIGS, ids=str)
+def test_deck_from_the_view_equals_the_deck_from_the_scene(path):
+    n = 0
+    for scene in scenes_of(path):
+        for stage in scene.stages:
+            full = DECK_BUILDERS[stage](scene.for_stage(stage), inputs(scene, stage)).render()
+            view = scene.stage_view(stage)
+            assert DECK_BUILDERS[stage](view, inputs(scene, stage)).render() == full, \
+                (scene.name, stage)
+            n += 1
+    assert n > 0
+
+
+@pytest.mark.parametrize("path", MAIN_CONFIGS, ids=str)
+def test_params_round_trip_to_the_same_view(path):
+    for scene in scenes_of(path):
+        for stage in ["lattice", *scene.stages]:
+            view = scene.stage_view(stage)
+            params = pickle.loads(pickle.dumps(scene_params(view)))  # as a script receives them
+            assert repr(scene_from_params(params)) == repr(view), (scene.name, stage)
+
+
+def tiny(**overrides):
+    return load_scenes(make_config(**overrides))["tiny"]
+
+
+def test_wall_sigma_is_a_lattice_input():
+    """The floor gap defaults to the wall sigma, so the lattice depends on it."""
+    a, b = tiny(), tiny(**{"effects.contact.wall_sigma": "1.0 mm"})
+    assert scene_params(a.stage_view("lattice")) != scene_params(b.stage_view("lattice"))
+
+
+def test_charge_model_is_a_settle_input_but_the_amount_is_not():
+    points = tiny(**{"effects.charge": {"amount": "1 nC", "model": "points"}})
+    sites = tiny(**{"effects.charge": {"amount": "1 nC", "model": "sites"}})
+    more = tiny(**{"effects.charge": {"amount": "2 nC", "model": "points"}})
+    settle = [scene_params(s.stage_view("equilibrate")) for s in (points, sites, more)]
+    assert settle[0] != settle[1]
+    assert repr(settle[0]) == repr(settle[2])
+    assert scene_params(points.stage_view("charge")) != scene_params(more.stage_view("charge"))
+
+
+def test_a_protocol_edit_leaves_the_settle_params_alone():
+    a, b = tiny(), tiny(**{"protocols.compression.rate": "3 cm/s"})
+    assert scene_params(a.stage_view("equilibrate")) == scene_params(b.stage_view("equilibrate"))
+    assert scene_params(a.stage_view("compression")) != scene_params(b.stage_view("compression"))
+    assert scene_params(a.stage_view("shear")) == scene_params(b.stage_view("shear"))
+
+
+def test_a_deck_reading_a_part_the_view_leaves_out_fails():
+    """The guard that makes a view complete by construction: a left-out part is None, so a
+    deck that reads it stops instead of rendering a value its params do not hold."""
+    scene = tiny()
+    lattice_view = scene.stage_view("lattice")
+    assert lattice_view.settle is None and lattice_view.dynamics is None
+    with pytest.raises(AttributeError):
+        DECK_BUILDERS["equilibrate"](lattice_view, inputs(scene, "equilibrate"))
+    settle_view = scene.stage_view("equilibrate")
+    with pytest.raises(KeyError):
+        DECK_BUILDERS["compression"](settle_view, inputs(scene, "compression"))
+
+
+def test_settle_view_blanks_the_charge_amount():
+    scene = tiny(**{"effects.charge": {"amount": "1 nC", "model": "sites"}})
+    q = scene.stage_view("equilibrate").charge
+    assert q is not None and q.model == "sites" and math.isnan(q.amount)
