@@ -41,8 +41,9 @@ def stage_file(results: str | Path, scene: str, stage: str, name: str) -> str:
 
 
 def stage_input_files(results: str | Path, scene: str, previous: str) -> dict[str, str]:
-    """A stage's input files: the lattice data and ring table, and unless it starts from
-    the lattice, the restart and final state of the stage it continues (`previous`)."""
+    """A stage's input files: the lattice data and ring table of `scene`, and unless the
+    stage starts from the lattice, the restart and final state of the stage it continues
+    (`previous`, of `scene`: the scene whose settle it shares, if it shares one)."""
     files = {key: stage_file(results, scene, "lattice", LATTICE_FILES[key])
              for key in ("data", "rings")}
     if previous != "lattice":

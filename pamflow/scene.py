@@ -229,17 +229,18 @@ class Scene:
 
         Parts the stage does not read are None, and charge values a settle does not use are
         NaN (the deck writer refuses a NaN): a builder that reads one fails at once instead of
-        leaving a dependency out of the params. The settle reads the charge model and its
-        sites (a `sites` settle reserves their atom type), not the amount or the cutoff."""
+        leaving a dependency out of the params. A settle reads no charge, except that a
+        `sites` settle reserves the sites' atom type (model and n_sites); so an uncharged
+        scene and its `points`-charged twin settle alike (`shared_settles`)."""
         if stage == "lattice":
             return replace(self, gravity=None, charge=None, dynamics=None, settle=None,
                            charging=None, protocols={}, health=None, paper=None,
                            description="")
         view = replace(self.for_stage(stage), paper=None, description="")
         if stage == "equilibrate":
-            charge = (None if self.charge is None else
-                      replace(self.charge, amount=math.nan, cutoff=math.nan, per="",
-                              ring_map={}))
+            q = self.charge
+            charge = (replace(q, amount=math.nan, cutoff=math.nan, per="", ring_map={})
+                      if q is not None and q.model == "sites" else None)
             return replace(view, charge=charge, charging=None, protocols={})
         if stage == "charge":
             return replace(view, protocols={})
@@ -287,3 +288,27 @@ def _build(cls: type, values: dict[str, Any]) -> Any:
                 value = _build(target, value)
         kwargs[name] = value
     return cls(**kwargs)
+
+
+def settle_key(scene: Scene) -> str:
+    """What makes two scenes' lattice and settle the same run: their stage views of both,
+    less the names (a lattice data file carries its scene's name only in its title)."""
+    def anonymous(view: Scene) -> Scene:
+        return replace(view, name="", ensemble=None, replica=None)
+    return repr([scene_params(anonymous(scene.stage_view(s))) for s in ("lattice", "equilibrate")])
+
+
+def shared_settles(scenes: dict[str, Scene]) -> dict[str, str]:
+    """For every scene, the scene whose settle it starts from: itself, or the first scene
+    (in config order) with the same lattice and settle (e.g. the uncharged twin of a
+    `points`-charged scene, replica by replica), which is then simulated once."""
+    first: dict[str, str] = {}
+    return {name: first.setdefault(settle_key(scene), name) for name, scene in scenes.items()}
+
+
+def stage_runs(scenes: dict[str, Scene]) -> dict[str, list[str]]:
+    """The stages each scene runs itself: all of them, less a settle it shares."""
+    donors = shared_settles(scenes)
+    return {name: [st for st in scene.stages if st != "equilibrate" or donors[name] == name]
+            for name, scene in scenes.items()}
+

@@ -21,7 +21,7 @@ from pamflow.units import to_si
 PAPER_VALUES = Path(__file__).resolve().parent.parent / "data" / "paper_values.yaml"
 
 MODULI_COLUMNS = [
-    "scene", "topology", "charged", "protocol", "rings", "points_per_ring",
+    "scene", "replica", "run", "topology", "charged", "protocol", "rings", "points_per_ring",
     "modulus_MPa", "modulus_stderr_MPa", "modulus_r2", "fit_points", "peak_stress_MPa",
     "max_strain", "hysteresis_kJ_m3", "loss_ratio", "onset_strain", "catenation_intact",
     "paper_modulus_MPa", "steps", "wall_time_s",
@@ -56,7 +56,9 @@ def moduli_row(scene: Scene, protocol: str, summary: dict[str, Any],
     """One moduli.csv row from a protocol's curve summary, run.json and catenation check."""
     mpa = 1e-6
     return {
-        "scene": scene.name,
+        "scene": scene.ensemble_name,  # the config scene: replicas share it
+        "replica": scene.replica or 1,
+        "run": scene.name,  # the results folder
         "topology": scene.lattice.topology,
         "charged": scene.charged,
         "protocol": protocol,

@@ -28,14 +28,15 @@ REQUIRED = os.environ.get("PAMFLOW_REQUIRE_SLURM") == "1"
 
 
 def _cluster_jobs() -> dict[str, int]:
-    """SLURM jobs config/ci.yaml asks for, by rule: a lattice and every stage of each scene."""
+    """SLURM jobs config/ci.yaml asks for, by rule: a lattice and every stage each scene runs
+    (a shared settle once)."""
     from collections import Counter
 
     from pamflow.config import load_config_file
+    from pamflow.scene import stage_runs
 
-    scenes = load_config_file(CI_CONFIG)
-    return dict(Counter(["lattice"] * len(scenes) + [st for sc in scenes.values()
-                                                      for st in sc.stages]))
+    runs = stage_runs(load_config_file(CI_CONFIG))
+    return dict(Counter(["lattice"] * len(runs) + [st for sts in runs.values() for st in sts]))
 
 
 CI_CLUSTER_JOBS = _cluster_jobs()

@@ -97,3 +97,35 @@ def test_settle_view_blanks_the_charge_amount():
     scene = tiny(**{"effects.charge": {"amount": "1 nC", "model": "sites"}})
     q = scene.stage_view("equilibrate").charge
     assert q is not None and q.model == "sites" and math.isnan(q.amount)
+
+
+def test_a_points_charged_twin_shares_the_uncharged_settle_and_sites_do_not():
+    from pamflow.scene import shared_settles, stage_runs
+
+    config = make_config()
+    tiny_scene = config["scenes"]["tiny"]
+    config["scenes"]["points"] = {**tiny_scene, "effects": {
+        **tiny_scene["effects"], "charge": {"amount": "1 nC", "model": "points"}}}
+    config["scenes"]["sites"] = {**tiny_scene, "effects": {
+        **tiny_scene["effects"], "charge": {"amount": "1 nC", "model": "sites"}}}
+    config["scenes"]["other"] = {**tiny_scene, "settle": {**tiny_scene["settle"],
+                                                          "calm_checks": 3}}
+    scenes = load_scenes(config)
+    assert shared_settles(scenes) == {"tiny": "tiny", "points": "tiny", "sites": "sites",
+                                      "other": "other"}
+    assert "equilibrate" not in stage_runs(scenes)["points"]
+    assert stage_runs(scenes)["sites"][:2] == ["equilibrate", "charge"]
+
+
+def test_replicas_are_distinct_seeded_scenes_paired_across_twins():
+    config = make_config(**{"replicas": 3})
+    config["scenes"]["twin"] = {**config["scenes"]["tiny"], "effects": {
+        **config["scenes"]["tiny"]["effects"], "charge": {"amount": "1 nC"}}}
+    scenes = load_scenes(config)
+    assert [n for n in scenes if n.startswith("tiny")] == ["tiny_r1", "tiny_r2", "tiny_r3"]
+    seeds = {scenes[f"tiny_r{i}"].lattice.replica_seed for i in (1, 2, 3)}
+    assert len(seeds) == 3
+    assert scenes["tiny_r2"].ensemble_name == "tiny" and scenes["tiny_r2"].replica == 2
+    assert scenes["twin_r2"].lattice == scenes["tiny_r2"].lattice  # the same realisation
+    from pamflow.scene import shared_settles
+    assert shared_settles(scenes)["twin_r2"] == "tiny_r2"

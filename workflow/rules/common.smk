@@ -5,7 +5,7 @@ from pamflow import resources as stage_cost
 from pamflow.config import load_scenes
 from pamflow.scene import MECHANICAL
 from pamflow.layout import LATTICE_FILES, STAGE_FILES, stage_file, stage_input_files
-from pamflow.scene import scene_params
+from pamflow.scene import scene_params, shared_settles, stage_runs
 from pamflow.study import all_scenes, plan_study, study_scenes
 
 # Structure, types and defaults (the same schema pamflow.config uses), then units and
@@ -18,6 +18,11 @@ STUDY = plan_study(config)
 ALL_SCENES = all_scenes(config, STUDY)  # refuses a scene named like a study run
 STUDY_RUNS = study_scenes(config, STUDY)  # the plan's own scenes, not built again
 RESULTS = config.get("results", "results")
+# A settle shared by scenes with the same lattice and settle (a points-charged scene and its
+# uncharged twin) runs once; the others start from it (pamflow.scene.shared_settles).
+# (Study runs keep their own settles: the study times each run's stages.)
+SETTLE_OF = shared_settles(SCENES)
+STAGE_RUNS = stage_runs(SCENES)
 
 
 wildcard_constraints:
@@ -37,8 +42,10 @@ def stage_inputs(stage):
     """Input function: the lattice, and the restart of the stage this one starts from."""
 
     def inputs(wildcards):
-        scene = ALL_SCENES[wildcards.scene]
-        return stage_input_files(RESULTS, wildcards.scene, scene.previous_stage(stage))
+        previous = ALL_SCENES[wildcards.scene].previous_stage(stage)
+        source = SETTLE_OF.get(wildcards.scene, wildcards.scene)
+        return stage_input_files(RESULTS, source if previous == "equilibrate" else
+                                 wildcards.scene, previous)
 
     return inputs
 
@@ -104,7 +111,7 @@ def get_final_output():
     out = [f"{RESULTS}/tables/moduli.csv", f"{RESULTS}/tables/stiffening.csv"]
     for name, scene in SCENES.items():
         out.append(stage_path(name, "lattice", "lattice.png"))
-        out += [stage_path(name, stage, "run.json") for stage in scene.stages]
+        out += [stage_path(name, stage, "run.json") for stage in STAGE_RUNS[name]]
         for protocol in scene.protocols:
             out.append(f"{RESULTS}/figures/{name}_{protocol}.png")
             if protocol == "actuation":
