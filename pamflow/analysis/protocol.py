@@ -23,6 +23,7 @@ log = logging.getLogger("pamflow")
 
 def analyse_protocol(scene: Scene, protocol: str, results: Path, strain_max: float = 0.02,
                      onset_fraction: float = 0.1, catenation_every: int = 1) -> dict[str, Any]:
+    from pamflow.analysis.contacts import RingContacts
     from pamflow.analysis.structure import SampleShape, catenation_summary, load_universe
 
     stage = Path(results) / scene.name / protocol
@@ -40,9 +41,12 @@ def analyse_protocol(scene: Scene, protocol: str, results: Path, strain_max: flo
                     "flagged in every table", scene.name, protocol,
                     catenation.get("first_broken_frame"))
     universe = load_universe(lattice / "lattice.data", stage / "traj.dcd")
-    shape = SampleShape(universe).run()
-    shape.to_frame().to_csv(stage / "shape.csv", index=False)
+    shape = SampleShape(universe).run().to_frame()
+    contacts = RingContacts(universe, sigma=scene.contact.sigma).run().to_frame()
+    shape = shape.merge(contacts[["frame", "contact_pairs", "contacts_per_ring"]], on="frame")
+    shape.to_csv(stage / "shape.csv", index=False)
     row = moduli_row(scene, protocol, summary, run, catenation)
+    row["contacts_per_ring"] = float(shape["contacts_per_ring"].iloc[0])  # at the start
     out = {"row": row, "fit": fit, "catenation": catenation, "summary": summary}
     (stage / "summary.json").write_text(json.dumps(out, indent=2, default=float) + "\n")
     return out

@@ -22,7 +22,8 @@ PAPER_VALUES = Path(__file__).resolve().parent.parent / "data" / "paper_values.y
 
 MODULI_COLUMNS = [
     "scene", "replica", "run", "topology", "charged", "protocol", "rings", "points_per_ring",
-    "modulus_MPa", "modulus_stderr_MPa", "modulus_r2", "fit_points", "peak_stress_MPa",
+    "contacts_per_ring", "modulus_MPa", "modulus_stderr_MPa", "modulus_r2", "fit_points",
+    "peak_stress_MPa",
     "max_strain", "hysteresis_kJ_m3", "loss_ratio", "onset_strain", "catenation_intact",
     "paper_modulus_MPa", "steps", "wall_time_s",
 ]
