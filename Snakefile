@@ -24,6 +24,7 @@ include: "workflow/rules/actuation.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/study.smk"
+include: "workflow/rules/convergence.smk"
 
 
 # Light rules (analysis, tables, figures) run where snakemake runs, not as cluster jobs.
@@ -37,6 +38,8 @@ localrules:
     analyse_actuation,
     actuation_figures,
     accuracy_cost,
+    convergence,
+    convergence_planned,
 
 
 rule all:

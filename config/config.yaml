@@ -3,6 +3,14 @@
 # are smaller and loading is faster than in the paper so the demo stays short. Every key is
 # documented in config/README.md; config/paper.yaml holds the paper's own scenes.
 
+# Rest state (README, "Rest state"): every scene settles at TDAMP 1 ms until the force left
+# on a ring is below 1 % of its weight (settle.residual_force). Up to 1 ms the settled state is
+# a smooth function of the build (replicas of the drop agree to 2e-3 in modulus; at the old
+# 10 ms default a 5 um change of the drop moved the modulus x70); it is not the paper's TDAMP
+# 10 us state (config/paper.yaml settles at 100 us, which is), but 26x cheaper to reach.
+x-settle-j4: &settle_j4 {timestep: 5 us, damping: 1 ms, residual_force: 0.01, max_steps: 2000000}
+x-settle-t6: &settle_t6 {timestep: 2 us, damping: 1 ms, residual_force: 0.01, max_steps: 5000000}
+
 scenes:
   j4_cube:
     description: uncharged J4 (NbO) cube, compression and shear cycles
@@ -11,7 +19,7 @@ scenes:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm, wall_epsilon: 1 J, wall_sigma: 0.89 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 100 us}
-    settle: {timestep: 5 us, damping: 10 ms}
+    settle: *settle_j4
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
       shear: {strain: 0.5, rate: 10 cm/s, to_failure: true}  # cycle to 0.9 x the max sustainable strain
@@ -23,12 +31,13 @@ scenes:
       contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_epsilon: 1 J, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 100 us}
-    settle: {timestep: 2 us, damping: 10 ms}  # wall sigma 0.5 mm: stiffer floor contact
+    settle: *settle_t6  # wall sigma 0.5 mm: stiffer floor contact
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
       shear: {strain: 0.5, rate: 10 cm/s, to_failure: true}  # cycle to 0.9 x the max sustainable strain
 
   j4_cell:
+    replicas: 5  # independent realisations: tables give mean and 95 % CI
     description: one J4 cell, uncharged twin of j4_charged (stiffening reference)
     paper: figure3
     lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 60, mass: 10 g}
@@ -36,11 +45,12 @@ scenes:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm, wall_epsilon: 1 J, wall_sigma: 0.89 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 100 us}
-    settle: {timestep: 5 us, damping: 10 ms}
+    settle: *settle_j4
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
 
   j4_charged:
+    replicas: 5  # independent realisations: tables give mean and 95 % CI
     description: one J4 cell, 1 nC on every point (the paper's charge model), compression
     paper: figure3
     lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 60, mass: 10 g}
@@ -49,11 +59,12 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: points, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 100 us}
-    settle: {timestep: 5 us, damping: 10 ms}
+    settle: *settle_j4
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
 
   t6_layer:
+    replicas: 5  # independent realisations: tables give mean and 95 % CI
     description: T6 2x2x1 cells (12 rings), uncharged twin of t6_charged
     paper: figure3
     lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 60, mass: 10 g}
@@ -61,11 +72,12 @@ scenes:
       contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_epsilon: 1 J, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 100 us}
-    settle: {timestep: 2 us, damping: 10 ms}
+    settle: *settle_t6
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
 
   t6_charged:
+    replicas: 5  # independent realisations: tables give mean and 95 % CI
     description: T6 2x2x1 cells, 0.3 nC on every point (1 nC blows this small sample apart), compression
     paper: figure3
     lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 60, mass: 10 g}
@@ -74,7 +86,7 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: points, amount: 0.3 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 100 us}
-    settle: {timestep: 2 us, damping: 10 ms}
+    settle: *settle_t6
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
 
@@ -99,7 +111,7 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: sites, amount: 1 uC, per: ring, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 5 us, damping: 10 ms}
+    settle: *settle_j4
     protocols:
       actuation: {duration: 60 ms, output_every: 100, dump_every: 1200}
 
@@ -122,7 +134,7 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: sites, amount: 0.1 uC, per: ring, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 5 us, damping: 10 ms}
+    settle: *settle_j4
     protocols:
       actuation: {duration: 120 ms, output_every: 500, dump_every: 4000}
 

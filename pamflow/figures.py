@@ -4,42 +4,83 @@ for snapshots), so a figure can always be redrawn without rerunning LAMMPS."""
 from __future__ import annotations
 
 import json
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
-from pamflow.plots.curves import plot_grid, plot_protocol
+from pamflow.analysis.ensemble import ensemble_curve, stiffening_table, summary_table
+from pamflow.plots.curves import plot_ensemble, plot_grid
 from pamflow.plots.snapshots import plot_snapshots
 from pamflow.scene import Scene
 
 
-def _curve(results: Path, scene: str, protocol: str) -> tuple[pd.DataFrame, dict]:
-    stage = Path(results) / scene / protocol
-    summary = json.loads((stage / "summary.json").read_text())
-    return pd.read_csv(stage / "stress_strain.csv"), summary
+def load_runs(curves: Sequence[str | Path], summaries: Sequence[str | Path]
+              ) -> tuple[dict[str, pd.DataFrame], pd.DataFrame, dict[str, dict]]:
+    """The replicas' curves (by run), their moduli rows and fits, from the paths a figure job
+    is handed (curves[i] and summaries[i] of the same run)."""
+    runs, rows, fits = {}, [], {}
+    for curve, summary in zip(curves, summaries, strict=True):
+        s = json.loads(Path(summary).read_text())
+        runs[s["row"]["run"]] = pd.read_csv(curve)
+        rows.append(s["row"])
+        fits[s["row"]["run"]] = s["fit"]
+    return runs, pd.DataFrame(rows), fits
 
 
-def protocol_figure(scene: Scene, protocol: str, results: Path, out: Path) -> None:
-    curve, summary = _curve(results, scene.name, protocol)
-    row = summary["row"]
-    flag = "" if row["catenation_intact"] else "  [CATENATION BROKEN]"
-    title = (f"{scene.name}: {scene.lattice.topology}, {row['rings']} rings, "
-             f"{'charged' if scene.charged else 'uncharged'}{flag}")
-    plot_protocol(curve, protocol, title, out, fit=summary["fit"] if protocol ==
-                  "compression" else None)
+def modulus_label(stats: Mapping[str, Any]) -> str:
+    """'E = mean [CI] MPa, n = k' with the verdict, from a summary_table row."""
+    n = int(stats["modulus_MPa_n"])
+    mean = stats["modulus_MPa_mean"]
+    if n < 2 or not np.isfinite(stats["modulus_MPa_ci_low"]):
+        return f"E = {mean:.3g} MPa, n = {n} (no CI)"
+    verdict = "" if stats["modulus_MPa_resolved"] else ", not resolved"
+    return (f"E = {mean:.3g} MPa [{stats['modulus_MPa_ci_low']:.3g}, "
+            f"{stats['modulus_MPa_ci_high']:.3g}], n = {n}{verdict}")
 
 
-def snapshots_figure(scene: Scene, protocol: str, results: Path, out: Path) -> None:
+def _ensemble(runs: dict[str, pd.DataFrame], rows: pd.DataFrame, fits: dict[str, dict],
+              protocol: str) -> tuple[list[pd.DataFrame], pd.DataFrame, dict | None, dict]:
+    """Curves, 16-84 % band, mean fit line (compression) and statistics of one ensemble."""
+    stats = summary_table(rows[rows["protocol"] == protocol]).iloc[0].to_dict()
+    band = ensemble_curve(list(runs.values()))
+    fit = None
+    if protocol == "compression":
+        ok = [f for f in fits.values() if np.isfinite(f.get("modulus_Pa", np.nan))]
+        if ok:
+            fit = {"modulus_Pa": float(np.mean([f["modulus_Pa"] for f in ok])),
+                   "intercept_Pa": float(np.mean([f.get("intercept_Pa", 0.0) for f in ok])),
+                   "strain_max": float(ok[0]["strain_max"]), "label": modulus_label(stats)}
+    return list(runs.values()), band, fit, stats
+
+
+def protocol_figure(curves: Sequence[str | Path], summaries: Sequence[str | Path],
+                    protocol: str, out: Path) -> None:
+    """One scene's cycle over its replicas: each replica faint, mean and 16-84 % band, the
+    modulus with its 95 % CI."""
+    runs, rows, fits = load_runs(curves, summaries)
+    curves_, band, fit, stats = _ensemble(runs, rows, fits, protocol)
+    first = rows.iloc[0]
+    broken = int(stats["n_broken"])
+    flag = f"  [CATENATION BROKEN in {broken}]" if broken else ""
+    title = (f"{first['scene']}: {first['topology']}, {first['rings']} rings, "
+             f"{'charged' if first['charged'] else 'uncharged'}, {len(runs)} "
+             f"replica{'s' if len(runs) > 1 else ''}{flag}")
+    if protocol != "compression":
+        title += "\n" + modulus_label(stats)
+    plot_ensemble(curves_, band, protocol, title, out, fit)
+
+
+def snapshots_figure(scene: Scene, protocol: str, traj: Path, thermo_csv: Path,
+                     lattice_data: Path, out: Path) -> None:
     """Side views at zero strain (first frame) and at the frame nearest the maximum strain."""
     from pamflow.analysis.structure import load_universe
 
-    stage = Path(results) / scene.name / protocol
-    thermo = pd.read_csv(stage / "thermo.csv")
+    thermo = pd.read_csv(thermo_csv)
     spec = scene.protocols[protocol]
-    u = load_universe(Path(results) / scene.name / "lattice" / "lattice.data",
-                      stage / "traj.dcd")
+    u = load_universe(lattice_data, traj)
     steps = np.arange(len(u.trajectory)) * spec.dump_every
     peak_step = int(thermo.loc[thermo["strain"].idxmax(), "step"])
     k = int(np.argmin(np.abs(steps - peak_step)))
@@ -54,29 +95,53 @@ def snapshots_figure(scene: Scene, protocol: str, results: Path, out: Path) -> N
                    f"{scene.name} {protocol}: zero and maximum strain (side view)", walls)
 
 
-def figure2(selection: Mapping[str, str], results: Path, out: Path) -> None:
-    """Compression (top row) and shear (bottom row) per topology, like the paper's Fig. 2."""
+def _by_scene(curves: Sequence[str | Path], summaries: Sequence[str | Path]
+              ) -> dict[str, tuple[dict[str, pd.DataFrame], pd.DataFrame, dict[str, dict]]]:
+    """The runs of a composite's inputs grouped by (config) scene and protocol."""
+    groups: dict[tuple[str, str], tuple[list, list]] = {}
+    for curve, summary in zip(curves, summaries, strict=True):
+        row = json.loads(Path(summary).read_text())["row"]
+        c, s = groups.setdefault((row["scene"], row["protocol"]), ([], []))
+        c.append(curve)
+        s.append(summary)
+    return {f"{scene}/{protocol}": load_runs(c, s) for (scene, protocol), (c, s) in
+            groups.items()}
+
+
+def figure2(selection: Mapping[str, str], curves: Sequence[str | Path],
+            summaries: Sequence[str | Path], out: Path) -> None:
+    """Compression (top row) and shear (bottom row) per topology, like the paper's Fig. 2,
+    each the mean over its replicas with the 16-84 % band."""
+    groups = _by_scene(curves, summaries)
     panels = []
     for protocol in ("compression", "shear"):
         for topology, scene in selection.items():
-            curve, _ = _curve(results, scene, protocol)
-            panels.append({"title": f"{topology} {protocol} ({scene})", "protocol": protocol,
-                           "curves": [(topology, curve, None)]})
+            runs, band, fit, stats = _ensemble(*groups[f"{scene}/{protocol}"], protocol)
+            panels.append({"title": f"{topology} {protocol} ({scene}, n = {len(runs)})",
+                           "protocol": protocol, "ensembles": [(topology, runs, band, fit)]})
     plot_grid(panels, out, "Uncharged loading-unloading cycles (cf. paper Fig. 2)",
               ncols=len(selection))
 
 
-def figure3(selection: Mapping[str, Mapping[str, str]], results: Path, out: Path) -> None:
-    """Uncharged vs charged compression with the elastic-regime fits, like the paper's Fig. 3."""
+def figure3(selection: Mapping[str, Mapping[str, str]], curves: Sequence[str | Path],
+            summaries: Sequence[str | Path], out: Path) -> None:
+    """Uncharged vs charged compression with the mean elastic-regime fits and the moduli
+    with 95 % CI, like the paper's Fig. 3; the stiffening ratio with its CI in the title."""
+    groups = _by_scene(curves, summaries)
     panels = []
     for topology, pair in selection.items():
-        curves = []
+        ensembles, rows = [], []
         for role in ("uncharged", "charged"):
-            curve, summary = _curve(results, pair[role], "compression")
-            e = summary["fit"]["modulus_Pa"] / 1e6
-            curves.append((f"{role} (E = {e:.3g} MPa)", curve, summary["fit"]))
-        panels.append({"title": f"{topology}: {pair['uncharged']} vs {pair['charged']}",
-                       "protocol": "compression", "curves": curves})
+            runs, band, fit, _ = _ensemble(*groups[f"{pair[role]}/compression"], "compression")
+            ensembles.append((role, runs, band, fit))
+            rows.append(groups[f"{pair[role]}/compression"][1])
+        ratio = stiffening_table(pd.concat(rows), {topology: pair}).iloc[0]
+        verdict = ("resolved" if ratio["resolved"] else "NOT resolved")
+        panels.append({"title": f"{topology}: {pair['uncharged']} vs {pair['charged']}\n"
+                                f"stiffening {ratio['stiffening_ratio']:.3g} "
+                                f"[{ratio['ratio_ci_low']:.3g}, {ratio['ratio_ci_high']:.3g}] "
+                                f"({verdict}; paper {ratio['paper_ratio']:.2g})",
+                       "protocol": "compression", "ensembles": ensembles})
     plot_grid(panels, out, "Compression, uncharged vs charged (cf. paper Fig. 3)",
               ncols=len(selection))
 

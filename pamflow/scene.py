@@ -236,7 +236,7 @@ class Scene:
             return replace(self, gravity=None, charge=None, dynamics=None, settle=None,
                            charging=None, protocols={}, health=None, paper=None,
                            description="")
-        view = replace(self.for_stage(stage), paper=None, description="")
+        view = replace(self.for_stage(stage), description="")
         if stage == "equilibrate":
             q = self.charge
             charge = (replace(q, amount=math.nan, cutoff=math.nan, per="", ring_map={})

@@ -115,7 +115,7 @@ def analysis_job(smk: Any) -> None:
                  row["modulus_r2"], row["peak_stress_MPa"], row["hysteresis_kJ_m3"],
                  "intact" if row["catenation_intact"] else "BROKEN")
 
-    _run(smk, job)
+    _run_view(smk, job)
 
 
 def actuation_analysis_job(smk: Any) -> None:
@@ -154,15 +154,18 @@ def figure_job(smk: Any) -> None:
     _setup_logging(smk.log[0] if smk.log else None)
     try:
         kind = smk.params.kind
-        results = Path(smk.output[0]).parent.parent  # <results>/figures/<name>.png
         out = Path(smk.output[0])
         out.parent.mkdir(parents=True, exist_ok=True)
         if kind in ("figure2", "figure3"):
-            getattr(figures, kind)(smk.params.selection, results, out)
+            getattr(figures, kind)(smk.params.selection, smk.input.curves,
+                                   smk.input.summaries, out)
+        elif kind == "protocol":
+            figures.protocol_figure(smk.input.curves, smk.input.summaries,
+                                    smk.wildcards.protocol, out)
         else:
-            scene = scene_named(smk.config, smk.wildcards.scene)
-            fn = figures.protocol_figure if kind == "protocol" else figures.snapshots_figure
-            fn(scene, smk.wildcards.protocol, results, out)
+            scene = scene_named(smk.config, smk.params.scene)
+            figures.snapshots_figure(scene, smk.wildcards.protocol, Path(smk.input.traj),
+                                     Path(smk.input.thermo), Path(smk.input.data), out)
         log.info("wrote %s", out)
     except PamflowError as exc:
         log.error("%s", exc)
@@ -170,14 +173,25 @@ def figure_job(smk: Any) -> None:
 
 
 def tables_job(smk: Any) -> None:
-    from pamflow.analysis.tables import moduli_table, stiffening_table
+    """moduli.csv (every replica), summary.csv (per scene: n, mean, CI) and stiffening.csv."""
+    from pamflow.analysis.ensemble import stiffening_table, summary_table
+    from pamflow.analysis.tables import moduli_table
 
     _setup_logging(smk.log[0] if smk.log else None)
     moduli = moduli_table([Path(f) for f in smk.input.summaries])
     moduli.to_csv(smk.output.moduli, index=False)
-    stiff = stiffening_table(moduli, smk.params.figure3)
+    r2_min = smk.params.r2_min
+    summary = summary_table(moduli, r2_min=r2_min)
+    summary.to_csv(smk.output.summary, index=False)
+    stiff = stiffening_table(moduli, smk.params.figure3, r2_min=r2_min)
     stiff.to_csv(smk.output.stiffening, index=False)
-    log.info("moduli.csv: %d rows; stiffening.csv: %d rows", len(moduli), len(stiff))
+    log.info("moduli.csv: %d runs; summary.csv: %d scene x protocol rows; stiffening.csv: "
+             "%d pairs", len(moduli), len(summary), len(stiff))
+    for _, row in stiff.iterrows():
+        log.info("%s stiffening %.3g [%.3g, %.3g] (n %d / %d): %s", row["topology"],
+                 row["stiffening_ratio"], row["ratio_ci_low"], row["ratio_ci_high"],
+                 row["n_uncharged"], row["n_charged"],
+                 "resolved" if row["resolved"] else f"NOT resolved ({row['note']})")
 
 
 def study_job(smk: Any) -> None:
@@ -201,3 +215,24 @@ def study_job(smk: Any) -> None:
     except PamflowError as exc:
         log.error("%s", exc)
         raise SystemExit(1) from None
+
+
+def convergence_job(smk: Any) -> None:
+    """The convergence table and figure from the runs' summaries and stage records."""
+    import json
+
+    from pamflow.analysis.convergence import convergence_table, stage_costs
+    from pamflow.analysis.tables import moduli_table
+    from pamflow.plots.convergence import plot_convergence
+
+    _setup_logging(smk.log[0] if smk.log else None)
+    moduli = moduli_table([Path(f) for f in smk.input.summaries])
+    costs = stage_costs([json.loads(Path(f).read_text()) for f in smk.input.runs])
+    table = convergence_table(moduli, smk.params.points, costs, r2_min=smk.params.r2_min)
+    table.to_csv(smk.output.table, index=False)
+    plot_convergence(table, Path(smk.output.plot))
+    for _, row in table.iterrows():
+        log.info("%s %s (%d rings): stiffening %.3g [%.3g, %.3g] %s", row["topology"],
+                 row["cells"], row["rings"], row.get("stiffening_ratio", float("nan")),
+                 row.get("ratio_ci_low", float("nan")), row.get("ratio_ci_high", float("nan")),
+                 "resolved" if row.get("ratio_resolved") else "not resolved")

@@ -1,7 +1,8 @@
-"""Result tables: one row per (scene, protocol) in moduli.csv, ratios in stiffening.csv.
+"""moduli.csv: one row per run (replica) and protocol, with the paper's value beside it.
 
-A row whose stage broke its catenation is kept but flagged (catenation_intact = False), and
-its numbers are not used for stiffening ratios: broken rings never pass as a result.
+A row whose stage broke its catenation is kept but flagged (catenation_intact = False); the
+ensemble statistics (pamflow.analysis.ensemble: summary.csv, stiffening.csv) leave it out:
+broken rings never pass as a result.
 """
 
 from __future__ import annotations
@@ -11,7 +12,6 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import pandas as pd
 import yaml
 
@@ -84,22 +84,3 @@ def moduli_row(scene: Scene, protocol: str, summary: dict[str, Any],
 def moduli_table(summary_files: list[Path]) -> pd.DataFrame:
     rows = [json.loads(Path(f).read_text())["row"] for f in summary_files]
     return pd.DataFrame(rows, columns=MODULI_COLUMNS)
-
-
-def stiffening_table(moduli: pd.DataFrame, figure3: dict[str, dict[str, str]]) -> pd.DataFrame:
-    """Charged / uncharged compression modulus per topology, next to the paper's ratio."""
-    rows = []
-    comp = moduli[moduli["protocol"] == "compression"].set_index("scene")
-    for topology, pair in figure3.items():
-        un, ch = comp.loc[pair["uncharged"]], comp.loc[pair["charged"]]
-        intact = bool(un["catenation_intact"] and ch["catenation_intact"])
-        ratio = ch["modulus_MPa"] / un["modulus_MPa"] if intact else float("nan")
-        paper = ch["paper_modulus_MPa"] / un["paper_modulus_MPa"]
-        rows.append({
-            "topology": topology, "uncharged_scene": pair["uncharged"],
-            "charged_scene": pair["charged"],
-            "modulus_uncharged_MPa": un["modulus_MPa"], "modulus_charged_MPa": ch["modulus_MPa"],
-            "stiffening_ratio": ratio, "paper_ratio": paper if np.isfinite(paper) else np.nan,
-            "catenation_intact": intact,
-        })
-    return pd.DataFrame(rows)

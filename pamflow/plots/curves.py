@@ -24,54 +24,60 @@ def _stress_scale(values: np.ndarray) -> tuple[float, str]:
     return 1.0, "Pa"
 
 
-def draw_cycle(ax: plt.Axes, curve: pd.DataFrame, label: str, colour: str,
-               scale: float, fit: Mapping[str, float] | None = None) -> None:
-    """Loading solid, unloading dashed; the elastic-regime fit as a thin black line."""
+def draw_ensemble(ax: plt.Axes, runs: Sequence[pd.DataFrame], band: pd.DataFrame, label: str,
+                  colour: str, scale: float, fit: Mapping[str, float] | None = None) -> None:
+    """Every replica as a faint line, the ensemble mean (loading solid, unloading dashed) and
+    its 16-84 % band across replicas (shaded, where at least two replicas reach); `fit`
+    (modulus_Pa, intercept_Pa, strain_max, label) the mean elastic-regime fit, thin black."""
+    for run in runs:
+        ax.plot(run["strain"], run["stress_Pa"] / scale, color=colour, lw=0.5, alpha=0.3)
     for branch, style in (("loading", "-"), ("unloading", "--")):
-        part = curve[curve["branch"] == branch]
-        ax.plot(part["strain"], part["stress_Pa"] / scale, style, color=colour, lw=1.6,
-                label=f"{label} ({branch})")
+        part = band[band["branch"] == branch]
+        ax.plot(part["strain"], part["stress_mean_Pa"] / scale, style, color=colour, lw=1.6,
+                label=f"{label} ({branch}{', mean' if len(runs) > 1 else ''})")
+        ax.fill_between(part["strain"], part["stress_p16_Pa"] / scale,
+                        part["stress_p84_Pa"] / scale, color=colour, alpha=0.2, lw=0)
     if fit and np.isfinite(fit.get("modulus_Pa", np.nan)):
         e = np.linspace(0.0, fit["strain_max"], 20)
         ax.plot(e, (fit["modulus_Pa"] * e + fit.get("intercept_Pa", 0.0)) / scale, color="k",
-                lw=0.9, label=f"fit: {fit['modulus_Pa'] / 1e6:.3g} MPa")
+                lw=0.9, label=fit.get("label", f"fit: {fit['modulus_Pa'] / 1e6:.3g} MPa"))
 
 
-def plot_protocol(curve: pd.DataFrame, protocol: str, title: str, path: Path,
-                  fit: Mapping[str, float] | None = None) -> None:
-    """One loading-unloading cycle of one scene."""
-    scale, unit = _stress_scale(curve["stress_Pa"].to_numpy())
+def plot_ensemble(runs: Sequence[pd.DataFrame], band: pd.DataFrame, protocol: str,
+                  title: str, path: Path, fit: Mapping[str, float] | None = None) -> None:
+    """One scene's loading-unloading cycle over its replicas: mean curve with its band."""
+    scale, unit = _stress_scale(np.concatenate([r["stress_Pa"].to_numpy() for r in runs]))
     fig, ax = plt.subplots(figsize=(5.2, 4.0), dpi=120)
-    draw_cycle(ax, curve, protocol, "tab:blue", scale, fit)
-    xl, yl = PROTOCOL_LABEL[protocol]
-    ax.set_xlabel(f"{xl} (–)")
-    ax.set_ylabel(f"{yl} ({unit})")
-    ax.set_title(title, fontsize=10)
-    ax.axhline(0, color="0.8", lw=0.8)
-    ax.legend(fontsize=7, frameon=False)
+    draw_ensemble(ax, runs, band, protocol, "tab:blue", scale, fit)
+    _finish(ax, protocol, unit, title)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
 
 
+def _finish(ax: plt.Axes, protocol: str, unit: str, title: str) -> None:
+    xl, yl = PROTOCOL_LABEL[protocol]
+    ax.set_xlabel(f"{xl} (–)")
+    ax.set_ylabel(f"{yl} ({unit})")
+    ax.set_title(title, fontsize=9)
+    ax.axhline(0, color="0.8", lw=0.8)
+    ax.legend(fontsize=6.5, frameon=False)
+
+
 def plot_grid(panels: Sequence[Mapping], path: Path, suptitle: str, ncols: int = 2) -> None:
-    """Composite like the paper's figures: each panel = {title, protocol, curves: [(label,
-    curve, fit or None)]}; every curve of a panel shares the panel's stress unit."""
+    """Composite like the paper's figures: each panel = {title, protocol, ensembles: [(label,
+    replica curves, band)]}; every ensemble of a panel shares the panel's stress unit."""
     nrows = int(np.ceil(len(panels) / ncols))
     fig, axes = plt.subplots(nrows, ncols, figsize=(5.0 * ncols, 3.8 * nrows), dpi=110,
                              squeeze=False)
     colours = ["tab:blue", "tab:red", "tab:green", "tab:purple"]
     for ax, panel in zip(axes.flat, panels, strict=False):
-        allstress = np.concatenate([c["stress_Pa"].to_numpy() for _, c, _ in panel["curves"]])
+        allstress = np.concatenate([r["stress_Pa"].to_numpy() for _, runs, _, _ in
+                                    panel["ensembles"] for r in runs])
         scale, unit = _stress_scale(allstress)
-        for (label, curve, fit), colour in zip(panel["curves"], colours, strict=False):
-            draw_cycle(ax, curve, label, colour, scale, fit)
-        xl, yl = PROTOCOL_LABEL[panel["protocol"]]
-        ax.set_xlabel(f"{xl} (–)")
-        ax.set_ylabel(f"{yl} ({unit})")
-        ax.set_title(panel["title"], fontsize=10)
-        ax.axhline(0, color="0.8", lw=0.8)
-        ax.legend(fontsize=6.5, frameon=False)
+        for (label, runs, band, fit), colour in zip(panel["ensembles"], colours, strict=False):
+            draw_ensemble(ax, runs, band, label, colour, scale, fit)
+        _finish(ax, panel["protocol"], unit, panel["title"])
     for ax in list(axes.flat)[len(panels):]:
         ax.set_visible(False)
     fig.suptitle(suptitle, fontsize=11)

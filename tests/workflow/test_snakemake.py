@@ -31,6 +31,26 @@ scenes:
     settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J}
     protocols:
       actuation: {duration: 3 ms, output_every: 50, dump_every: 300}
+  tiny_rep:
+    replicas: 2
+    paper: figure3
+    lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
+    dynamics: {timestep: 1 us, damping: 100 us}
+    settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J}
+    protocols:
+      compression: {strain: 0.05, rate: 20 cm/s, output_every: 50}
+  tiny_rep_q:
+    replicas: 2
+    paper: figure3
+    lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
+    effects: {contact: {}, gravity: {}, charge: {amount: 0.1 nC}}
+    dynamics: {timestep: 1 us, damping: 100 us}
+    settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J}
+    protocols:
+      compression: {strain: 0.05, rate: 20 cm/s, output_every: 50}
+figures:
+  figure3:
+    J4: {uncharged: tiny_rep, charged: tiny_rep_q}
 """
 
 
@@ -78,6 +98,31 @@ def test_every_stage_folder_and_log(workflow_run):
     assert info["settled"] is True
     for name in ("lattice.data", "rings.csv", "topology.json", "lattice.png"):
         assert (wd / "results" / "tiny_j4" / "lattice" / name).exists()
+
+
+def test_replicas_give_one_row_each_and_a_summary_with_ci(workflow_run):
+    import pandas as pd
+
+    tables = workflow_run / "results" / "tables"
+    moduli = pd.read_csv(tables / "moduli.csv")
+    rep = moduli[moduli["scene"] == "tiny_rep"]
+    assert sorted(rep["run"]) == ["tiny_rep_r1", "tiny_rep_r2"]
+    assert rep["modulus_MPa"].nunique() == 2  # different realisations, different numbers
+    assert (moduli["contacts_per_ring"] > 0).all()
+    summary = pd.read_csv(tables / "summary.csv").set_index(["scene", "protocol"])
+    row = summary.loc[("tiny_rep", "compression")]
+    assert row["n"] == 2 and row["modulus_MPa_mean"] == pytest.approx(rep["modulus_MPa"].mean())
+    stiff = pd.read_csv(tables / "stiffening.csv")
+    assert stiff.loc[0, "n_uncharged"] == 2 and stiff.loc[0, "n_charged"] == 2
+    # the charged twin started from the uncharged replica's settle: none of its own
+    results = workflow_run / "results"
+    assert not (results / "tiny_rep_q_r1" / "equilibrate").exists()
+    charge = json.loads((results / "tiny_rep_q_r1" / "charge" / "run.json").read_text())
+    assert charge["source"] == "../../tiny_rep_r1/equilibrate/final.restart"
+    assert charge["replica"] == 1 and charge["replica_seed"] is not None
+    for name in ("tiny_rep_compression.png", "tiny_rep_compression_snapshots.png",
+                 "figure3.png"):
+        assert (results / "figures" / name).stat().st_size > 10_000
 
 
 def test_second_run_has_nothing_to_do(workflow_run):

@@ -15,6 +15,7 @@ rule analyse:
         protocol="compression|shear",
     params:
         analysis=config["analysis"],
+        scene=lambda wc: scene_params(ALL_SCENES[wc.scene].stage_view(wc.protocol)),
     threads: 1
     resources:
         mem_mb=2000,
@@ -33,6 +34,11 @@ rule tables:
             caption="../report/moduli.rst",
             category="Tables",
         ),
+        summary=report(
+            f"{RESULTS}/tables/summary.csv",
+            caption="../report/summary.rst",
+            category="Tables",
+        ),
         stiffening=report(
             f"{RESULTS}/tables/stiffening.csv",
             caption="../report/stiffening.rst",
@@ -42,6 +48,7 @@ rule tables:
         "logs/tables.log",
     params:
         figure3=config["figures"].get("figure3", {}),
+        r2_min=config["analysis"]["poor_fit_r2"],
     threads: 1
     conda:
         "../../envs/pamflow.yaml"

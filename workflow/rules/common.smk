@@ -2,7 +2,8 @@
 from snakemake.utils import validate
 
 from pamflow import resources as stage_cost
-from pamflow.config import load_scenes
+from pamflow.config import ensembles, load_scenes
+from pamflow.convergence import convergence_points, convergence_scenes
 from pamflow.scene import MECHANICAL
 from pamflow.layout import LATTICE_FILES, STAGE_FILES, stage_file, stage_input_files
 from pamflow.scene import scene_params, shared_settles, stage_runs
@@ -16,13 +17,23 @@ SCENES = load_scenes(config)
 # rules, asked for only by the accuracy_cost target.
 STUDY = plan_study(config)
 ALL_SCENES = all_scenes(config, STUDY)  # refuses a scene named like a study run
+# The convergence runs (config 'convergence'), planned sizes included: scenes of their own,
+# asked for only by the convergence targets.
+CONVERGENCE = convergence_scenes(config)
+if set(CONVERGENCE) & set(ALL_SCENES):
+    raise ValueError(f"scene names clash with convergence runs (conv_...): "
+                     f"{sorted(set(CONVERGENCE) & set(ALL_SCENES))[:3]}")
+ALL_SCENES |= CONVERGENCE
 STUDY_RUNS = study_scenes(config, STUDY)  # the plan's own scenes, not built again
 RESULTS = config.get("results", "results")
 # A settle shared by scenes with the same lattice and settle (a points-charged scene and its
 # uncharged twin) runs once; the others start from it (pamflow.scene.shared_settles).
 # (Study runs keep their own settles: the study times each run's stages.)
-SETTLE_OF = shared_settles(SCENES)
-STAGE_RUNS = stage_runs(SCENES)
+SETTLE_OF = shared_settles(SCENES | CONVERGENCE)
+STAGE_RUNS = stage_runs(SCENES | CONVERGENCE)
+# The config's scenes by name, each with its replicas (one scene without replicas).
+ENSEMBLES = ensembles(SCENES)
+ENSEMBLE_PATTERN = "|".join(sorted(ENSEMBLES)) or "NONE"
 
 
 wildcard_constraints:
@@ -96,28 +107,48 @@ def all_summaries():
     ]
 
 
+def ensemble_curves(wildcards):
+    """The stress-strain tables and summaries of every replica of a (config) scene."""
+    runs = [sc.name for sc in ENSEMBLES[wildcards.ensemble]]
+    return {"curves": [stage_path(r, wildcards.protocol, "stress_strain.csv") for r in runs],
+            "summaries": [stage_path(r, wildcards.protocol, "summary.json") for r in runs]}
+
+
+def first_replica_files(wildcards):
+    """What a snapshot figure is drawn from: the first replica's trajectory and series."""
+    run = ENSEMBLES[wildcards.ensemble][0].name
+    return {"traj": stage_path(run, wildcards.protocol, "traj.dcd"),
+            "thermo": stage_path(run, wildcards.protocol, "thermo.csv"),
+            "data": stage_path(run, "lattice", LATTICE_FILES["data"])}
+
+
 def composite_inputs(wildcards):
-    """The stress-strain tables a composite figure (figure2, figure3) is drawn from."""
+    """The stress-strain tables and summaries (of every replica) a composite figure (figure2,
+    figure3) is drawn from."""
     selection = config["figures"][wildcards.figure]
     names = [n for ref in selection.values()
              for n in (ref.values() if isinstance(ref, dict) else [ref])]
     protocols = ("compression", "shear") if wildcards.figure == "figure2" else ("compression",)
-    return [stage_path(n, p, f) for n in names for p in protocols
-            for f in ("stress_strain.csv", "summary.json")]
+    runs = [(sc.name, p) for n in names for p in protocols for sc in ENSEMBLES[n]]
+    return {"curves": [stage_path(r, p, "stress_strain.csv") for r, p in runs],
+            "summaries": [stage_path(r, p, "summary.json") for r, p in runs]}
 
 
 def get_final_output():
     """Every stage folder, the lattice pictures, the tables and every figure."""
-    out = [f"{RESULTS}/tables/moduli.csv", f"{RESULTS}/tables/stiffening.csv"]
+    out = [f"{RESULTS}/tables/{t}.csv" for t in ("moduli", "summary", "stiffening")]
     for name, scene in SCENES.items():
         out.append(stage_path(name, "lattice", "lattice.png"))
         out += [stage_path(name, stage, "run.json") for stage in STAGE_RUNS[name]]
         for protocol in scene.protocols:
-            out.append(f"{RESULTS}/figures/{name}_{protocol}.png")
             if protocol == "actuation":
+                out.append(f"{RESULTS}/figures/{name}_actuation.png")
                 out.append(f"{RESULTS}/figures/{name}_actuation.gif")
-            else:
-                out.append(f"{RESULTS}/figures/{name}_{protocol}_snapshots.png")
+    for ensemble, members in ENSEMBLES.items():  # one figure over a scene's replicas
+        for protocol in members[0].protocols:
+            if protocol in MECHANICAL:
+                out.append(f"{RESULTS}/figures/{ensemble}_{protocol}.png")
+                out.append(f"{RESULTS}/figures/{ensemble}_{protocol}_snapshots.png")
     out += [f"{RESULTS}/figures/{fig}.png" for fig in config["figures"]]
     return out
 
@@ -136,3 +167,21 @@ def study_inputs(wildcards):
             files += [stage_path(name, stage, f) for f in
                       ("run.json", "benchmark.tsv", "thermo.csv", "log.lammps", "final.data")]
     return files
+
+
+def convergence_inputs(planned):
+    """Input function of a convergence target: per run, its compression summary and the
+    run.json of every stage it runs (their wall times are the cost column)."""
+
+    def inputs(wildcards):
+        points = convergence_points(config, planned)
+        if not points:
+            raise ValueError("the convergence target needs a 'convergence' section")
+        names = {p["scene"] for p in points}
+        runs = [sc for sc in CONVERGENCE.values() if sc.ensemble_name in names]
+        return {"summaries": [stage_path(sc.name, "compression", "summary.json")
+                              for sc in runs],
+                "runs": [stage_path(sc.name, st, "run.json") for sc in runs
+                         for st in STAGE_RUNS[sc.name]]}
+
+    return inputs

@@ -1,18 +1,18 @@
 rule protocol_figure:
     input:
-        curve=f"{RESULTS}/{{scene}}/{{protocol}}/stress_strain.csv",
-        summary=f"{RESULTS}/{{scene}}/{{protocol}}/summary.json",
+        unpack(ensemble_curves),
     output:
         report(
-            f"{RESULTS}/figures/{{scene}}_{{protocol}}.png",
+            f"{RESULTS}/figures/{{ensemble}}_{{protocol}}.png",
             caption="../report/protocol.rst",
             category="Stress-strain",
-            subcategory="{scene}",
+            subcategory="{ensemble}",
         ),
     log:
-        "logs/{scene}/{protocol}_figure.log",
+        "logs/{ensemble}/{protocol}_figure.log",
     wildcard_constraints:
         protocol="compression|shear",
+        ensemble=ENSEMBLE_PATTERN,
     params:
         kind="protocol",
     threads: 1
@@ -24,22 +24,22 @@ rule protocol_figure:
 
 rule snapshots:
     input:
-        traj=f"{RESULTS}/{{scene}}/{{protocol}}/traj.dcd",
-        thermo=f"{RESULTS}/{{scene}}/{{protocol}}/thermo.csv",
-        data=f"{RESULTS}/{{scene}}/lattice/lattice.data",
+        unpack(first_replica_files),
     output:
         report(
-            f"{RESULTS}/figures/{{scene}}_{{protocol}}_snapshots.png",
+            f"{RESULTS}/figures/{{ensemble}}_{{protocol}}_snapshots.png",
             caption="../report/snapshots.rst",
             category="Snapshots",
-            subcategory="{scene}",
+            subcategory="{ensemble}",
         ),
     log:
-        "logs/{scene}/{protocol}_snapshots.log",
+        "logs/{ensemble}/{protocol}_snapshots.log",
     wildcard_constraints:
         protocol="compression|shear",
+        ensemble=ENSEMBLE_PATTERN,
     params:
         kind="snapshots",
+        scene=lambda wc: ENSEMBLES[wc.ensemble][0].name,
     threads: 1
     conda:
         "../../envs/pamflow.yaml"
@@ -49,7 +49,7 @@ rule snapshots:
 
 rule composite_figure:
     input:
-        composite_inputs,
+        unpack(composite_inputs),
     output:
         report(
             f"{RESULTS}/figures/{{figure}}.png",

@@ -394,6 +394,14 @@ properties:
     properties:
       fit_strain_max: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.02,
                        description: the modulus is the loading-branch slope for strain <= this}
+      poor_fit_r2:
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.5
+        description: >
+          a replica's modulus fit is poor below this R² (the line explains less than half the
+          stress variance); counted in summary.csv, not dropped
       onset_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1,
                        description: shear onset = first strain where |stress| > this x peak}
       catenation_every: {type: integer, minimum: 1, default: 1,
@@ -430,6 +438,38 @@ properties:
     propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
     description: named bundles of numerical settings (timestep, charge model, ...) a scene can pick
   study: {$ref: "#/$defs/study"}
+  convergence:
+    type: object
+    additionalProperties: false
+    required: [topologies, charge]
+    description: >
+      convergence in sample size (`snakemake --cores 2 convergence`): per topology one scene
+      at growing sizes, uncharged and charged (the `charge` effect), with replicas
+    properties:
+      replicas: {type: integer, minimum: 2, default: 3}
+      charge: {type: object, description: the charge effect of the charged runs}
+      topologies:
+        type: object
+        additionalProperties: false
+        minProperties: 1
+        patternProperties:
+          "^(J4|T6)$":
+            type: object
+            additionalProperties: false
+            required: [scene, sizes]
+            properties:
+              scene: {type: object, description: a scene (its lattice without cells)}
+              charge: {type: object, description: this topology's charge effect}
+              sizes:
+                type: array
+                minItems: 1
+                items: {type: array, items: {type: integer, minimum: 1}, minItems: 3, maxItems: 3}
+                description: cells of the sizes the convergence target runs
+              planned_sizes:
+                type: array
+                items: {type: array, items: {type: integer, minimum: 1}, minItems: 3, maxItems: 3}
+                default: []
+                description: larger sizes only planned (convergence_planned), e.g. for SLURM
   results: {type: string, default: results}
   threads:
     type: integer

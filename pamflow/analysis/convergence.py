@@ -1,0 +1,65 @@
+"""The convergence table: modulus and stiffening ratio with CI against sample size, and what
+each point cost (measured wall time of its LAMMPS stages)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from pamflow.analysis.ensemble import stiffening_table, summary_table
+
+
+def stage_costs(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
+    """Wall time (s) and steps per run and stage, from the stages' run.json records."""
+    return pd.DataFrame([{"run": r["scene"], "ensemble": r.get("ensemble", r["scene"]),
+                          "stage": r["stage"], "wall_time_s": r["wall_time_s"],
+                          "steps": r["steps"]} for r in runs])
+
+
+def convergence_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
+                      costs: pd.DataFrame, r2_min: float = 0.5) -> pd.DataFrame:
+    """One row per topology and size: rings, the uncharged and charged modulus (n, mean,
+    relative spread std/mean, 95 % CI, resolved), <Z>, the stiffening ratio with its CI and
+    verdict, and the mean wall time per replica of each role (its own stages; a charged
+    replica that starts from the uncharged settle is charged for that settle too)."""
+    stats = summary_table(moduli, r2_min=r2_min).set_index(["scene", "protocol"])
+    per_run = costs.groupby(["ensemble", "run"])["wall_time_s"].sum()
+    settle = costs[costs["stage"] == "equilibrate"].groupby("ensemble")["wall_time_s"].mean()
+    rows = []
+    sizes = sorted({(p["topology"], tuple(p["cells"])) for p in points},
+                   key=lambda k: (k[0], int(np.prod(k[1]))))
+    for topology, cells in sizes:
+        names = {p["role"]: p["scene"] for p in points
+                 if p["topology"] == topology and tuple(p["cells"]) == cells}
+        row: dict[str, Any] = {"topology": topology, "cells": "x".join(map(str, cells))}
+        for role, name in names.items():
+            s = stats.loc[(name, "compression")]
+            sub = moduli[(moduli["scene"] == name) & (moduli["protocol"] == "compression")]
+            row["rings"] = int(sub["rings"].iloc[0])
+            mean, std = s["modulus_MPa_mean"], s["modulus_MPa_std"]
+            row |= {f"{role}_n": int(s["modulus_MPa_n"]),
+                    f"{role}_modulus_MPa": mean,
+                    f"{role}_modulus_ci_low": s["modulus_MPa_ci_low"],
+                    f"{role}_modulus_ci_high": s["modulus_MPa_ci_high"],
+                    f"{role}_modulus_rel_spread": std / abs(mean) if mean else np.nan,
+                    f"{role}_resolved": bool(s["modulus_MPa_resolved"]),
+                    f"{role}_n_poor_fit": int(s["n_poor_fit"]),
+                    f"{role}_contacts_per_ring": float(sub["contacts_per_ring"].mean()),
+                    f"{role}_wall_s_per_replica": float(per_run.loc[name].mean())}
+        if "uncharged" in names and "charged" in names:
+            own_settle = names["charged"] in settle.index
+            if not own_settle:  # it started from the uncharged replicas' settles
+                row["charged_wall_s_per_replica"] += float(settle.get(names["uncharged"], 0))
+            ratio = stiffening_table(moduli, {topology: {"uncharged": names["uncharged"],
+                                                         "charged": names["charged"]}},
+                                     r2_min=r2_min).iloc[0]
+            row |= {"stiffening_ratio": ratio["stiffening_ratio"],
+                    "ratio_ci_low": ratio["ratio_ci_low"],
+                    "ratio_ci_high": ratio["ratio_ci_high"],
+                    "ratio_resolved": bool(ratio["resolved"]), "paper_ratio": ratio["paper_ratio"],
+                    "note": ratio["note"]}
+        rows.append(row)
+    return pd.DataFrame(rows)

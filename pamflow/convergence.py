@@ -1,0 +1,62 @@
+"""Convergence in sample size: which runs a config's `convergence` section asks for.
+
+Per topology one scene (the paper's Fig. 3 rings) is built at growing sizes, uncharged and
+charged, each with replicas; every run is an ordinary scene (conv_<topology>_<size>_<role>
+_r<k>) run by the ordinary rules, so the sizes run side by side locally and as separate jobs
+under SLURM. `sizes` run with the `convergence` target; `planned_sizes` only with
+`convergence_planned` (plan them with `snakemake convergence_planned -n`, or under SLURM).
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Mapping
+from typing import Any
+
+from pamflow.config import load_scenes
+from pamflow.scene import Scene
+
+ROLES = ("uncharged", "charged")
+
+
+def size_label(cells: list[int]) -> str:
+    return "x".join(str(int(c)) for c in cells)
+
+
+def point_name(topology: str, cells: list[int], role: str) -> str:
+    """The (config) scene of one convergence point: its replicas are <name>_r1 ..."""
+    return f"conv_{topology}_{size_label(cells)}_{role}"
+
+
+def convergence_points(config: Mapping[str, Any], planned: bool = False
+                       ) -> list[dict[str, Any]]:
+    """(topology, cells, role, scene) of every point; `planned` adds the planned sizes."""
+    section = config.get("convergence")
+    if not section:
+        return []
+    points = []
+    for topology, spec in section["topologies"].items():
+        sizes = list(spec["sizes"]) + (list(spec.get("planned_sizes", [])) if planned else [])
+        for cells in sizes:
+            for role in ROLES:
+                points.append({"topology": topology, "cells": list(cells), "role": role,
+                               "scene": point_name(topology, cells, role)})
+    return points
+
+
+def convergence_scenes(config: Mapping[str, Any], planned: bool = True) -> dict[str, Scene]:
+    """Every run of the section (validated like any scene, presets applied), by name."""
+    section = config.get("convergence")
+    if not section:
+        return {}
+    raws: dict[str, Any] = {}
+    for point in convergence_points(config, planned):
+        spec = section["topologies"][point["topology"]]
+        raw = copy.deepcopy(spec["scene"])
+        raw["lattice"]["cells"] = point["cells"]
+        raw["replicas"] = section["replicas"]
+        if point["role"] == "charged":
+            raw.setdefault("effects", {"contact": {}, "gravity": {}})
+            raw["effects"]["charge"] = spec.get("charge", section["charge"])
+        raws[point["scene"]] = raw
+    return load_scenes({"scenes": raws, "presets": config.get("presets", {})})
