@@ -193,12 +193,35 @@ def trajectory_block(deck: Deck, every: int, filename: str = "traj.part.dcd") ->
     )
 
 
-def series_block(deck: Deck, every: int, names: list[str], filename: str = "series.txt") -> None:
-    """The stage's time series (read into thermo.csv); thermo prints the same to the log."""
+def series_block(deck: Deck, every: int, names: list[str], filename: str = "series.txt",
+                 average: bool = True) -> None:
+    """The stage's time series (read into thermo.csv); thermo prints the same to the log.
+
+    With `average` (every stage but the actuation) each value in the series file is the mean
+    over all `every` steps of its output interval (`ave/time 1 every every`), not one sample:
+    an Eq. 1 force jumps by 12 eps/sigma when a point crosses r = sigma, and one sample per
+    interval is mostly that jump (issue 15). Time, positions and strain are averaged with the
+    forces, so the row at step S is the mean over steps S-every+1..S and stands for time
+    (S - (every-1)/2) dt, its strain and stress of that same moment. Flags (leg, relaxed)
+    are exactly 1 or -1 only for an interval wholly inside one leg / one relaxed sample: the
+    decks align those to whole intervals. There is no row at the stage's first step (an
+    interval has to pass first). The potential energy is averaged too: tallying energies
+    every step cost ~6 % CPU on the 2x2x2 J4 cube's settle, the whole per-step series ~16 %
+    (benchmarks/series_average_cost.py), cheaper than a second fix and file to merge.
+    Without `average`, one sample every `every` steps, starting at the first step. The log's
+    thermo lines are instantaneous values at the output steps either way."""
     values = " ".join(names)
+    if average:
+        comment = ("Output: the series file is what pamflow reads, each value the mean over "
+                   "every step of its\ninterval (one sample of an Eq. 1 force is mostly its "
+                   "jump at r = sigma); thermo prints\ninstantaneous values to the log")
+        fix = f"fix             series all ave/time 1 {every} {every} {values} file {filename}"
+    else:
+        comment = "Output: the series file is what pamflow reads; thermo repeats it in the log"
+        fix = f"fix             series all ave/time {every} 1 {every} {values} file {filename}"
     deck.add(
-        "Output: the series file is what pamflow reads; thermo repeats it in the log",
-        f"fix             series all ave/time {every} 1 {every} {values} file {filename}",
+        comment,
+        fix,
         f"thermo_style    custom step {values}",
         f"thermo          {every}",
         "thermo_modify   norm no lost error flush yes",

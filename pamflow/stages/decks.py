@@ -288,7 +288,7 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         f"variable        ztop0 equal {r['ztop0']!r}" if r else
         f"variable        ztop0 equal $(v_zmax0+{num(c.wall_sigma)})",
         # steps per leg, rounded up to whole output intervals so the peak and the return
-        # to zero are both sampled
+        # to zero end an interval and no averaged row mixes the two legs
         f"variable        nleg equal {r['steps_per_leg']}" if r else
         f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)/"
         f"{spec.output_every})*{spec.output_every})",
@@ -328,7 +328,8 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     return deck
 
 
-def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: bool) -> None:
+def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: bool,
+            relaxed: int) -> None:
     """One leg of a quasi-static compression: `increments` x (move, hold, relax, sample).
 
     LAMMPS loops: the increment loop `k<leg>` holds the relaxation loop `chunk`, which either
@@ -355,10 +356,11 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
         f"{qs.check_every} steps until KE per ring < {thr} J\n"
         f"     for {qs.calm_checks} checks in a row; fail after {qs.max_steps} steps "
         "(an unrelaxed state is never reported as quasi-static),\n"
-        f"  3. sample: one more {spec.output_every}-step chunk with v_sample = 1; its series "
-        "row is the relaxed state\n"
-        "     (v_relaxed = 1 if KE per ring is still below the threshold there; "
-        "otherwise relax again)",
+        f"  3. sample: with v_sample = 1 up to the end of the next whole {spec.output_every}-"
+        "step output interval;\n     that interval's series row (its mean) is the relaxed "
+        "state\n"
+        "     (v_relaxed = 1 if KE per ring stayed below the threshold on every step of it; "
+        "if not, relax again)",
         f"variable        leg equal {1 if loading else -1}",
         f"variable        {k} loop {n}",
         f"label           qs_{name}_step",
@@ -384,9 +386,11 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
         "quit            3",
         f"label           qs_{name}_calm",
         "variable        sample equal 1",
-        f"run             {spec.output_every} post no",
+        f"run             $({spec.output_every}*ceil(step/{spec.output_every})+"
+        f"{spec.output_every}) upto post no",
         "variable        sample equal 0",
-        f'if "${{ke_ring}} >= {thr}" then "variable calm equal 0" "jump SELF qs_{name}_relax"',
+        f'if "$(f_series[{relaxed}]) < 1" then "variable calm equal 0" '
+        f'"jump SELF qs_{name}_relax"',
         f'print           "PAMFLOW_RELAXED {name} increment ${{{k}}} step $(step) '
         'strain $(v_strain) stress $(v_stress) ke_ring ${ke_ring}"',
         "variable        chunk delete",
@@ -446,13 +450,9 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         f"variable        relaxed equal v_sample*(v_ke_ring<{num(qs.ke_per_ring)})",
     )
     series, traj = _outputs(inp)
-    fx.series_block(
-        deck,
-        spec.output_every,
-        ["v_t", "v_leg", "v_ztop", "v_strain", "v_fwall", "v_stress", f"f_{wall}[1]",
-         "v_ke_ring", "v_relaxed"],
-        series,
-    )
+    names = ["v_t", "v_leg", "v_ztop", "v_strain", "v_fwall", "v_stress", f"f_{wall}[1]",
+             "v_ke_ring", "v_relaxed"]
+    fx.series_block(deck, spec.output_every, names, series)
     fx.health_block(deck, scene, spec.output_every, dt)
     fx.trajectory_block(deck, spec.dump_every, traj)
     deck.add(
@@ -462,8 +462,14 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         f'"increments": {n}, "dz": ${{dz}}, "steps_per_move": ${{nmove}}, '
         '"timestep": $(dt)}""" file protocol.json',
     )
-    _qs_leg(deck, spec, qs, loading=True)
-    _qs_leg(deck, spec, qs, loading=False)
+    deck.add(
+        "Start state: the wall held at ztop0 for one output interval; its series row "
+        "(strain 0, the mean\nover those steps) is the curve's first point",
+        f"run             {spec.output_every} post no",
+    )
+    relaxed = names.index("v_relaxed") + 1  # f_series[k]: the row just written
+    _qs_leg(deck, spec, qs, loading=True, relaxed=relaxed)
+    _qs_leg(deck, spec, qs, loading=False, relaxed=relaxed)
     fx.finish_block(deck)
     return deck
 
@@ -502,7 +508,7 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
         "Shear: the top layer translates at constant speed; strain = displacement / h0",
         f"variable        rate equal {num(spec.rate)}",
         # steps per leg, rounded up to whole output intervals so the peak and the return
-        # to zero are both sampled
+        # to zero end an interval and no averaged row mixes the two legs
         f"variable        nleg equal {r['steps_per_leg']}" if r else
         f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)/"
         f"{spec.output_every})*{spec.output_every})",
@@ -595,7 +601,9 @@ def actuation_deck(scene: Scene, inp: StageInputs) -> Deck:
              "v_comz", "c_gyr", *[f"c_gyr[{k}]" for k in range(1, 7)]]
     if wall:
         names.append(f"f_{wall}[1]")
-    fx.series_block(deck, spec.output_every, names)
+    # sampled, not averaged: the analysis measures the shape change from the first row, the
+    # state when the charges come on; the floor force here is not analysed
+    fx.series_block(deck, spec.output_every, names, average=False)
     fx.health_block(deck, scene, spec.output_every, dt)
     fx.trajectory_block(deck, spec.dump_every)
     deck.add(f"Free motion under the charges: {steps} steps", f"run             {steps}")
