@@ -79,8 +79,11 @@ def start_fresh(out: Path, fp: str) -> None:
 def splice(out: Path) -> int | None:
     """Append the resumed run's series and frames to the first part; return the resume step.
 
-    Rows and frames of the first part at or after the resumed run's first step are dropped
-    (they were computed after the checkpoint and are recomputed)."""
+    Rows and frames of the first part at or after the resumed run's first row are dropped
+    (they were computed after the checkpoint and are recomputed). Each series row is the mean
+    over its output interval, so the resumed run's first row ends the first whole interval
+    after the checkpoint: the resume step itself is the first step of the resumed run's
+    log (its first thermo line), the first row's step if the log does not say."""
     resumed = out / RESUME_SERIES
     if not resumed.exists():
         return None
@@ -96,7 +99,20 @@ def splice(out: Path) -> int | None:
     if (out / RESUME_TRAJ).exists():
         _splice_dcd(out / PART_TRAJ, out / RESUME_TRAJ, first)
         (out / RESUME_TRAJ).unlink()
-    return first
+    start = _first_logged_step(out / "log.lammps")
+    return start if start is not None and start <= first else first
+
+
+def _first_logged_step(log: Path) -> int | None:
+    """The step of the first thermo line of a LAMMPS log (the run's first step)."""
+    try:
+        lines = log.read_text(errors="replace").splitlines()
+    except OSError:
+        return None
+    for ln, nxt in zip(lines, lines[1:], strict=False):
+        if ln.split()[:1] == ["Step"] and nxt.split()[:1] and nxt.split()[0].isdigit():
+            return int(nxt.split()[0])
+    return None
 
 
 def _frames(path: Path) -> tuple[dict, list[tuple[int, np.ndarray, np.ndarray]]]:
