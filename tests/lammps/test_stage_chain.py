@@ -62,7 +62,9 @@ def test_compression_cycle_reaches_target_strain_and_returns(uncharged):
     t = pd.read_csv(results / "tiny" / "compression" / "thermo.csv")
     target = scene.protocols["compression"].strain
     assert t["strain"].max() == pytest.approx(target, rel=0.02)
-    assert abs(t["strain"].iloc[-1]) < 0.01 * target + 1e-9
+    # the last row is the mean over the last interval: half an interval's strain above 0
+    step = abs(t["strain"].iloc[-2] - t["strain"].iloc[-1])
+    assert abs(t["strain"].iloc[-1]) == pytest.approx(step / 2, rel=0.05)
     loading = t[t["leg"] == 1]
     assert loading["stress_Pa"].iloc[-1] > 0  # compressive stress is positive
     assert np.isfinite(t.to_numpy(float)).all()
@@ -75,7 +77,9 @@ def test_shear_cycle_moves_the_top_layer_and_back(uncharged):
     t = pd.read_csv(results / "tiny" / "shear" / "thermo.csv")
     target = scene.protocols["shear"].strain
     assert t["strain"].max() == pytest.approx(target, rel=0.02)
-    assert abs(t["strain"].iloc[-1]) < 0.01 * target + 1e-9
+    # the last row is the mean over the last interval: half an interval's strain above 0
+    step = abs(t["strain"].iloc[-2] - t["strain"].iloc[-1])
+    assert abs(t["strain"].iloc[-1]) == pytest.approx(step / 2, rel=0.05)
     assert infos["shear"]["top_rings"] and infos["shear"]["bottom_rings"]
     assert np.isfinite(t.to_numpy(float)).all()
 
