@@ -1,13 +1,16 @@
 # CI regression scenes: tiny (a few rings, 40 points), seconds each, covering J4 and T6,
-# compression and shear, uncharged and charged (points and sites). tests/regression compares their moduli and
-# hysteresis with tests/regression/reference_moduli.csv; `make regression-reference`
-# regenerates that file on purpose. One LAMMPS thread per stage: bit-reproducible runs.
+# compression and shear, uncharged and charged (points and sites), settled like the demo
+# (TDAMP 1 ms to 1 % of the weight). tests/regression compares every run's moduli and
+# hysteresis with tests/regression/reference_moduli.csv (the bit-exact sentinel) and the
+# resolved ensemble means of ci_j4_ens (4 replicas) with reference_summary.csv, within a
+# tolerance from their replica spread; `make regression-reference` regenerates both on
+# purpose. One LAMMPS thread per stage: bit-reproducible runs.
 
 threads: 1
 
 x-common: &common
   dynamics: {timestep: 1 us, damping: 100 us}
-  settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 400000}
+  settle: {timestep: 5 us, damping: 1 ms, residual_force: 0.01, max_steps: 400000}
   charging: {steps: 2000}
 
 scenes:
@@ -43,7 +46,7 @@ scenes:
 
   ci_t6:
     <<: *common
-    settle: {timestep: 2 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 400000}
+    settle: {timestep: 2 us, damping: 1 ms, residual_force: 0.01, max_steps: 1000000}
     lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 40, mass: 10 g}
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm, wall_epsilon: 0.05 J}
@@ -54,7 +57,7 @@ scenes:
 
   ci_t6_charged:
     <<: *common
-    settle: {timestep: 2 us, check_every: 1000, ke_per_ring: 1e-9 J, max_steps: 400000}
+    settle: {timestep: 2 us, damping: 1 ms, residual_force: 0.01, max_steps: 1000000}
     lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 40, mass: 10 g}
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm, wall_epsilon: 0.05 J}
@@ -62,6 +65,17 @@ scenes:
       charge: {amount: 0.1 nC, per: point}
     protocols:
       compression: {strain: 0.05, rate: 20 cm/s, output_every: 20}
+
+  ci_j4_ens:  # an ensemble: the resolved means are pinned with a tolerance from their spread
+    <<: *common
+    replicas: 4
+    lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
+      gravity: {g: 9.81 m/s^2}
+    protocols:
+      compression: {strain: 0.05, rate: 20 cm/s, output_every: 20}
+      shear: {strain: 0.05, rate: 20 cm/s, layer: 0.3, output_every: 20}
 
 figures:
   figure2: {J4: ci_j4, T6: ci_t6}

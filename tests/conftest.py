@@ -80,9 +80,22 @@ def tiny_config() -> dict[str, Any]:
 
 
 @pytest.fixture(scope="session")
-def ci_moduli(tmp_path_factory):
-    """The moduli of one local run of config/ci.yaml (snakemake --cores 2), shared by the
-    regression test and the SLURM executor test."""
+def ci_run(tmp_path_factory):
+    """One local run of config/ci.yaml (snakemake --cores 2): its folder and moduli, shared
+    by the regression tests and the SLURM executor test."""
     from pamflow.regression import run_ci_config
 
-    return run_ci_config(tmp_path_factory.mktemp("ci"))
+    wd = tmp_path_factory.mktemp("ci")
+    return wd, run_ci_config(wd)
+
+
+@pytest.fixture(scope="session")
+def ci_moduli(ci_run):
+    return ci_run[1]
+
+
+@pytest.fixture(scope="session")
+def ci_summary(ci_run):
+    import pandas as pd
+
+    return pd.read_csv(ci_run[0] / "results" / "tables" / "summary.csv")

@@ -102,7 +102,7 @@ def test_slurm_moduli_equal_the_local_run_and_the_reference(slurm_run, ci_moduli
     wd, _, _ = slurm_run
     got = pd.read_csv(wd / "results" / "tables" / "moduli.csv")
     assert not compare(got, pd.read_csv(REFERENCE)), compare(got, pd.read_csv(REFERENCE))
-    key = ["scene", "protocol"]
+    key = ["run", "protocol"]
     # every column bit for bit, but the LAMMPS wall time of the run
     a, b = (t.drop(columns="wall_time_s").sort_values(key).reset_index(drop=True)
             for t in (got, ci_moduli))

@@ -162,7 +162,7 @@ def test_editing_a_protocol_reruns_that_protocol_only(workflow_run):
 def test_editing_wall_sigma_reruns_the_lattice_and_all_after(workflow_run):
     """The floor gap defaults to the wall sigma: the lattice is built from it."""
     edited = workflow_run / "wall.yaml"
-    edited.write_text(TINY.replace("contact: {}", "contact: {wall_sigma: 1.0 mm}"))
+    edited.write_text(TINY.replace("contact: {}", "contact: {wall_sigma: 1.0 mm}", 1))  # tiny_act
     proc = snakemake(workflow_run, "--configfile", str(edited), "-n")
     assert proc.returncode == 0, proc.stderr[-3000:]
     rules = planned_rules(proc)
