@@ -6,7 +6,7 @@ without a charge effect, no gravity fix without gravity, no walls outside a comp
 
 from __future__ import annotations
 
-from pamflow.lammps.deck import Deck, num
+from pamflow.lammps.deck import Deck, count, num
 from pamflow.scene import Scene
 
 WALL_TABLE = "walls.table"
@@ -171,7 +171,8 @@ def floor_block(deck: Deck, scene: Scene, top_variable: str | None = None) -> st
 def rigid_block(deck: Deck, scene: Scene, damping: float, seed: int, group: str = "all") -> None:
     deck.add(
         "Rigid rings, damped by a Langevin thermostat at 0 K (pure drag, time constant TDAMP)",
-        f"fix             rings {group} rigid/small molecule langevin 0 0 {num(damping)} {seed}",
+        f"fix             rings {group} rigid/small molecule langevin 0 0 {num(damping)} "
+        f"{count(seed)}",
         "compute         ket all ke/rigid rings",
         "compute         ker all erotate/rigid rings",
     )
@@ -188,7 +189,7 @@ def trajectory_block(deck: Deck, every: int, filename: str = "traj.part.dcd") ->
     deck.add(
         "Trajectory: DCD with unwrapped coordinates; topology is the lattice data file\n"
         "(pamflow renames traj.part.dcd to traj.dcd when the stage completes)",
-        f"dump            traj points dcd {every} {filename}",
+        f"dump            traj points dcd {count(every)} {filename}",
         "dump_modify     traj unwrap yes",
     )
 
@@ -196,6 +197,7 @@ def trajectory_block(deck: Deck, every: int, filename: str = "traj.part.dcd") ->
 def series_block(deck: Deck, every: int, names: list[str], filename: str = "series.txt") -> None:
     """The stage's time series (read into thermo.csv); thermo prints the same to the log."""
     values = " ".join(names)
+    every = count(every)
     deck.add(
         "Output: the series file is what pamflow reads; thermo repeats it in the log",
         f"fix             series all ave/time {every} 1 {every} {values} file {filename}",
@@ -227,6 +229,7 @@ def health_block(deck: Deck, scene: Scene, every: int, dt: float) -> None:
     h = scene.health
     limit = h.min_distance * scene.contact.sigma
     vmax = h.max_step * scene.contact.sigma / dt
+    every = count(every)
     deck.add(
         f"Health: closest pair of points of distinct rings must stay above {num(limit)} m "
         f"({h.min_distance:g} sigma), checked every {every} steps",
@@ -247,7 +250,7 @@ def health_block(deck: Deck, scene: Scene, every: int, dt: float) -> None:
     deck.add(
         "Checkpoints: two alternating restart files; after a stop the newer one is the last "
         "state that passed the health checks",
-        f"restart         {h.checkpoint_every} checkpoint.a.restart checkpoint.b.restart",
+        f"restart         {count(h.checkpoint_every)} checkpoint.a.restart checkpoint.b.restart",
     )
 
 

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 from pamflow import __version__
 from pamflow.lammps import effects as fx
-from pamflow.lammps.deck import Deck, num
+from pamflow.lammps.deck import Deck, count, num
 from pamflow.scene import ActuationSpec, CompressionSpec, QuasistaticSpec, Scene, ShearSpec
 from pamflow.stages.resume import ResumeFrom
 
@@ -92,22 +92,24 @@ def _settle_loop(
 
     Stops the stage with FAIL_MARK and exit code 3 if max_steps pass without settling."""
     s = scene.settle
-    chunks = max(1, -(-max_steps // s.check_every))
+    chunks = count(max(1, -(-max_steps // s.check_every)))
+    every, calm = count(s.check_every), count(s.calm_checks)
+    min_steps, max_steps = count(min_steps), count(max_steps)
     why = ("" if s.residual_force is None else
            f" (settle.residual_force {num(s.residual_force)}: the KE of a ring drifting at "
            f"{num(s.residual_force)} g TDAMP, where Langevin drag balances that fraction of "
            "its weight)")
     deck.add(
-        f"{what}: run in chunks of {s.check_every} steps until KE per ring < "
-        f"{num(s.ke_per_ring)} J{why} for {s.calm_checks} checks in a row (after >= "
+        f"{what}: run in chunks of {every} steps until KE per ring < "
+        f"{num(s.ke_per_ring)} J{why} for {calm} checks in a row (after >= "
         f"{min_steps} steps); fail after {max_steps} steps",
         "variable        calm equal 0",
         "label           settle_loop",
         f"variable        chunk loop {chunks}",
-        f"  run           {s.check_every} post no",
+        f"  run           {every} post no",
         f'  if "${{ke_ring}} < {num(s.ke_per_ring)}" then '
         '"variable calm equal $(v_calm+1)" else "variable calm equal 0"',
-        f'  if "${{calm}} >= {s.calm_checks} && $(step) >= {min_steps}" then "jump SELF settled"',
+        f'  if "${{calm}} >= {calm} && $(step) >= {min_steps}" then "jump SELF settled"',
         "next            chunk",
         "jump            SELF settle_loop",
         f'print           "{FAIL_MARK} not settled after $(step) steps: KE per ring '
@@ -293,9 +295,9 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         f"variable        ztop0 equal $(v_zmax0+{num(c.wall_sigma)})",
         # steps per leg, rounded up to whole output intervals so the peak and the return
         # to zero are both sampled
-        f"variable        nleg equal {r['steps_per_leg']}" if r else
+        f"variable        nleg equal {count(r['steps_per_leg'])}" if r else
         f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)/"
-        f"{spec.output_every})*{spec.output_every})",
+        f"{count(spec.output_every)})*{count(spec.output_every)})",
         "variable        s0 equal 0",
         "variable        ztop equal v_ztop0-v_rate*dt*(step-v_s0)",
         "variable        disp equal v_ztop0-v_ztop",
@@ -339,9 +341,10 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
     jumps out when calm or runs out (then FAIL_MARK and exit code 3)."""
     name = "load" if loading else "unload"
     k = f"k{name}"
-    n = qs.increments
+    n, every, calm = int(count(qs.increments)), count(qs.check_every), count(qs.calm_checks)
+    max_steps, out_every = count(qs.max_steps), count(spec.output_every)
     thr = num(qs.ke_per_ring)
-    chunks = max(1, -(-qs.max_steps // qs.check_every))
+    chunks = count(max(1, -(-qs.max_steps // qs.check_every)))
     # wall target after increment k: down k*dz (loading), up to (n-k)*dz below ztop0 (unloading)
     start, target = (f"v_ztop0-(v_{k}-1)*v_dz", f"v_ztop0-v_{k}*v_dz") if loading else \
         (f"v_ztop0-({n}-v_{k}+1)*v_dz", f"v_ztop0-({n}-v_{k})*v_dz")
@@ -356,10 +359,10 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
         f"  1. move the top wall by dz at {num(spec.rate)} m/s ({'down' if loading else 'up'}; "
         "it stops at the target, ${nmove} steps in all),\n"
         "  2. hold it there (position frozen with $(...)) and relax in chunks of "
-        f"{qs.check_every} steps until KE per ring < {thr} J\n"
-        f"     for {qs.calm_checks} checks in a row; fail after {qs.max_steps} steps "
+        f"{every} steps until KE per ring < {thr} J\n"
+        f"     for {calm} checks in a row; fail after {max_steps} steps "
         "(an unrelaxed state is never reported as quasi-static),\n"
-        f"  3. sample: one more {spec.output_every}-step chunk with v_sample = 1; its series "
+        f"  3. sample: one more {out_every}-step chunk with v_sample = 1; its series "
         "row is the relaxed state\n"
         "     (v_relaxed = 1 if KE per ring is still below the threshold there; "
         "otherwise relax again)",
@@ -376,19 +379,19 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
         "variable        calm equal 0",
         f"label           qs_{name}_relax",
         f"variable        chunk loop {chunks}",
-        f"  run           {qs.check_every} post no",
+        f"  run           {every} post no",
         f'  if "${{ke_ring}} < {thr}" then '
         '"variable calm equal $(v_calm+1)" else "variable calm equal 0"',
-        f'  if "${{calm}} >= {qs.calm_checks}" then "jump SELF qs_{name}_calm"',
+        f'  if "${{calm}} >= {calm}" then "jump SELF qs_{name}_calm"',
         "next            chunk",
         f"jump            SELF qs_{name}_relax",
         f'print           "{FAIL_MARK} quasi-static compression did not relax: {what.lower()} '
         f'increment ${{{k}}} of {n} still has KE per ring ${{ke_ring}} J > {thr} J after '
-        f'{qs.max_steps} steps (step $(step)); raise quasistatic.max_steps or ke_per_ring"',
+        f'{max_steps} steps (step $(step)); raise quasistatic.max_steps or ke_per_ring"',
         "quit            3",
         f"label           qs_{name}_calm",
         "variable        sample equal 1",
-        f"run             {spec.output_every} post no",
+        f"run             {out_every} post no",
         "variable        sample equal 0",
         f'if "${{ke_ring}} >= {thr}" then "variable calm equal 0" "jump SELF qs_{name}_relax"',
         f'print           "PAMFLOW_RELAXED {name} increment ${{{k}}} step $(step) '
@@ -414,7 +417,7 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     qs = spec.quasistatic
     c = scene.contact
     dt = scene.timestep("compression")
-    n = qs.increments
+    n = int(count(qs.increments))
     deck = Deck(
         _header(
             scene,
@@ -435,8 +438,8 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         f"variable        ztop0 equal $(v_zmax0+{num(c.wall_sigma)})",
         f"variable        dz equal $({spec.strain / n:.10g}*v_h0)",
         # steps per move, rounded up to whole output intervals (the wall stops at its target)
-        f"variable        nmove equal $(ceil(v_dz/(v_rate*dt)/{spec.output_every})*"
-        f"{spec.output_every})",
+        f"variable        nmove equal $(ceil(v_dz/(v_rate*dt)/{count(spec.output_every)})*"
+        f"{count(spec.output_every)})",
         "variable        ztop equal v_ztop0",
         "variable        disp equal v_ztop0-v_ztop",
         "variable        strain equal v_disp/v_h0",
@@ -507,9 +510,9 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
         f"variable        rate equal {num(spec.rate)}",
         # steps per leg, rounded up to whole output intervals so the peak and the return
         # to zero are both sampled
-        f"variable        nleg equal {r['steps_per_leg']}" if r else
+        f"variable        nleg equal {count(r['steps_per_leg'])}" if r else
         f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)/"
-        f"{spec.output_every})*{spec.output_every})",
+        f"{count(spec.output_every)})*{count(spec.output_every)})",
         "variable        s0 equal 0",
         "variable        disp equal v_rate*dt*(step-v_s0)",
         "variable        strain equal v_disp/v_h0",
@@ -570,7 +573,8 @@ def actuation_deck(scene: Scene, inp: StageInputs) -> Deck:
     spec = scene.protocols["actuation"]
     assert isinstance(spec, ActuationSpec)
     dt = scene.timestep("actuation")
-    steps = max(1, -(-round(spec.duration / dt) // spec.output_every)) * spec.output_every
+    steps = int(count(max(1, -(-round(spec.duration / dt) // spec.output_every))
+                      * spec.output_every))
     deck = Deck(
         _header(
             scene,
