@@ -78,10 +78,27 @@ def _validator() -> jsonschema.Draft202012Validator:
     return _default_setting_validator()(_schema())
 
 
+def _wants_integer(schema: Any) -> bool:
+    """Whether a (sub)schema asks for an integer (type integer, or one branch of oneOf/anyOf)."""
+    if not isinstance(schema, dict):
+        return False
+    t = schema.get("type")
+    if t == "integer" or (isinstance(t, list) and "integer" in t):
+        return True
+    return any(_wants_integer(s) for s in [*schema.get("oneOf", []), *schema.get("anyOf", [])])
+
+
+def _integral_float(value: Any) -> bool:
+    return isinstance(value, float) and value.is_integer()
+
+
 def _default_setting_validator() -> type:
-    """A Draft 2020-12 validator that fills `default`s (copied, never shared)."""
+    """A Draft 2020-12 validator that fills `default`s (copied, never shared) and casts the
+    integral floats of integer keys to int (50.0 -> 50: JSON Schema's integer type admits
+    50.0, LAMMPS does not; 50.5 fails the type check, naming the key)."""
     base = jsonschema.Draft202012Validator
     validate_properties = base.VALIDATORS["properties"]
+    validate_items = base.VALIDATORS["items"]
 
     def set_defaults(validator, properties, instance, schema):  # type: ignore[no-untyped-def]
         if isinstance(instance, dict):
@@ -89,8 +106,17 @@ def _default_setting_validator() -> type:
                 if isinstance(sub, dict) and "default" in sub:
                     instance.setdefault(prop, copy.deepcopy(sub["default"]))
         yield from validate_properties(validator, properties, instance, schema)
+        if isinstance(instance, dict):
+            for prop, sub in properties.items():
+                if _wants_integer(sub) and _integral_float(instance.get(prop)):
+                    instance[prop] = int(instance[prop])
 
-    return jsonschema.validators.extend(base, {"properties": set_defaults})
+    def cast_items(validator, items, instance, schema):  # type: ignore[no-untyped-def]
+        yield from validate_items(validator, items, instance, schema)
+        if isinstance(instance, list) and _wants_integer(items):
+            instance[:] = [int(v) if _integral_float(v) else v for v in instance]
+
+    return jsonschema.validators.extend(base, {"properties": set_defaults, "items": cast_items})
 
 
 def validate(config: Mapping[str, Any]) -> dict[str, Any]:

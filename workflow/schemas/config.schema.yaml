@@ -11,7 +11,7 @@ patternProperties:
 $defs:
   quantity:
     type: string
-    pattern: "^\\s*[-+]?[0-9.]+([eE][-+]?[0-9]+)?\\s*[A-Za-z].*$"
+    pattern: "^\\s*[-+]?[0-9.]+([eE][-+]?[0-9]+)?\\s*[A-Za-z].*\\Z"
     description: a number followed by its unit, e.g. "2.68 mm"
   cell_box:
     type: array
@@ -269,7 +269,7 @@ $defs:
     description: >
       dotted scene keys -> values, e.g. {dynamics.timestep: 1 us, effects.charge.model: sites};
       each replaces the value at that path of a scene
-    propertyNames: {pattern: "^[a-z_]+(\\.[a-z_]+)+$"}
+    propertyNames: {pattern: "^[a-z_]+(\\.[a-z_]+)+\\Z"}
 
   preset:
     type: object
@@ -284,7 +284,7 @@ $defs:
     additionalProperties: false
     required: [values]
     properties:
-      key: {type: string, pattern: "^[a-z_]+(\\.[a-z_]+)+$",
+      key: {type: string, pattern: "^[a-z_]+(\\.[a-z_]+)+\\Z",
             description: the dotted scene key this knob sets (omit when values are settings maps)}
       values:
         type: array
@@ -294,7 +294,7 @@ $defs:
           it); a value is one value of 'key', or a settings map of several keys
       labels:
         type: array
-        items: {type: string, pattern: "^[A-Za-z0-9._+-]+$"}
+        items: {type: string, pattern: "^[A-Za-z0-9._+-]+\\Z"}
         description: names of the values in run names and plots (default from the values)
 
   study:
@@ -329,7 +329,7 @@ $defs:
         additionalProperties:
           type: object
           additionalProperties: {$ref: "#/$defs/knob"}
-          propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+          propertyNames: {pattern: "^[a-z][a-z0-9_]*\\Z"}
 
   charge_pair:
     type: object
@@ -422,12 +422,12 @@ properties:
     type: object
     minProperties: 1
     additionalProperties: {$ref: "#/$defs/scene"}
-    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*\\Z"}
   presets:
     type: object
     default: {}
     additionalProperties: {$ref: "#/$defs/preset"}
-    propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+    propertyNames: {pattern: "^[a-z][a-z0-9_]*\\Z"}
     description: named bundles of numerical settings (timestep, charge model, ...) a scene can pick
   study: {$ref: "#/$defs/study"}
   results: {type: string, default: results}
