@@ -13,23 +13,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pamflow.geometry import build_lattice, ring_points, verify_lattice
+from pamflow.geometry import lattice_from_spec, ring_points, verify_lattice
 from pamflow.geometry.lattice import Lattice, realise
 from pamflow.lammps.data_file import write_data_file
 from pamflow.plots.lattice import plot_lattice
-from pamflow.scene import LatticeSpec, Scene
-
-
-def lattice_from_spec(spec: LatticeSpec) -> Lattice:
-    return build_lattice(
-        spec.topology,
-        spec.R,
-        spec.d,
-        cells=spec.cells,
-        boxes=list(spec.boxes) if spec.boxes else None,
-        trim=spec.trim,
-        edge_length=spec.edge_length,
-    )
+from pamflow.scene import Scene
 
 
 def write_lattice(

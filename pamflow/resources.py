@@ -62,7 +62,7 @@ class SceneSize:
 
 @functools.cache
 def _size(spec: LatticeSpec) -> SceneSize:
-    from pamflow.lattice_files import lattice_from_spec  # ring centres only: milliseconds
+    from pamflow.geometry import lattice_from_spec  # ring centres only: milliseconds
 
     z = np.asarray(lattice_from_spec(spec).centres)[:, 2]
     height = float(z.max() - z.min()) + 2 * (spec.R + spec.d / 2) + spec.d

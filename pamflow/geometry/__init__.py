@@ -4,6 +4,7 @@ from .errors import GeometryError
 from .lattice import (
     Lattice,
     build_lattice,
+    lattice_from_spec,
     min_interring_point_distance,
     ring_points,
 )
@@ -14,6 +15,7 @@ from .linking import (
     linking_numbers,
 )
 from .nets import J4, NETS, T6, Net, get_net, net_edges
+from .poses import edges_from_rings_csv, ring_poses
 from .spacing import best_edge_ratio, centreline_clearance, max_d_over_R, net_clearance
 from .torus import (
     centreline_radius,
@@ -38,8 +40,10 @@ __all__ = [
     "centreline_clearance",
     "centreline_radius",
     "circle_polyline",
+    "edges_from_rings_csv",
     "gauss_linking_number",
     "get_net",
+    "lattice_from_spec",
     "linking_matrix_check",
     "linking_numbers",
     "max_d_over_R",
@@ -51,6 +55,7 @@ __all__ = [
     "ring_frame",
     "ring_frames",
     "ring_points",
+    "ring_poses",
     "torus_area",
     "torus_points",
     "verify_lattice",

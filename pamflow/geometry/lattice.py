@@ -290,3 +290,16 @@ def min_interring_point_distance(points: np.ndarray, Np: int) -> float:
             break
         k *= 4
     return best
+
+
+def lattice_from_spec(spec) -> Lattice:  # type: ignore[no-untyped-def]
+    """The lattice a scene's `LatticeSpec` (pamflow.scene) describes: net, ring size, shape."""
+    return build_lattice(
+        spec.topology,
+        spec.R,
+        spec.d,
+        cells=spec.cells,
+        boxes=list(spec.boxes) if spec.boxes else None,
+        trim=spec.trim,
+        edge_length=spec.edge_length,
+    )

@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from pamflow.analysis.structure import ring_poses
 from pamflow.electrostatics import site_positions, site_radius
+from pamflow.geometry.poses import ring_poses
 from pamflow.lammps.data_file import read_data_atoms
 from pamflow.scene import Scene
 

@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from pamflow.config import load_scenes
-from pamflow.lattice_files import lattice_from_spec
+from pamflow.geometry import lattice_from_spec
 
 PAPER = Path(__file__).resolve().parents[2] / "config" / "paper.yaml"
 # The paper's counts; T6 Fig. 3 reports 198 rings, the 3a x 3a x 3.5a trim of the net gives 195

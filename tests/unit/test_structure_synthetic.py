@@ -14,11 +14,10 @@ from pamflow.analysis.structure import (
     RingPoses,
     SampleShape,
     catenation_summary,
-    edges_from_rings_csv,
     load_universe,
-    ring_poses,
 )
 from pamflow.geometry import build_lattice, ring_points
+from pamflow.geometry.poses import edges_from_rings_csv, ring_poses
 from pamflow.geometry.torus import place_ring, torus_points
 from pamflow.lammps.data_file import write_data_file
 
