@@ -20,6 +20,27 @@ from pamflow.errors import StageError
 
 FAIL_MARK = "PAMFLOW_FAIL"
 DONE_MARK = "PAMFLOW_DONE"
+# The halt monitors of `pamflow.lammps.effects.health_block`, by fix ID, and how LAMMPS
+# reports that one stopped the run
+_HALT = re.compile(r"fix-id (\S+) met on step (\d+) with value (\S+)", re.IGNORECASE)
+MONITORS = {
+    "health_distance": ("min_distance", "closest points of two distinct rings came closer "
+                        "than health.min_distance x sigma: the contact was overrun and rings "
+                        "may pass through each other"),
+    "health_speed": ("max_speed", "a point moved faster than health.max_step x sigma per "
+                     "timestep: the timestep is past the stability limit or the sample "
+                     "exploded"),
+}
+
+
+def tripped(text: str) -> dict | None:
+    """Which halt monitor stopped the run (from the LAMMPS log), or None."""
+    m = _HALT.search(text)
+    if m is None:
+        return None
+    fix_id, step, value = m.group(1), int(m.group(2)), float(m.group(3))
+    monitor, why = MONITORS.get(fix_id, (fix_id, "health check tripped"))
+    return {"monitor": monitor, "step": step, "value": value, "reason": why}
 
 
 def _beside_or_on_path(name: str, beside: Path, what: str) -> str:
@@ -110,8 +131,6 @@ def failure_cause(returncode: int, text: str) -> str | None:
             return line[len(FAIL_MARK) :].strip()
     for line in text.splitlines():
         if line.startswith("ERROR") and "halt condition" in line:
-            from pamflow.stages.health import tripped
-
             what = tripped(line)
             reason = what["reason"] if what else "a health check tripped"
             return f"health check tripped: {reason} — LAMMPS: {line.strip()}"

@@ -10,29 +10,19 @@ survives Snakemake removing the failed job's outputs.
 from __future__ import annotations
 
 import json
-import re
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from pamflow.analysis.structure import edges_from_rings_csv, ring_poses
 from pamflow.geometry.linking import linking_matrix_check
+from pamflow.geometry.poses import edges_from_rings_csv, ring_poses
 from pamflow.geometry.torus import centreline_radius
 from pamflow.lammps.data_file import surface_point_positions
 from pamflow.scene import Scene
 
 HEALTH_FILE = "health.json"
 CHECKPOINTS = ("checkpoint.a.restart", "checkpoint.b.restart")
-_HALT = re.compile(r"fix-id (\S+) met on step (\d+) with value (\S+)", re.IGNORECASE)
-MONITORS = {
-    "health_distance": ("min_distance", "closest points of two distinct rings came closer "
-                        "than health.min_distance x sigma: the contact was overrun and rings "
-                        "may pass through each other"),
-    "health_speed": ("max_speed", "a point moved faster than health.max_step x sigma per "
-                     "timestep: the timestep is past the stability limit or the sample "
-                     "exploded"),
-}
 
 
 def limits(scene: Scene, dt: float) -> dict:
@@ -41,16 +31,6 @@ def limits(scene: Scene, dt: float) -> dict:
     return {"min_distance_m": h.min_distance * scene.contact.sigma,
             "max_speed_m_s": h.max_step * scene.contact.sigma / dt,
             "checkpoint_every": h.checkpoint_every}
-
-
-def tripped(text: str) -> dict | None:
-    """Which halt monitor stopped the run (from the LAMMPS log), or None."""
-    m = _HALT.search(text)
-    if m is None:
-        return None
-    fix_id, step, value = m.group(1), int(m.group(2)), float(m.group(3))
-    monitor, why = MONITORS.get(fix_id, (fix_id, "health check tripped"))
-    return {"monitor": monitor, "step": step, "value": value, "reason": why}
 
 
 def last_checkpoint(out: Path) -> str | None:

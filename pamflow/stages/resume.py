@@ -19,7 +19,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from MDAnalysis.lib.formats.libdcd import DCDFile
 
 from pamflow.stages.health import CHECKPOINTS, last_checkpoint
 
@@ -101,6 +100,8 @@ def splice(out: Path) -> int | None:
 
 def _frames(path: Path) -> tuple[dict, list[tuple[int, np.ndarray, np.ndarray]]]:
     """Header and complete frames (step, xyz, box) of a DCD; a torn last frame is dropped."""
+    from MDAnalysis.lib.formats.libdcd import DCDFile  # only when splicing: MDAnalysis is heavy
+
     frames = []
     with DCDFile(str(path)) as f:
         header = dict(f.header)
@@ -119,6 +120,8 @@ def _splice_dcd(part: Path, resumed: Path, first_step: int) -> None:
     rheader, new = _frames(resumed)
     header = header or rheader
     frames = [f for f in old if f[0] < first_step] + [f for f in new if f[0] >= first_step]
+    from MDAnalysis.lib.formats.libdcd import DCDFile
+
     tmp = part.with_suffix(".tmp")
     with DCDFile(str(tmp), "w") as f:
         f.write_header(remarks="pamflow: spliced after a resume",

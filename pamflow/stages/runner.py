@@ -22,7 +22,7 @@ from pamflow.errors import StageError
 from pamflow.geometry.torus import centreline_radius
 from pamflow.lammps.data_file import read_data_atoms
 from pamflow.lammps.effects import WALL_TABLE, eq1_hint
-from pamflow.lammps.run import lammps_version, run_deck
+from pamflow.lammps.run import lammps_version, run_deck, tripped
 from pamflow.lammps.sites import SITES_DATA, site_mass, site_type, write_sites_data
 from pamflow.lammps.tables import write_wall_table
 from pamflow.layout import StagePaths, stage_dir, stage_input_files
@@ -32,6 +32,7 @@ from pamflow.stages.decks import DECK_BUILDERS, StageInputs
 from pamflow.stages.series import read_series
 
 log = logging.getLogger(__name__)
+
 
 def ring_extent(scene: Scene) -> float:
     """Largest distance between two points of one ring (outer diameter of the torus)."""
@@ -114,7 +115,7 @@ def _fail(scene: Scene, stage: str, out: Path, record: dict, cause: str) -> Stag
         record |= health.series_extremes(read_series(out / "series.txt"))
     except Exception:  # no series yet: the failure came before the first output
         pass
-    record |= {"status": "failed", "cause": cause, "tripped": health.tripped(_log_text(out)),
+    record |= {"status": "failed", "cause": cause, "tripped": tripped(_log_text(out)),
                "last_good_restart": health.last_checkpoint(out)}
     health.write_health(out, record)
     where = ""
@@ -146,7 +147,7 @@ def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int,
                  stage="shear")
     except StageError as err:
         cause = err.cause
-        trip = health.tripped(_log_text(out))
+        trip = tripped(_log_text(out))
     try:
         series = read_series(out / "series.probe.txt")
     except (OSError, StopIteration, ValueError):

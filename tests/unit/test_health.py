@@ -7,6 +7,7 @@ import os
 import pytest
 
 from pamflow.config import load_scenes
+from pamflow.lammps.run import MONITORS, tripped
 from pamflow.lattice_files import build_lattice_files
 from pamflow.stages import health
 from tests.conftest import make_config
@@ -16,10 +17,10 @@ HALT = ("ERROR: Fix halt condition for fix-id health_speed met on step 150 with 
 
 
 def test_tripped_names_the_monitor_step_and_value():
-    t = health.tripped("some log\n" + HALT + "\n")
+    t = tripped("some log\n" + HALT + "\n")
     assert t == {"monitor": "max_speed", "step": 150, "value": pytest.approx(5.9184546),
-                 "reason": health.MONITORS["health_speed"][1]}
-    assert health.tripped("Loop time of 1 on 1 procs") is None
+                 "reason": MONITORS["health_speed"][1]}
+    assert tripped("Loop time of 1 on 1 procs") is None
 
 
 def test_last_checkpoint_is_the_newer_file(tmp_path):
