@@ -16,7 +16,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from pamflow.errors import StageError
+from pamflow.errors import FailureKind, StageError
 
 FAIL_MARK = "PAMFLOW_FAIL"
 DONE_MARK = "PAMFLOW_DONE"
@@ -112,48 +112,67 @@ def run_deck(
             )
         except subprocess.TimeoutExpired:
             raise StageError(
-                scene, stage, f"LAMMPS exceeded the time limit of {timeout} s"
+                scene, stage, f"LAMMPS exceeded the time limit of {timeout} s",
+                FailureKind.WALL_TIME,
             ) from None
     wall = time.perf_counter() - start
     log_path = workdir / "log.lammps"
     log = log_path.read_text(errors="replace") if log_path.exists() else ""
     screen = (workdir / "lammps.out").read_text(errors="replace")
-    cause = failure_cause(proc.returncode, log + "\n" + screen)
-    if cause:
-        raise StageError(scene, stage, f"{cause} (see {workdir / 'log.lammps'})")
+    failed = failure(proc.returncode, log + "\n" + screen)
+    if failed:
+        kind, cause = failed
+        raise StageError(scene, stage, f"{cause} (see {workdir / 'log.lammps'})", kind)
     return RunResult(proc.returncode, wall, log)
 
 
-def failure_cause(returncode: int, text: str) -> str | None:
-    """The first reason a LAMMPS run must not count, or None if it completed cleanly."""
+def failure(returncode: int, text: str) -> tuple[FailureKind, str] | None:
+    """The kind and the words of the first reason a LAMMPS run must not count, or None if
+    it completed cleanly. The kind is read here, from LAMMPS' own output, once; callers
+    branch on it, not on the words."""
     for line in text.splitlines():
         if line.startswith(FAIL_MARK):
-            return line[len(FAIL_MARK) :].strip()
+            return FailureKind.NOT_SETTLED, line[len(FAIL_MARK) :].strip()
     for line in text.splitlines():
         if line.startswith("ERROR") and "halt condition" in line:
             what = tripped(line)
             reason = what["reason"] if what else "a health check tripped"
-            return f"health check tripped: {reason} — LAMMPS: {line.strip()}"
+            return (FailureKind.HEALTH_TRIP,
+                    f"health check tripped: {reason} — LAMMPS: {line.strip()}")
         if line.startswith("ERROR") and "fix_wall" in line:
-            return ("a point reached a wall (the wall contact was overrun: timestep past the "
+            return (FailureKind.WALL_REACHED,
+                    "a point reached a wall (the wall contact was overrun: timestep past the "
                     "stability limit, or loading too fast for the wall stiffness) — LAMMPS: "
                     + line.strip())
         if line.startswith("ERROR") and "Rigid body atoms" in line and "missing" in line:
-            return ("a ring left the simulation box, which leaves one sample size of room on "
+            return (FailureKind.LEFT_BOX,
+                    "a ring left the simulation box, which leaves one sample size of room on "
                     "each side: the sample exploded or was launched off the floor — LAMMPS: "
                     + line.strip())
         if line.startswith("ERROR"):
-            return "LAMMPS " + line.strip()
+            return _error_kind(line), "LAMMPS " + line.strip()
     if re.search(r"Lost atoms", text):
-        return ("LAMMPS lost atoms: a ring left the simulation box (one sample size of room "
+        return (FailureKind.LOST_ATOMS,
+                "LAMMPS lost atoms: a ring left the simulation box (one sample size of room "
                 "on each side): the sample exploded or was launched off the floor")
     if returncode != 0:
-        return f"LAMMPS exited with code {returncode}"
+        return FailureKind.EXIT_CODE, f"LAMMPS exited with code {returncode}"
     if DONE_MARK not in text:
-        return "LAMMPS stopped before the end of the deck"
+        return FailureKind.INCOMPLETE, "LAMMPS stopped before the end of the deck"
     if re.search(r"(?<![A-Za-z])(nan|-?inf)(?![A-Za-z])", _thermo_lines(text), re.IGNORECASE):
-        return "NaN or inf in the thermo output (the run blew up)"
+        return FailureKind.NON_FINITE, "NaN or inf in the thermo output (the run blew up)"
     return None
+
+
+def _error_kind(line: str) -> FailureKind:
+    """The kind of any other LAMMPS ERROR line: a restart it could not read (its read_restart
+    source file, or its words), lost atoms, or a plain LAMMPS error."""
+    low = line.lower()
+    if "restart" in low and "read" in low:
+        return FailureKind.TORN_CHECKPOINT
+    if "lost atoms" in low:
+        return FailureKind.LOST_ATOMS
+    return FailureKind.LAMMPS_ERROR
 
 
 def _thermo_lines(text: str) -> str:

@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 
 from pamflow import __version__
-from pamflow.errors import StageError
+from pamflow.errors import FailureKind, StageError
 from pamflow.geometry.torus import centreline_radius
 from pamflow.lammps.data_file import read_data_atoms
 from pamflow.lammps.effects import WALL_TABLE, eq1_hint
@@ -72,6 +72,7 @@ def build_inputs(scene: Scene, stage: str, files: StagePaths) -> StageInputs:
                 stage,
                 f"shear layer {spec.layer:g} leaves top={len(top)}, "
                 f"bottom={len(bottom)} of {n_rings} rings: choose another layer",
+                FailureKind.SETUP,
             )
     q = scene.charge
     sites = q is not None and q.model == "sites"
@@ -105,7 +106,8 @@ def _log_text(out: Path) -> str:
                    for n in ("log.lammps", "lammps.out") if (out / n).exists())
 
 
-def _fail(scene: Scene, stage: str, out: Path, record: dict, cause: str) -> StageError:
+def _fail(scene: Scene, stage: str, out: Path, record: dict, cause: str,
+          kind: FailureKind) -> StageError:
     """Write health.json of a failed stage (the cause, the monitor that tripped, where the
     stage got to, the last good state) and return the error naming all of it.
 
@@ -115,7 +117,8 @@ def _fail(scene: Scene, stage: str, out: Path, record: dict, cause: str) -> Stag
         record |= health.series_extremes(read_series(out / "series.txt"))
     except Exception:  # no series yet: the failure came before the first output
         pass
-    record |= {"status": "failed", "cause": cause, "tripped": tripped(_log_text(out)),
+    record |= {"status": "failed", "kind": kind.value, "cause": cause,
+               "tripped": tripped(_log_text(out)),
                "last_good_restart": health.last_checkpoint(out)}
     health.write_health(out, record)
     where = ""
@@ -123,7 +126,7 @@ def _fail(scene: Scene, stage: str, out: Path, record: dict, cause: str) -> Stag
         where = f"; last recorded step {record['last_step']}"
         if "last_strain" in record:
             where += f", strain {record['last_strain']:.4g}"
-    return StageError(scene.name, stage, cause + where)
+    return StageError(scene.name, stage, cause + where, kind)
 
 
 def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int,
@@ -141,12 +144,12 @@ def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int,
         pass
     (out / "deck.probe.lmp").write_text(text)
     log.info("scene %s: shear to failure, probing up to strain %g", scene.name, spec.strain)
-    cause, trip = None, None
+    cause, trip, kind = None, None, FailureKind.NO_STRAIN
     try:
         run_deck(out, "deck.probe.lmp", threads=threads, ranks=ranks, scene=scene.name,
                  stage="shear")
     except StageError as err:
-        cause = err.cause
+        cause, kind = err.cause, err.kind
         trip = tripped(_log_text(out))
     try:
         series = read_series(out / "series.probe.txt")
@@ -154,14 +157,15 @@ def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int,
         series = None
     if series is None or series.empty:
         raise StageError(scene.name, "shear", f"shear to failure: failed before the first "
-                         f"output ({cause})")
+                         f"output ({cause})", kind)
     last_step = int(series["step"].iloc[-1])
     good = series[series["step"] < trip["step"]] if trip else series
     if cause is not None and not trip:  # a LAMMPS error: distrust the last output too
         good = series[series["step"] < last_step]
     smax = float(good["strain"].max()) if len(good) else 0.0
     if smax <= 0:
-        raise StageError(scene.name, "shear", f"shear to failure: no strain sustained ({cause})")
+        raise StageError(scene.name, "shear", f"shear to failure: no strain sustained ({cause})",
+                         FailureKind.NO_STRAIN)
     probe = {"probe_strain": spec.strain, "failed": cause is not None, "cause": cause,
              "tripped": trip, "max_sustainable_strain": smax,
              "cycle_strain": spec.failure_margin * smax, "probe_steps": last_step}
@@ -189,11 +193,12 @@ def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
             result = run_deck(out, "deck.resume.lmp", threads=threads, ranks=ranks,
                               scene=scene.name, stage=stage)
         except StageError as err:
-            if "restart" in err.cause.lower() and "read" in err.cause.lower():
+            if err.kind is FailureKind.TORN_CHECKPOINT:
                 continue  # a torn checkpoint: try the other one
             raise
         return result, resume.splice(out)
-    raise StageError(scene.name, stage, "no readable checkpoint to resume from")
+    raise StageError(scene.name, stage, "no readable checkpoint to resume from",
+                     FailureKind.NO_CHECKPOINT)
 
 
 def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1,
@@ -201,7 +206,8 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1,
     """Run one stage of a scene in the standard layout under `results` (pamflow.layout);
     see run_stage_at."""
     if stage not in scene.stages:
-        raise StageError(scene.name, stage, f"not a stage of this scene ({scene.stages})")
+        raise StageError(scene.name, stage, f"not a stage of this scene ({scene.stages})",
+                         FailureKind.SETUP)
     files = StagePaths.of(stage_dir(results, scene.name, stage),
                           stage_input_files(results, scene.name, scene.previous_stage(stage)))
     return run_stage_at(scene.stage_view(stage), stage, files, threads, ranks)
@@ -232,7 +238,7 @@ def run_stage_at(scene: Scene, stage: str, files: StagePaths, threads: int = 1,
             return _run(trial, stage, files, inputs, threads,
                         probe | {"cycle_strain": amplitude, "cycle_margin": margin}, ranks)
         except StageError as err:
-            if "health check tripped" not in err.cause or k == len(margins) - 1:
+            if err.kind is not FailureKind.HEALTH_TRIP or k == len(margins) - 1:
                 raise
             log.warning("scene %s: shear cycle to %.4g tripped, retrying at %.4g",
                         scene.name, amplitude, margins[k + 1] * probe["max_sustainable_strain"])
@@ -272,7 +278,7 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
         hint = eq1_hint(scene, scene.timestep(stage))
         if hint:
             cause += " " + hint
-        raise _fail(scene, stage, out, record, cause) from None
+        raise _fail(scene, stage, out, record, cause, err.kind) from None
     series = read_series(out / "series.txt")
     series.to_csv(out / "thermo.csv", index=False)
     resume.finish(out)
@@ -285,7 +291,7 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
                  f"{c['edges_total']} lattice edges unlinked (rings {c['broken_edges'][:5]}), "
                  f"{len(c['unexpected_links'])} new links; a ring passed through another "
                  "(too few points per ring for sigma, or contacts overrun)")
-        raise _fail(scene, stage, out, record, cause)
+        raise _fail(scene, stage, out, record, cause, FailureKind.CATENATION_BROKEN)
     record["status"] = "ok"
     health.write_health(out, record)
     info = {
