@@ -4,24 +4,28 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from pamflow.lammps.deck import Block, Deck
 from pamflow.lammps.run import loop_times, run_deck
 from pamflow.scene import Scene
 from pamflow.stages.decks import DECK_BUILDERS
 from pamflow.stages.runner import build_inputs, write_stage_files
 
 
-def short_deck(text: str, steps: int) -> str:
-    """The stage deck with its settle loop / protocol runs replaced by one timed run."""
-    lines, out, skipping = text.splitlines(), [], False
-    for ln in lines:
-        if ln.startswith(("variable        calm equal 0", "# Protocol geometry", "# Free motion")):
-            skipping = True
-            out.append(f"run {steps}")
-        if ln.startswith("# Final state"):
-            skipping = False
-        if not skipping:
-            out.append(ln)
-    return "\n".join(out) + "\n"
+def _runs(block: Block) -> bool:
+    """Whether a deck block advances time: it holds a LAMMPS `run`, bare or inside an `if`."""
+    return any(ln.split()[0] == "run" or ' "run ' in ln for ln in block.lines if ln.strip())
+
+
+def short_deck(deck: Deck, steps: int) -> str:
+    """The stage deck with its settle loop / protocol runs replaced by one timed run: the
+    blocks from the first that runs to the last that runs give way to `run steps`; the set-up
+    before and the final-state block after stay."""
+    runs = [i for i, b in enumerate(deck.blocks) if _runs(b)]
+    if not runs:
+        raise ValueError("the deck has no run to time")
+    timed = Deck().add(f"Timed run of {steps} steps (benchmarks/timing.py)", f"run {steps}")
+    blocks = deck.blocks[: runs[0]] + timed.blocks + deck.blocks[runs[-1] + 1 :]
+    return Deck(list(deck.header), blocks).render()
 
 
 def ms_per_step(log: str) -> float:
@@ -39,6 +43,6 @@ def time_stage(scene: Scene, stage: str, res: Path, steps: int, threads: int = 1
     out.mkdir(parents=True, exist_ok=True)
     inp = build_inputs(scene_s, stage, res)
     write_stage_files(scene_s, stage, res, inp)
-    (out / "deck.lmp").write_text(short_deck(DECK_BUILDERS[stage](scene_s, inp).render(), steps))
+    (out / "deck.lmp").write_text(short_deck(DECK_BUILDERS[stage](scene_s, inp), steps))
     run_deck(out, threads=threads, ranks=ranks, scene=scene.name, stage=stage)
     return ms_per_step((out / "log.lammps").read_text())
