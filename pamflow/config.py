@@ -63,10 +63,6 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
     return data
 
 
-def load_schema() -> dict[str, Any]:
-    return copy.deepcopy(_schema())
-
-
 @lru_cache(maxsize=1)
 def _schema() -> dict[str, Any]:
     return yaml.safe_load(SCHEMA_PATH.read_text())

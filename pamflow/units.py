@@ -99,9 +99,3 @@ def example_unit(dimension: str) -> str:
         "force": "N",
         "pressure": "Pa",
     }.get(dimension, "")
-
-
-def format_si(value: float, unit: str) -> str:
-    """Human form of an SI value (e.g. 0.00268 'm' -> '2.68 mm') for logs and deck headers."""
-    q = registry().Quantity(value, unit).to_compact()
-    return f"{q.magnitude:.4g} {q.units:~P}"
