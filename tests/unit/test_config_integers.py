@@ -23,6 +23,7 @@ INTEGER_KEYS = {
     "scenes.tiny.lattice.boxes.0.1.2": (1, {"lattice.cells": None,
                                             "lattice.boxes": [[[0, 0, 0], [1, 1, 1]]]}),
     "scenes.tiny.dynamics.seed": (7, {}),
+    "scenes.tiny.replicas": (1, {}),
     "scenes.tiny.settle.check_every": (1000, {}),
     "scenes.tiny.settle.calm_checks": (2, {}),
     "scenes.tiny.settle.min_steps": (2000, {}),
