@@ -6,7 +6,7 @@ without a charge effect, no gravity fix without gravity, no walls outside a comp
 
 from __future__ import annotations
 
-from pamflow.lammps.deck import Deck, num
+from pamflow.lammps.deck import Deck, count, num
 from pamflow.scene import Scene
 
 WALL_TABLE = "walls.table"
@@ -171,7 +171,8 @@ def floor_block(deck: Deck, scene: Scene, top_variable: str | None = None) -> st
 def rigid_block(deck: Deck, scene: Scene, damping: float, seed: int, group: str = "all") -> None:
     deck.add(
         "Rigid rings, damped by a Langevin thermostat at 0 K (pure drag, time constant TDAMP)",
-        f"fix             rings {group} rigid/small molecule langevin 0 0 {num(damping)} {seed}",
+        f"fix             rings {group} rigid/small molecule langevin 0 0 {num(damping)} "
+        f"{count(seed)}",
         "compute         ket all ke/rigid rings",
         "compute         ker all erotate/rigid rings",
     )
@@ -188,7 +189,7 @@ def trajectory_block(deck: Deck, every: int, filename: str = "traj.part.dcd") ->
     deck.add(
         "Trajectory: DCD with unwrapped coordinates; topology is the lattice data file\n"
         "(pamflow renames traj.part.dcd to traj.dcd when the stage completes)",
-        f"dump            traj points dcd {every} {filename}",
+        f"dump            traj points dcd {count(every)} {filename}",
         "dump_modify     traj unwrap yes",
     )
 
@@ -200,7 +201,7 @@ def series_block(deck: Deck, every: int, names: list[str], filename: str = "seri
     With `average` (every stage but the actuation) each value in the series file is the mean
     over all `every` steps of its output interval (`ave/time 1 every every`), not one sample:
     an Eq. 1 force jumps by 12 eps/sigma when a point crosses r = sigma, and one sample per
-    interval is mostly that jump (issue 15). Time, positions and strain are averaged with the
+    interval is mostly that jump. Time, positions and strain are averaged with the
     forces, so the row at step S is the mean over steps S-every+1..S and stands for time
     (S - (every-1)/2) dt, its strain and stress of that same moment. Flags (leg, relaxed)
     are exactly 1 or -1 only for an interval wholly inside one leg / one relaxed sample: the
@@ -211,6 +212,7 @@ def series_block(deck: Deck, every: int, names: list[str], filename: str = "seri
     Without `average`, one sample every `every` steps, starting at the first step. The log's
     thermo lines are instantaneous values at the output steps either way."""
     values = " ".join(names)
+    every = count(every)
     if average:
         comment = ("Output: the series file is what pamflow reads, each value the mean over "
                    "every step of its\ninterval (one sample of an Eq. 1 force is mostly its "
@@ -250,6 +252,7 @@ def health_block(deck: Deck, scene: Scene, every: int, dt: float) -> None:
     h = scene.health
     limit = h.min_distance * scene.contact.sigma
     vmax = h.max_step * scene.contact.sigma / dt
+    every = count(every)
     deck.add(
         f"Health: closest pair of points of distinct rings must stay above {num(limit)} m "
         f"({h.min_distance:g} sigma), checked every {every} steps",
@@ -270,7 +273,7 @@ def health_block(deck: Deck, scene: Scene, every: int, dt: float) -> None:
     deck.add(
         "Checkpoints: two alternating restart files; after a stop the newer one is the last "
         "state that passed the health checks",
-        f"restart         {h.checkpoint_every} checkpoint.a.restart checkpoint.b.restart",
+        f"restart         {count(h.checkpoint_every)} checkpoint.a.restart checkpoint.b.restart",
     )
 
 
