@@ -8,6 +8,9 @@
 # rings (Fig. 3 reports 198). Each trim's upper bound sits ~0.4 % beyond the plane of ring centres
 # it keeps, so rounding cannot change the count (tests/unit/test_paper_config.py). Shear strains are upper bounds: the health guard stops a stage
 # where the rings' contacts are overrun (the paper found that limit by hand).
+# Rest state: every scene settles overdamped at TDAMP 100 us until the force left on a ring is
+# below 1 % of its weight: the paper's TDAMP 10 us state at 25x fewer steps (README "Rest
+# state"; 1 % keeps the modulus within 1 % of 0.2 %, docs/tables/settle_tolerance.csv).
 
 analysis: {fit_strain_max: 0.02}
 
@@ -20,7 +23,8 @@ scenes:
       contact: {law: eq1, epsilon: 1 mJ, sigma: 0.09 mm, wall_epsilon: 1 J, wall_sigma: 0.89 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 0.1 us, damping: 10 us}
-    settle: {timestep: 0.1 us, damping: 2 ms, contact_law: wca}
+    settle: {timestep: 0.1 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
+             check_every: 500000, max_steps: 1000000000, dump_every: 10000000}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 1000, dump_every: 20000}
       shear: {strain: 0.4, rate: 1 cm/s, output_every: 1000, dump_every: 20000}
@@ -39,7 +43,8 @@ scenes:
       contact: {law: eq1, epsilon: 100 mJ, sigma: 0.35 mm, wall_epsilon: 1 J, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 0.1 us, damping: 10 us}
-    settle: {timestep: 1 us, damping: 10 ms, contact_law: wca}
+    settle: {timestep: 1 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
+             check_every: 50000, max_steps: 100000000, dump_every: 1000000}
     protocols:
       compression: {strain: 0.1, rate: 2 cm/s, timestep: 1 us, output_every: 200, dump_every: 5000}
       shear: {strain: 0.3, rate: 1 cm/s, output_every: 1000, dump_every: 20000}
@@ -52,7 +57,8 @@ scenes:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 5 us, damping: 10 ms, contact_law: wca}
+    settle: {timestep: 5 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
+             check_every: 10000, max_steps: 20000000, dump_every: 1000000}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
@@ -65,7 +71,8 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: points, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 5 us, damping: 10 ms, contact_law: wca}
+    settle: {timestep: 5 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
+             check_every: 10000, max_steps: 20000000, dump_every: 1000000}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
@@ -83,7 +90,8 @@ scenes:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 2 us, damping: 10 ms, contact_law: wca}
+    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
+             check_every: 25000, max_steps: 50000000, dump_every: 1000000}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
@@ -102,7 +110,8 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: points, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 2 us, damping: 10 ms, contact_law: wca}
+    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
+             check_every: 25000, max_steps: 50000000, dump_every: 1000000}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
@@ -130,7 +139,8 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: sites, amount: 1 uC, per: ring, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 2 us, damping: 10 ms}
+    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, check_every: 25000,
+             max_steps: 50000000, dump_every: 1000000}
     protocols:
       actuation: {duration: 20 ms, output_every: 100, dump_every: 500}
 
@@ -150,7 +160,8 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: sites, amount: 0.1 uC, per: ring, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 2 us, damping: 10 ms, contact_law: wca}
+    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
+             check_every: 25000, max_steps: 50000000, dump_every: 1000000}
     protocols:
       actuation: {duration: 300 ms, output_every: 500, dump_every: 5000}
 
