@@ -1,25 +1,77 @@
-"""The generated decks hold exactly the commands of the effects a scene asks for."""
+"""The generated decks hold exactly the commands of the effects a scene asks for.
+
+The decks are rendered from inputs the runner could have built for the 'tiny' scene (6 J4
+rings of 40 points: `points_per_ring` is the scene's, so the `points` group the walls,
+health checks and trajectory act on holds all 240 points), and every check reads a deck by
+content: which commands it holds and the values they carry, never the line a command is on.
+"""
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import pytest
 
 from pamflow.config import load_scenes
 from pamflow.stages.decks import DECK_BUILDERS, StageInputs
+from pamflow.stages.runner import ring_extent
 from tests.conftest import make_config
 
-INPUTS = StageInputs(
-    source="SOURCE", n_rings=6, ring_extent=7e-3, top_rings=(5, 6), bottom_rings=(1, 2)
-)
+N_RINGS = 6  # the tiny scene's J4 1x1x1 lattice (build_lattice_files reports 6 rings)
+
+
+def inputs(scene, **changes) -> StageInputs:
+    """The inputs of a stage of `scene` as `runner.build_inputs` makes them for its lattice."""
+    base = StageInputs(source="SOURCE", n_rings=N_RINGS, ring_extent=ring_extent(scene),
+                       top_rings=(5, 6), bottom_rings=(1, 2),
+                       points_per_ring=scene.lattice.points)
+    return replace(base, **changes)
 
 
 def decks(config) -> dict[str, list[str]]:
     scene = load_scenes(config)["tiny"]
-    return {stage: DECK_BUILDERS[stage](scene, INPUTS).commands() for stage in scene.stages}
+    return {stage: DECK_BUILDERS[stage](scene, inputs(scene)).commands()
+            for stage in scene.stages}
 
 
-def has(commands: list[str], prefix: str) -> bool:
-    return any(c.startswith(prefix) for c in commands)
+def words(cmds: list[str]) -> list[list[str]]:
+    return [c.split() for c in cmds]
+
+
+def lines(cmds: list[str]) -> list[str]:
+    """The commands with their whitespace normalised (one space between words)."""
+    return [" ".join(w) for w in words(cmds)]
+
+
+def commands(cmds: list[str], *head: str) -> list[list[str]]:
+    """The words of every command whose first words are `head`."""
+    return [w for w in words(cmds) if w[: len(head)] == list(head)]
+
+
+def one(cmds: list[str], *head: str) -> list[str]:
+    found = commands(cmds, *head)
+    assert len(found) == 1, (head, found)
+    return found[0]
+
+
+def has(cmds: list[str], *head: str) -> bool:
+    return bool(commands(cmds, *head))
+
+
+def fix_styles(cmds: list[str]) -> dict[str, list[str]]:
+    """fix ID -> [group, style, args...]."""
+    return {w[1]: w[2:] for w in commands(cmds, "fix")}
+
+
+def test_every_deck_acts_on_all_the_points_of_all_the_rings():
+    for config in (make_config(), make_config(**{"effects.charge": {"amount": "1 nC"}})):
+        for stage, cmds in decks(config).items():
+            assert one(cmds, "group", "points") == ["group", "points", "id", "1:240"], stage
+            walls = fix_styles(cmds).get("walls")
+            assert walls is None or walls[:2] == ["points", "wall/table"], stage
+            # KE per ring over the rings that move: all 6, or in a shear the 2 not held
+            moving = N_RINGS - (4 if stage == "shear" else 0)
+            assert one(cmds, "variable", "ke_ring")[3] == f"(c_ket+c_ker)/{moving}", stage
 
 
 def test_uncharged_scene_has_no_coulomb_and_no_charge_stage():
@@ -27,7 +79,12 @@ def test_uncharged_scene_has_no_coulomb_and_no_charge_stage():
     assert "charge" not in d
     for stage, cmds in d.items():
         assert not any("coul" in c for c in cmds), stage
-        assert not has(cmds, "set "), stage
+        assert not has(cmds, "set"), stage
+
+
+def charges_set(cmds: list[str]) -> dict[tuple[str, str], float]:
+    """(group|mol, which) -> charge of every `set ... charge q` command."""
+    return {(w[1], w[2]): float(w[4]) for w in commands(cmds, "set") if w[3] == "charge"}
 
 
 def test_charged_scene_adds_coulomb_after_the_charges_go_on():
@@ -35,59 +92,67 @@ def test_charged_scene_adds_coulomb_after_the_charges_go_on():
     assert list(d) == ["equilibrate", "charge", "compression", "shear"]
     assert not any("coul" in c for c in d["equilibrate"])  # charges come in the charge stage
     for stage in ("charge", "compression", "shear"):
-        assert any(c.startswith("pair_style") and "coul/cut 0.2" in c for c in d[stage]), stage
-    assert (
-        "set             group all charge 1e-09".split()
-        == next(c for c in d["charge"] if c.startswith("set")).split()
-    )
+        style = one(d[stage], "pair_style")
+        assert style[1] == "hybrid/overlay", stage
+        cut = style.index("coul/cut")
+        assert float(style[cut + 1]) == pytest.approx(0.2), stage
+        assert one(d[stage], "pair_coeff", "*", "*", "coul/cut"), stage
+    assert charges_set(d["charge"]) == {("group", "all"): pytest.approx(1e-9)}
+    for stage in ("compression", "shear"):  # the charges come with the restart
+        assert not has(d[stage], "set"), stage
 
 
 @pytest.mark.parametrize(
-    "per, expected", [("point", 1e-9), ("ring", 1e-9 / 40), ("total", 1e-9 / (40 * 6))]
+    "per, expected", [("point", 1e-9), ("ring", 1e-9 / 40), ("total", 1e-9 / (40 * N_RINGS))]
 )
 def test_charge_per_point_ring_or_total(per, expected):
     d = decks(make_config(**{"effects.charge": {"amount": "1 nC", "per": per}}))
-    line = next(c for c in d["charge"] if c.startswith("set"))
-    assert float(line.split()[-1]) == pytest.approx(expected)
+    assert charges_set(d["charge"]) == {("group", "all"): pytest.approx(expected)}
 
 
 def test_ring_map_sets_per_ring_charges():
     d = decks(make_config(**{"effects.charge": {"amount": "1 nC", "ring_map": {"3": 2.0}}}))
-    assert "set mol 3 charge 2e-09" in [" ".join(c.split()) for c in d["charge"]]
+    assert charges_set(d["charge"]) == {("group", "all"): pytest.approx(1e-9),
+                                        ("mol", "3"): pytest.approx(2e-9)}
+    # the ring's own charge is set after the uniform one, or it would be overwritten
+    sets = lines(d["charge"])
+    assert sets.index("set mol 3 charge 2e-09") > sets.index("set group all charge 1e-09")
 
 
 @pytest.mark.parametrize("gravity", [None, {"g": "0 m/s^2"}])
 def test_no_gravity_means_no_gravity_fix_and_no_floor(gravity):
     d = decks(make_config(**{"effects.gravity": gravity}))
     for stage, cmds in d.items():
-        assert not any("gravity" in c.split()[2:3] for c in cmds if c.startswith("fix")), stage
+        assert "gravity" not in [args[1] for args in fix_styles(cmds).values()], stage
     assert not any("wall/table" in c for c in d["equilibrate"])
     assert not any("wall/table" in c for c in d["shear"])
     # the compression still has its two walls
-    walls = next(c for c in d["compression"] if "wall/table" in c)
-    assert "zlo" in walls and "zhi v_ztop" in walls
+    walls = fix_styles(d["compression"])["walls"]
+    assert "zlo" in walls and walls[walls.index("zhi") + 1] == "v_ztop"
 
 
 def test_gravity_fix_and_floor_when_gravity_is_on():
     d = decks(make_config())
-    assert has(d["equilibrate"], "fix             gravity all gravity 9.81 vector 0 0 -1")
-    floor = next(c for c in d["equilibrate"] if "wall/table" in c)
-    assert "zlo 0.0" in floor and "zhi" not in floor
+    g = fix_styles(d["equilibrate"])["gravity"]
+    assert g[:2] == ["all", "gravity"] and float(g[2]) == pytest.approx(9.81)
+    assert g[3:] == ["vector", "0", "0", "-1"]
+    floor = fix_styles(d["equilibrate"])["walls"]
+    assert float(floor[floor.index("zlo") + 1]) == 0.0 and "zhi" not in floor
 
 
 def test_compression_only_scene_has_no_shear_groups():
     d = decks(make_config(**{"protocols.shear": None}))
     assert list(d) == ["equilibrate", "compression"]
     for cmds in d.values():
-        groups = [c.split()[1] for c in cmds if c.startswith("group")]
+        groups = [w[1] for w in commands(cmds, "group")]
         assert groups == ["points"] and not any(" move " in c for c in cmds)
 
 
 def test_shear_has_held_layers_and_no_top_wall():
     d = decks(make_config())["shear"]
-    assert "group top molecule 5 6" in [" ".join(c.split()) for c in d]
-    assert "group bottom molecule 1 2" in [" ".join(c.split()) for c in d]
-    assert any("rigid/small" in c and c.split()[2] == "mobile" for c in d)
+    assert "group top molecule 5 6" in lines(d)
+    assert "group bottom molecule 1 2" in lines(d)
+    assert fix_styles(d)["rings"][:3] == ["mobile", "rigid/small", "molecule"]
     assert not any("zhi" in c for c in d)
 
 
@@ -97,32 +162,42 @@ def test_stages_chain_through_restarts():
     assert scene.previous_stage("charge") == "equilibrate"
     assert scene.previous_stage("compression") == "charge"
     assert scene.previous_stage("shear") == "charge"
-    d = DECK_BUILDERS["compression"](scene, INPUTS).commands()
-    assert d[1].split() == ["read_restart", "SOURCE"]
-    eq = DECK_BUILDERS["equilibrate"](scene, INPUTS).commands()
-    assert "read_data" in eq[4] and not has(eq, "read_restart")
+    for stage in ("charge", "compression", "shear"):
+        d = DECK_BUILDERS[stage](scene, inputs(scene)).commands()
+        assert one(d, "read_restart") == ["read_restart", "SOURCE"], stage
+        assert not has(d, "read_data"), stage
+    eq = DECK_BUILDERS["equilibrate"](scene, inputs(scene)).commands()
+    assert one(eq, "read_data") == ["read_data", "SOURCE"] and not has(eq, "read_restart")
 
 
 def test_contact_laws():
     wca = decks(make_config())["equilibrate"]
-    assert has(wca, "pair_style      lj/cut 0.00112") and has(wca, "pair_modify     shift yes")
+    style = one(wca, "pair_style")
+    assert style[1] == "lj/cut" and float(style[2]) == pytest.approx(1.12e-3)
+    # sigma_LJ = sigma / 2^(1/6): the LJ minimum, where the shifted potential is cut
+    coeff = one(wca, "pair_coeff")
+    assert float(coeff[3]) == pytest.approx(0.01)
+    assert float(coeff[4]) == pytest.approx(1.12e-3 / 2 ** (1 / 6), rel=1e-9)
+    assert one(wca, "pair_modify") == ["pair_modify", "shift", "yes"]
     eq1 = decks(make_config(**{"effects.contact.law": "eq1"}))["equilibrate"]
-    style = next(c for c in eq1 if c.startswith("pair_style"))
-    coeff = next(c for c in eq1 if c.startswith("pair_coeff"))
-    assert "lepton 0.00112" in style and "eps*(sig/r)^12" in coeff
+    style = one(eq1, "pair_style")
+    assert style[1] == "lepton" and float(style[2]) == pytest.approx(1.12e-3)
+    assert "eps*(sig/r)^12" in " ".join(one(eq1, "pair_coeff"))
     assert not has(eq1, "pair_modify")  # the paper's law is not shifted
 
 
 def test_rigid_rings_without_intra_ring_pairs():
-    for cmds in decks(make_config()).values():
-        assert has(cmds, "neigh_modify    exclude molecule/intra all")
-        assert any("rigid/small molecule langevin 0 0" in c for c in cmds)
+    for stage, cmds in decks(make_config()).items():
+        assert "exclude molecule/intra all" in " ".join(one(cmds, "neigh_modify")), stage
+        rings = fix_styles(cmds)["rings"]
+        assert rings[1:6] == ["rigid/small", "molecule", "langevin", "0", "0"], stage
+        assert float(rings[6]) > 0, stage  # a drag time TDAMP
 
 
 def test_settle_loop_fails_loudly_at_the_step_cap():
     eq = decks(make_config())["equilibrate"]
-    assert any(c.startswith("print") and "PAMFLOW_FAIL" in c for c in eq)
-    assert "quit            3" in eq
+    assert any(w[0] == "print" and "PAMFLOW_FAIL" in " ".join(w) for w in words(eq))
+    assert one(eq, "quit") == ["quit", "3"]
 
 
 def test_residual_force_threshold_reaches_the_settle_loop():
@@ -134,19 +209,12 @@ def test_residual_force_threshold_reaches_the_settle_loop():
     assert float(tests[0].split("<")[1].split('"')[0]) == pytest.approx(ke, rel=1e-6)
 
 
-SITES_INPUTS = StageInputs(source="SOURCE", n_rings=6, ring_extent=7e-3, points_per_ring=40,
-                           top_rings=(5, 6), bottom_rings=(1, 2),
-                           site_type=2, site_mass=1e-9)
-
-
 def sites_decks(config) -> dict[str, list[str]]:
-    from dataclasses import replace
-
     scene = load_scenes(config)["tiny"]
     out = {}
     for stage in scene.stages:
-        inp = replace(SITES_INPUTS, sites_file="sites.data"
-                      if stage in ("charge", "actuation") else None)
+        inp = inputs(scene, site_type=2, site_mass=1e-9,
+                     sites_file="sites.data" if stage in ("charge", "actuation") else None)
         out[stage] = DECK_BUILDERS[stage](scene, inp).commands()
     return out
 
@@ -154,19 +222,21 @@ def sites_decks(config) -> dict[str, list[str]]:
 def test_sites_model_reserves_a_type_then_adds_sites_with_coulomb_between_sites_only():
     d = sites_decks(make_config(**{"effects.charge": {"model": "sites", "amount": "1 nC"}}))
     eq, ch = d["equilibrate"], d["charge"]
-    assert any(c.startswith("read_data") and c.endswith("extra/atom/types 1") for c in eq)
-    assert has(eq, "mass            2 1e-09")
+    assert one(eq, "read_data") == ["read_data", "SOURCE", "extra/atom/types", "1"]
+    mass = one(eq, "mass")
+    assert mass[1] == "2" and float(mass[2]) == pytest.approx(1e-9)
     assert not any("coul" in c for c in eq)  # uncharged until the charge stage
-    assert "read_data       sites.data add merge group sites" in ch
-    assert not has(ch, "set ")  # the points stay uncharged
-    assert "pair_coeff      2 2 coul/cut" in ch
-    assert "pair_coeff      1*1 2 none" in ch
-    assert has(ch, "neighbor        0.0002 multi")
-    assert any("exclude type 1 2" in c for c in ch)
+    assert one(ch, "read_data") == ["read_data", "sites.data", "add", "merge", "group", "sites"]
+    assert not has(ch, "set")  # the points stay uncharged
+    assert one(ch, "pair_coeff", "2", "2") == ["pair_coeff", "2", "2", "coul/cut"]
+    assert one(ch, "pair_coeff", "1*1", "2") == ["pair_coeff", "1*1", "2", "none"]
+    assert one(ch, "neighbor")[2] == "multi"
+    assert float(one(ch, "neighbor")[1]) == pytest.approx(2e-4)
+    assert "exclude type 1 2" in " ".join(one(ch, "neigh_modify", "exclude"))
     for stage, cmds in d.items():  # walls, trajectory and health act on the points only
-        assert "group           points id 1:240" in cmds, stage
-        assert not any(c.startswith("dump") and " all " in c for c in cmds), stage
-    assert any(c.startswith("fix             walls points") for c in ch)
+        assert one(cmds, "group", "points") == ["group", "points", "id", "1:240"], stage
+        assert [w[2] for w in commands(cmds, "dump")] == ["points"], stage
+    assert fix_styles(ch)["walls"][0] == "points"
     # the protocols start from the charge stage's restart, which holds the sites
     assert not any("sites.data" in c for c in d["compression"])
 
@@ -174,7 +244,7 @@ def test_sites_model_reserves_a_type_then_adds_sites_with_coulomb_between_sites_
 def test_points_model_keeps_one_neighbour_list_for_all():
     d = decks(make_config(**{"effects.charge": {"model": "points", "amount": "1 nC"}}))
     assert not any("multi" in c for c in d["charge"])
-    assert has(d["charge"], "set             group all charge 1e-09")
+    assert charges_set(d["charge"]) == {("group", "all"): pytest.approx(1e-9)}
 
 
 def test_actuation_inserts_the_charges_itself_from_the_settled_state():
@@ -184,10 +254,12 @@ def test_actuation_inserts_the_charges_itself_from_the_settled_state():
     assert scene.stages == ["equilibrate", "actuation"]
     assert scene.previous_stage("actuation") == "equilibrate"
     act = sites_decks(cfg)["actuation"]
-    assert "read_data       sites.data add merge group sites" in act
-    assert "run             1000" in act
-    assert has(act, "compute         gyr points gyration")
-    assert has(act, "fix             rings all rigid/small molecule langevin 0 0 0.0001")
+    assert one(act, "read_data") == ["read_data", "sites.data", "add", "merge", "group", "sites"]
+    assert one(act, "run") == ["run", "1000"]  # 1 ms at the 1 us timestep
+    assert one(act, "compute", "gyr")[1:] == ["gyr", "points", "gyration"]
+    rings = fix_styles(act)["rings"]
+    assert rings[:6] == ["all", "rigid/small", "molecule", "langevin", "0", "0"]
+    assert float(rings[6]) == pytest.approx(1e-4)  # dynamics.damping 100 us
     assert not any("zhi" in c for c in act)  # no walls but the floor
 
 
@@ -196,13 +268,13 @@ QS = {"increments": 4, "ke_per_ring": "1e-9 J", "max_steps": 5000, "check_every"
 
 def test_quasistatic_deck_loops_relaxes_and_fails_loudly():
     scene = load_scenes(make_config(**{"protocols.compression.quasistatic": QS}))["tiny"]
-    deck = DECK_BUILDERS["compression"](scene, INPUTS)
-    cmds = [" ".join(c.split()) for c in deck.commands()]
+    deck = DECK_BUILDERS["compression"](scene, inputs(scene))
+    cmds = lines(deck.commands())
     text = deck.render()
     for name in ("load", "unload"):  # one increment loop per leg, unique labels
         assert f"variable k{name} loop 4" in cmds
         assert f"label qs_{name}_step" in cmds and f"jump SELF qs_{name}_step" in cmds
-        assert text.count(f"label           qs_{name}_relax\n") == 1
+        assert cmds.count(f"label qs_{name}_relax") == 1
     assert cmds.count("variable chunk loop 50") == 2  # ceil(max_steps / check_every) chunks
     assert cmds.count("run 100 post no") == 2  # relaxation chunks of check_every steps
     assert any(c.startswith('if "${ke_ring} < 1e-09" then') for c in cmds)
@@ -213,7 +285,7 @@ def test_quasistatic_deck_loops_relaxes_and_fails_loudly():
     # the wall is held (frozen) after each move; the relaxed flag is in the series
     assert cmds.count("variable ztop equal $(v_ztarget)") == 2
     assert "variable relaxed equal v_sample*(v_ke_ring<1e-09)" in cmds
-    series = next(c for c in cmds if c.startswith("fix series"))
+    series = fix_styles(deck.commands())["series"]
     assert "v_relaxed" in series and "v_leg" in series
     assert "variable leg equal 1" in cmds and "variable leg equal -1" in cmds
     assert "relaxed" in text.lower() and "drag" in text  # the why, for a LAMMPS reader
@@ -222,25 +294,25 @@ def test_quasistatic_deck_loops_relaxes_and_fails_loudly():
 def test_continuous_compression_deck_has_no_quasistatic_commands():
     d = decks(make_config())["compression"]
     assert not any("relaxed" in c or "loop" in c or "jump" in c for c in d)
-    runs = [" ".join(c.split()) for c in d if c.startswith("run")]
-    assert runs == ["run ${nleg} upto", "run $(2*v_nleg) upto"]
-    assert "fix rings all rigid/small molecule langevin 0 0 0.0001 12347" in [
-        " ".join(c.split()) for c in d]
+    runs = [" ".join(w) for w in commands(d, "run")]
+    assert runs == ["run ${nleg} upto", "run $(2*v_nleg) upto"]  # load, then unload
+    rings = fix_styles(d)["rings"]
+    assert rings[:6] == ["all", "rigid/small", "molecule", "langevin", "0", "0"]
+    assert float(rings[6]) == pytest.approx(1e-4) and rings[7] == "12347"
 
 
 def test_quasistatic_damping_sets_the_langevin_drag():
     qs = {**QS, "damping": "1 ms"}
     scene = load_scenes(make_config(**{"protocols.compression.quasistatic": qs}))["tiny"]
-    cmds = DECK_BUILDERS["compression"](scene, INPUTS).commands()
-    assert has(cmds, "fix             rings all rigid/small molecule langevin 0 0 0.001 ")
+    cmds = DECK_BUILDERS["compression"](scene, inputs(scene)).commands()
+    rings = fix_styles(cmds)["rings"]
+    assert rings[3] == "langevin" and float(rings[6]) == pytest.approx(1e-3)
 
 
 def test_quasistatic_deck_refuses_a_mid_loop_resume():
-    from dataclasses import replace
-
     from pamflow.stages.resume import ResumeFrom
 
     scene = load_scenes(make_config(**{"protocols.compression.quasistatic": QS}))["tiny"]
     resume = ResumeFrom("checkpoint.a.restart", {"h0": 0.01})
     with pytest.raises(ValueError, match="cannot resume"):
-        DECK_BUILDERS["compression"](scene, replace(INPUTS, resume=resume))
+        DECK_BUILDERS["compression"](scene, inputs(scene, resume=resume))
