@@ -55,9 +55,8 @@ def study(tmp_path):
 
 
 def test_errors_are_relative_to_the_first_setting(study):
-    _, t = study
+    res, t = study
     ts = t[t["knob"] == "timestep"].set_index("label")
-    assert ts.loc["0.25us", "err_modulus"] == 0.0
     assert ts.loc["1us", "err_modulus"] == pytest.approx(0.05)
     assert ts.loc["1us", "err_hysteresis"] == pytest.approx(0.1)
     assert ts.loc["2us", "err_peak_stress"] == pytest.approx(0.5)
@@ -65,6 +64,13 @@ def test_errors_are_relative_to_the_first_setting(study):
     assert ts.loc["2us", "speedup_protocol"] == pytest.approx(10.0)
     assert ts.loc["2us", "protocol_loop_s"] == pytest.approx(0.8 * 4.0)  # LAMMPS loops only
     assert ts.loc["2us", "speedup_protocol_loop"] == pytest.approx(10.0)
+    # the reference is the sweep's order-0 setting wherever it is listed, not the first row
+    # (its own error, 0, and speed-up, 1, hold by construction and are not checked)
+    shuffled = [point("timestep", "2us", 2, "coarse"), point("timestep", "1us", 1, "mid"),
+                point("timestep", "0.25us", 0, "fine")]
+    again = study_table(shuffled, res, "compression").set_index("label")
+    for column in ("err_modulus", "err_hysteresis", "err_peak_stress", "speedup_protocol"):
+        assert again[column].to_dict() == pytest.approx(ts[column].to_dict()), column
 
 
 def test_settle_knobs_are_timed_on_the_settle_and_compare_the_settled_state(study):

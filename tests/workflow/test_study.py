@@ -50,8 +50,15 @@ def test_tables_plots_and_shared_runs(study_run):
     for run in table["run"].unique():
         for stage in ("equilibrate", "compression"):
             assert (study_run / "results" / run / stage / "benchmark.tsv").exists()
-    first = table[table["order"] == 0]
-    assert (first["err_modulus"] == 0).all() and (first["err_hysteresis"] == 0).all()
+    # each sweep's errors are against its order-0 setting's own measured values (that
+    # setting's own error is 0 by construction and not checked); a run that differs from the
+    # reference's (another timestep, another settle) gives another modulus
+    for _, sweep in table.groupby(["reference", "knob"]):
+        ref = sweep[sweep["order"] == 0].iloc[0]
+        for value, err in (("modulus_MPa", "err_modulus"), ("hysteresis_kJ_m3", "err_hysteresis")):
+            expect = (sweep[value] - ref[value]).abs() / abs(ref[value])
+            assert sweep[err].to_numpy() == pytest.approx(expect.to_numpy()), err
+        assert (sweep.loc[sweep["run"] != ref["run"], "err_modulus"] > 0).all()
     assert (table["protocol_wall_s"] > 0).all()
     assert (table["protocol_timestep_s"].isin([0.5e-6, 1e-6])).all()
     # the settle knob is timed on the settle and compares the settled state
@@ -71,7 +78,7 @@ def test_tables_plots_and_shared_runs(study_run):
     assert presets["protocol_steps"].iloc[0] == 2 * presets["protocol_steps"].iloc[1]
     fine, same = presets["protocol_wall_s"]
     assert presets["speedup_protocol"].iloc[1] == pytest.approx(fine / same)
-    assert presets["speedup_protocol"].iloc[0] == pytest.approx(1.0)
+    assert list(presets["compared_with"]) == ["fine", "fine"]  # both against the first preset
     for png in ("error_vs_time.png", "pareto.png"):
         assert (out / png).stat().st_size > 10_000
 
