@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 
 from pamflow.config import load_scenes
-from pamflow.errors import StageError
+from pamflow.errors import FailureKind, StageError
 from pamflow.layout import STAGE_FILES
 from pamflow.stages.runner import run_stage
 from tests.conftest import make_config, past_the_config_check, run_chain
@@ -145,7 +145,11 @@ def test_broken_run_fails_with_a_diagnosis_and_keeps_earlier_stages(tmp_path):
         run_stage(bad, "compression", tmp_path)
     msg = str(err.value)
     assert "scene 'tiny'" in msg and "stage 'compression'" in msg
-    assert any(w in msg.lower() for w in ("lost atoms", "nan", "bins", "error")), msg
+    # a blow-up, diagnosed as one (formerly any message containing "error" passed, which
+    # every LAMMPS failure's does)
+    blow_ups = {FailureKind.HEALTH_TRIP, FailureKind.WALL_REACHED, FailureKind.LEFT_BOX,
+                FailureKind.LOST_ATOMS, FailureKind.NON_FINITE}
+    assert err.value.kind in blow_ups, (err.value.kind, msg)
     after = {
         p.name: hashlib.sha256(p.read_bytes()).hexdigest()
         for p in (tmp_path / "tiny" / "equilibrate").iterdir()
