@@ -8,8 +8,8 @@
 # a smooth function of the build (replicas of the drop agree to 2e-3 in modulus; at the old
 # 10 ms default a 5 um change of the drop moved the modulus x70); it is not the paper's TDAMP
 # 10 us state (config/paper.yaml settles at 100 us, which is), but 26x cheaper to reach.
-x-settle-j4: &settle_j4 {timestep: 5 us, damping: 1 ms, residual_force: 0.01, max_steps: 2000000}
-x-settle-t6: &settle_t6 {timestep: 2 us, damping: 1 ms, residual_force: 0.01, max_steps: 5000000}
+x-settle-j4: &settle_j4 {timestep: 5 us, damping: 1 ms, residual_force: 0.01, max_steps: 4000000}
+x-settle-t6: &settle_t6 {timestep: 2 us, damping: 1 ms, residual_force: 0.01, max_steps: 8000000}
 
 scenes:
   j4_cube:
