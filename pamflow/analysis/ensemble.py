@@ -47,6 +47,8 @@ from pamflow.analysis.curves import LOADING, UNLOADING, AnalysisError
 
 __all__ = [
     "BCA_MIN_N",
+    "mean_ci",
+    "ratio_ci",
     "CURVE_COLUMNS",
     "QUANTITIES",
     "R2_MIN",
@@ -158,6 +160,38 @@ def _mean_stats(values: np.ndarray, confidence: float, n_resamples: int, min_n_c
     resolved = bool(np.isfinite(low) and np.isfinite(high) and (low > 0 or high < 0))
     return {"n": n, "mean": mean, "std": std, "sem": sem, "ci_low": low, "ci_high": high,
             "ci_method": method, "resolved": resolved}
+
+
+def mean_ci(values: Sequence[float] | np.ndarray, confidence: float = 0.95,
+            n_resamples: int = 9999, seed: int = 0, key: Any = "",
+            min_n_ci: int = 3) -> dict[str, Any]:
+    """n, mean, std, sem and the bootstrap CI of the mean of any sample (the rules of
+    summary_table), for quantities the moduli table does not hold."""
+    return _mean_stats(np.asarray(values, dtype=float), confidence, n_resamples, min_n_ci,
+                       _generator(seed, "mean", key))
+
+
+def ratio_ci(numerator: Sequence[float] | np.ndarray, denominator: Sequence[float] | np.ndarray,
+             confidence: float = 0.95, n_resamples: int = 9999, seed: int = 0, key: Any = "",
+             min_n_ci: int = 3) -> dict[str, Any]:
+    """mean(numerator) / mean(denominator) with the bootstrap CI of that ratio of means (the
+    two samples resampled independently, as in stiffening_table); NaN CI below min_n_ci."""
+    a = np.sort(np.asarray(numerator, dtype=float)[np.isfinite(numerator)])
+    b = np.sort(np.asarray(denominator, dtype=float)[np.isfinite(denominator)])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = float(np.mean(a) / np.mean(b)) if a.size and b.size else float("nan")
+    low = high = float("nan")
+    method = ""
+    n = min(a.size, b.size)
+    if n >= max(min_n_ci, 2):
+        if np.all(a == a[0]) and np.all(b == b[0]):
+            low = high = ratio
+            method = "constant"
+        else:
+            low, high, method = _bootstrap((a, b), _ratio_of_means, _method(n), confidence,
+                                           n_resamples, _generator(seed, "ratio", key))
+    return {"ratio": ratio, "ci_low": low, "ci_high": high, "ci_method": method,
+            "n_numerator": int(a.size), "n_denominator": int(b.size)}
 
 
 # --- input checks -----------------------------------------------------------------------
