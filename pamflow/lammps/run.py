@@ -7,16 +7,22 @@ that names the scene, the stage and the cause; nothing is reported as a result.
 
 from __future__ import annotations
 
+import contextlib
+import logging
 import os
 import re
 import shutil
 import subprocess
 import sys
+import threading
 import time
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
 from pamflow.errors import FailureKind, StageError
+
+log = logging.getLogger(__name__)
 
 FAIL_MARK = "PAMFLOW_FAIL"
 DONE_MARK = "PAMFLOW_DONE"
@@ -98,14 +104,18 @@ def run_deck(
     scene: str = "?",
     stage: str = "?",
     timeout: float | None = None,
+    watch: Callable[[float], None] | None = None,
+    watch_every: float = 30.0,
 ) -> RunResult:
     """Run `lmp -in deck` inside `workdir` (on `ranks` MPI ranks x `threads` OpenMP threads);
-    raise StageError with the cause on any failure."""
+    raise StageError with the cause on any failure. While it runs, `watch` (if given) is
+    called every `watch_every` s of wall time with the seconds since the start (progress
+    reports: pamflow.stages.progress.Watcher)."""
     env = dict(os.environ)
     env["OMP_NUM_THREADS"] = str(threads)
     cmd = lammps_command(deck, threads, ranks)
     start = time.perf_counter()
-    with open(workdir / "lammps.out", "w") as out:
+    with open(workdir / "lammps.out", "w") as out, _watching(watch, watch_every, start):
         try:
             proc = subprocess.run(
                 cmd, cwd=workdir, stdout=out, stderr=subprocess.STDOUT, env=env, timeout=timeout
@@ -124,6 +134,33 @@ def run_deck(
         kind, cause = failed
         raise StageError(scene, stage, f"{cause} (see {workdir / 'log.lammps'})", kind)
     return RunResult(proc.returncode, wall, log)
+
+
+@contextlib.contextmanager
+def _watching(watch: Callable[[float], None] | None, every: float,
+              start: float) -> Iterator[None]:
+    """Call `watch(seconds since start)` every `every` s in a thread while the body runs.
+    A watcher that fails is logged and dropped: progress never fails a stage."""
+    if watch is None or every <= 0:
+        yield
+        return
+    stop = threading.Event()
+
+    def loop() -> None:
+        while not stop.wait(every):
+            try:
+                watch(time.perf_counter() - start)
+            except Exception as exc:  # noqa: BLE001  (a report, never a failure)
+                log.warning("progress report failed (%s); no more reports for this run", exc)
+                return
+
+    thread = threading.Thread(target=loop, name="pamflow-progress", daemon=True)
+    thread.start()
+    try:
+        yield
+    finally:
+        stop.set()
+        thread.join(timeout=5)
 
 
 def failure(returncode: int, text: str) -> tuple[FailureKind, str] | None:

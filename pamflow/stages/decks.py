@@ -574,12 +574,20 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
     return deck
 
 
+def actuation_steps(scene: Scene) -> int:
+    """Steps of the actuation run: its duration, rounded up to whole output intervals."""
+    spec = scene.protocols["actuation"]
+    assert isinstance(spec, ActuationSpec)
+    dt = scene.timestep("actuation")
+    return int(count(max(1, -(-round(spec.duration / dt) // spec.output_every))
+                     * spec.output_every))
+
+
 def actuation_deck(scene: Scene, inp: StageInputs) -> Deck:
     spec = scene.protocols["actuation"]
     assert isinstance(spec, ActuationSpec)
     dt = scene.timestep("actuation")
-    steps = int(count(max(1, -(-round(spec.duration / dt) // spec.output_every))
-                      * spec.output_every))
+    steps = actuation_steps(scene)
     deck = Deck(
         _header(
             scene,

@@ -27,7 +27,7 @@ from pamflow.lammps.sites import SITES_DATA, site_mass, site_type, write_sites_d
 from pamflow.lammps.tables import write_wall_table
 from pamflow.layout import StagePaths, stage_dir, stage_input_files
 from pamflow.scene import Scene, ShearSpec
-from pamflow.stages import health, resume
+from pamflow.stages import health, progress, resume
 from pamflow.stages.decks import DECK_BUILDERS, StageInputs
 from pamflow.stages.series import read_series
 
@@ -129,6 +129,14 @@ def _fail(scene: Scene, stage: str, out: Path, record: dict, cause: str,
     return StageError(scene.name, stage, cause + where, kind)
 
 
+def _progress(scene: Scene, stage: str, out: Path, series: str,
+              probe: bool = False) -> dict:
+    """run_deck's arguments for the progress reports of one run writing `series`."""
+    w = progress.Watcher(f"scene {scene.name}, stage {stage}", out, series,
+                         progress.target_for(scene, stage, probe))
+    return {"watch": w, "watch_every": w.every}
+
+
 def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int,
                    ranks: int = 1) -> dict:
     """Shear to failure, step 1: load (no unloading) up to the configured strain until the
@@ -147,7 +155,7 @@ def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int,
     cause, trip, kind = None, None, FailureKind.NO_STRAIN
     try:
         run_deck(out, "deck.probe.lmp", threads=threads, ranks=ranks, scene=scene.name,
-                 stage="shear")
+                 stage="shear", **_progress(scene, "shear", out, "series.probe.txt", True))
     except StageError as err:
         cause, kind = err.cause, err.kind
         trip = tripped(_log_text(out))
@@ -191,7 +199,8 @@ def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
         (out / resume.RESUME_TRAJ).unlink(missing_ok=True)
         try:
             result = run_deck(out, "deck.resume.lmp", threads=threads, ranks=ranks,
-                              scene=scene.name, stage=stage)
+                              scene=scene.name, stage=stage,
+                              **_progress(scene, stage, out, resume.RESUME_SERIES))
         except StageError as err:
             if err.kind is FailureKind.TORN_CHECKPOINT:
                 continue  # a torn checkpoint: try the other one
@@ -268,7 +277,8 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
     try:
         if point is None:
             resume.start_fresh(out, fp)
-            result = run_deck(out, threads=threads, ranks=ranks, scene=scene.name, stage=stage)
+            result = run_deck(out, threads=threads, ranks=ranks, scene=scene.name, stage=stage,
+                              **_progress(scene, stage, out, resume.SERIES))
         else:
             result, resumed_from = _run_resumed(scene, stage, inputs, out, point, threads,
                                                 ranks)

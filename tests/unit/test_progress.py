@@ -1,0 +1,115 @@
+"""Progress lines of a running stage (pamflow.stages.progress): pure parts and the file tail."""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import pytest
+
+from pamflow.config import load_scenes
+from pamflow.stages.progress import (
+    Sample,
+    Target,
+    Watcher,
+    duration_text,
+    fraction_done,
+    progress_line,
+    read_tail,
+    settle_estimate,
+    target_for,
+)
+from tests.conftest import make_config
+
+CYCLE = Target("protocol", total_steps=20000, strain=0.05)
+
+
+def test_durations_read_at_a_glance():
+    assert duration_text(42) == "42 s"
+    assert duration_text(750) == "12.5 min"
+    assert duration_text(3 * 3600) == "3.0 h"
+
+
+def test_a_cycle_counts_steps_over_both_legs():
+    assert fraction_done(Sample(step=5000), CYCLE) == 0.25
+    assert fraction_done(Sample(step=25000), CYCLE) == 1.0
+
+
+def test_without_the_step_count_the_strain_along_the_legs_says_where_it_is():
+    t = Target("protocol", strain=0.1)
+    assert fraction_done(Sample(step=1, strain=0.05, leg=1), t) == pytest.approx(0.25)
+    assert fraction_done(Sample(step=1, strain=0.05, leg=-1), t) == pytest.approx(0.75)
+    probe = Target("protocol", strain=0.1, legs=1)
+    assert fraction_done(Sample(step=1, strain=0.05, leg=1), probe) == pytest.approx(0.5)
+
+
+def test_a_cycle_line_gives_step_time_strain_fraction_and_eta():
+    line = progress_line("scene s, stage compression",
+                         Sample(step=5000, time_s=0.01, strain=0.025, leg=1), CYCLE, 60.0)
+    assert "step 5000" in line and "t = 0.01 s" in line
+    assert "strain 0.025 loading (amplitude 0.05)" in line
+    assert "25.0% done" in line
+    assert "ETA 3.0 min" in line  # a quarter in a minute: three more
+
+
+def test_a_resumed_run_counts_its_rate_from_the_checkpoint():
+    line = progress_line("x", Sample(step=15000, strain=0.025, leg=-1), CYCLE, 60.0,
+                         start_step=10000)
+    assert "75.0% done" in line and "ETA 60 s" in line  # 25 % per minute since 10000
+
+
+def test_an_actuation_line_gives_the_time_against_the_duration():
+    t = Target("duration", total_steps=1000, duration=2e-3)
+    line = progress_line("x", Sample(step=250, time_s=5e-4), t, 10.0)
+    assert "t = 0.0005 s" in line and "of 0.002 s" in line and "25.0% done" in line
+    assert "ETA 30 s" in line
+
+
+def test_a_settle_extrapolates_the_ke_decrease_and_says_it_is_an_estimate():
+    t = Target("settle", ke_threshold=1e-9, max_steps=100000, calm_steps=2000)
+    history = [(s, 1e-5 * math.exp(-s / 1000)) for s in range(1000, 5001, 500)]
+    assert settle_estimate(history, 1e-9) == pytest.approx(1000 * math.log(1e4) - 5000)
+    line = progress_line("x", Sample(step=5000, time_s=0.025, ke=history[-1][1]), t, 50.0,
+                         history=history)
+    assert "x threshold" in line and "5.0% of max_steps 100000" in line
+    left = 1000 * math.log(1e4) - 5000 + 2000  # steps to the threshold, then the calm checks
+    assert f"ETA ~{duration_text(left * 0.01)} (estimate" in line
+
+
+def test_a_settle_whose_ke_does_not_decrease_has_no_eta():
+    t = Target("settle", ke_threshold=1e-9, max_steps=100000)
+    history = [(s, 1e-6) for s in range(1000, 5001, 500)]
+    line = progress_line("x", Sample(step=5000, ke=1e-6), t, 50.0, history=history)
+    assert "no ETA" in line and "1e+03 x threshold" in line
+
+
+def test_before_the_first_row_the_line_says_lammps_is_starting():
+    assert "no output yet" in progress_line("x", None, CYCLE, 3.0)
+
+
+def test_targets_of_the_stages():
+    scene = load_scenes(make_config())["tiny"]
+    settle = target_for(scene, "equilibrate")
+    assert settle.kind == "settle" and settle.ke_threshold == pytest.approx(1e-9)
+    assert settle.max_steps == 200000 and settle.calm_steps == 2000
+    assert target_for(scene, "compression").strain == pytest.approx(0.05)
+    assert target_for(scene, "shear", probe=True).legs == 1
+
+
+SERIES = ("# Time-averaged data for fix series\n"
+          "# TimeStep v_t v_leg v_ztop v_strain v_fwall v_stress f_walls[1] v_ke_ring\n")
+
+
+def test_the_watcher_reads_complete_rows_and_the_cycle_length(tmp_path, caplog):
+    rows = "".join(f"{s} {s * 1e-6} 1 0 {s / 20000 * 0.1} 0 0 0 1e-6\n"
+                   for s in range(50, 5001, 50))
+    (tmp_path / "series.txt").write_text(SERIES + rows + "5050 0.00")  # a torn last row
+    (tmp_path / "protocol.json").write_text('{"steps_per_leg": 10000}')
+    names, got = read_tail(tmp_path / "series.txt", nbytes=400)
+    assert names[0] == "TimeStep" and got[-1][0] == 5000 and len(got) < 100
+    w = Watcher("scene tiny, stage compression", tmp_path, "series.txt",
+                Target("protocol", strain=0.05), every=1)
+    with caplog.at_level(logging.INFO, logger="pamflow"):
+        w(60.0)
+    assert "step 5000" in caplog.text and "25.0% done" in caplog.text
+    assert "ETA 3.0 min" in caplog.text
