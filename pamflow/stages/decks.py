@@ -79,8 +79,10 @@ def _common(
     deck: Deck, scene: Scene, inp: StageInputs, restart: bool, coulomb: bool = True
 ) -> None:
     """System and pair blocks; Coulomb only where the scene is charged and charges are on."""
-    fx.system_block(deck, inp.resume.checkpoint if inp.resume else inp.source, restart,
-                    inp.n_points, inp.site_type, inp.site_mass, add_sites=inp.sites_file)
+    # a resumed run reads its checkpoint, which already holds the charge sites
+    fx.system_block(deck, inp.resume.checkpoint if inp.resume else inp.source,
+                    restart or inp.resume is not None, inp.n_points, inp.site_type,
+                    inp.site_mass, add_sites=None if inp.resume else inp.sites_file)
     fx.contact_block(deck, scene, inp.ring_extent, coulomb=coulomb and scene.charged,
                      site_type=inp.site_type)
 
@@ -90,11 +92,22 @@ def _settle_loop(
 ) -> None:
     """Run in chunks until the kinetic energy per ring stays below the threshold.
 
-    Stops the stage with FAIL_MARK and exit code 3 if max_steps pass without settling."""
+    Stops the stage with FAIL_MARK and exit code 3 if max_steps pass without settling.
+
+    Resumed from a checkpoint (inp.resume), the loop continues at the checkpoint's step: its
+    chunks end at the same absolute steps (multiples of check_every) as in a run that went
+    through, and it fails at the same max_steps; the count of calm checks restarts from 0
+    (a resumed settle may take up to calm_checks - 1 checks more than the straight run)."""
     s = scene.settle
-    chunks = count(max(1, -(-max_steps // s.check_every)))
+    n_chunks = max(1, -(-max_steps // s.check_every))
+    chunks = count(n_chunks)
     every, calm = count(s.check_every), count(s.calm_checks)
     min_steps, max_steps = count(min_steps), count(max_steps)
+    run = f"  run           {every} post no"
+    if inp.resume is not None:
+        left = f"{n_chunks}-floor(step/{every})"
+        chunks = f"$(ternary({left}>0,{left},1))"
+        run = f"  run           $({every}*(floor(step/{every})+1)) upto post no"
     why = ("" if s.residual_force is None else
            f" (settle.residual_force {num(s.residual_force)}: the KE of a ring drifting at "
            f"{num(s.residual_force)} g TDAMP, where Langevin drag balances that fraction of "
@@ -102,11 +115,14 @@ def _settle_loop(
     deck.add(
         f"{what}: run in chunks of {every} steps until KE per ring < "
         f"{num(s.ke_per_ring)} J{why} for {calm} checks in a row (after >= "
-        f"{min_steps} steps); fail after {max_steps} steps",
+        f"{min_steps} steps); fail after {max_steps} steps"
+        + ("\nResumed: the chunks end at the same steps as before the interruption "
+           "(multiples of\n" f"{every}); the calm count restarts from 0"
+           if inp.resume is not None else ""),
         "variable        calm equal 0",
         "label           settle_loop",
         f"variable        chunk loop {chunks}",
-        f"  run           {every} post no",
+        run,
         f'  if "${{ke_ring}} < {num(s.ke_per_ring)}" then '
         '"variable calm equal $(v_calm+1)" else "variable calm equal 0"',
         f'  if "${{calm}} >= {calm} && $(step) >= {min_steps}" then "jump SELF settled"',
@@ -141,7 +157,7 @@ def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
     wall = fx.floor_block(deck, scene)
     fx.rigid_block(deck, scene, scene.settle.damping, scene.dynamics.seed)
     _ke_variable(deck, inp.n_rings)
-    fx.timestep_block(deck, scene.timestep("equilibrate"))
+    fx.timestep_block(deck, scene.timestep("equilibrate"), resume=inp.resume is not None)
     deck.add(
         "Sample extent, for the series",
         "variable        zmax equal bound(all,zmax)",
@@ -156,10 +172,11 @@ def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
     )
     if wall:
         names.append(f"f_{wall}[1]")
-    fx.series_block(deck, scene.settle.check_every // 10 or 1, names)
+    series, traj = _outputs(inp)
+    fx.series_block(deck, scene.settle.check_every // 10 or 1, names, series)
     fx.health_block(deck, scene, scene.settle.check_every // 10 or 1,
                     scene.timestep("equilibrate"))
-    fx.trajectory_block(deck, scene.settle.dump_every)
+    fx.trajectory_block(deck, scene.settle.dump_every, traj)
     _settle_loop(deck, scene, inp, scene.settle.min_steps, scene.settle.max_steps, "Settle")
     fx.finish_block(deck)
     return deck
@@ -204,7 +221,7 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
     wall = fx.floor_block(deck, scene)
     fx.rigid_block(deck, scene, scene.settle.damping, scene.dynamics.seed + 1)
     _ke_variable(deck, inp.n_rings)
-    fx.timestep_block(deck, scene.timestep("charge"))
+    fx.timestep_block(deck, scene.timestep("charge"), resume=inp.resume is not None)
     deck.add(
         "Sample extent, for the series",
         "variable        zmax equal bound(all,zmax)",
@@ -214,9 +231,10 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
         "variable        pe equal c_epot",
     )
     names = ["v_t", "v_ke_ring", "v_zmin", "v_zmax", "v_pe"] + ([f"f_{wall}[1]"] if wall else [])
-    fx.series_block(deck, scene.settle.check_every // 10 or 1, names)
+    series, traj = _outputs(inp)
+    fx.series_block(deck, scene.settle.check_every // 10 or 1, names, series)
     fx.health_block(deck, scene, scene.settle.check_every // 10 or 1, scene.timestep("charge"))
-    fx.trajectory_block(deck, scene.settle.dump_every)
+    fx.trajectory_block(deck, scene.settle.dump_every, traj)
     _settle_loop(deck, scene, inp, scene.charging.steps, scene.charging.max_steps, "Relax")
     fx.finish_block(deck)
     return deck

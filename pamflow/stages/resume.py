@@ -1,4 +1,4 @@
-"""Resume a killed loading stage from its last checkpoint instead of from scratch.
+"""Resume a killed stage from its last checkpoint instead of from scratch.
 
 While a protocol stage runs, LAMMPS writes two alternating checkpoints
 (`checkpoint.a/b.restart`), the series (`series.txt`) and the trajectory (`traj.part.dcd`,
@@ -8,6 +8,11 @@ with the same deck and the same starting restart (`checkpoint.json` holds their 
 runner continues from the newer checkpoint: the resumed deck reads it, keeps the protocol's
 frozen start values (`protocol.json`), writes `series.resume.txt` / `traj.resume.dcd`, and
 these are spliced onto the first part at the resume step.
+
+Resumable: the settles (equilibrate, charge: the settle loop continues at the checkpoint's
+step, see `pamflow.stages.decks._settle_loop`) and the continuous loading cycles
+(compression, shear). Not resumable: the actuation and a quasi-static compression (restart
+from scratch).
 """
 
 from __future__ import annotations
@@ -27,7 +32,8 @@ PART_TRAJ = "traj.part.dcd"
 RESUME_TRAJ = "traj.resume.dcd"
 SERIES = "series.txt"
 RESUME_SERIES = "series.resume.txt"
-RESUMABLE = ("compression", "shear")
+RESUMABLE = ("equilibrate", "charge", "compression", "shear")
+SETTLES = ("equilibrate", "charge")  # no protocol.json: nothing measured at the start
 
 
 @dataclass(frozen=True)
@@ -53,7 +59,8 @@ def resume_point(out: Path, stage: str, fp: str) -> ResumeFrom | None:
         return None
     try:
         saved = json.loads((out / FINGERPRINT).read_text())["fingerprint"]
-        measured = json.loads((out / "protocol.json").read_text())
+        measured = ({} if stage in SETTLES else
+                    json.loads((out / "protocol.json").read_text()))
     except (OSError, ValueError, KeyError):
         return None
     ckpt = last_checkpoint(out)
