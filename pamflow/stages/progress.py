@@ -8,7 +8,9 @@ of the stage's series file (`fix ave/time ... file`, flushed every row) every
 - a loading stage (compression, shear): step, simulated time, strain and leg, and the
   fraction of the cycle's steps (2 x steps per leg, from protocol.json) with an ETA; a shear
   to failure probe (one leg, where it stops is not known) and a quasi-static compression
-  (relaxation loops of unknown length) use the strain along the legs instead;
+  (relaxation loops of unknown length) use the strain along the legs instead. A shear to
+  failure is two runs, the probe's one leg, then the cycle's two legs at the amplitude the
+  probe found: each reports its own fraction and ETA;
 - an actuation: simulated time against the duration, ETA from the step rate;
 - a settle (equilibrate, charge): KE per ring against its threshold and steps against
   max_steps. A settle has no reliable ETA: it ends when KE stays below the threshold, so

@@ -113,3 +113,31 @@ def test_the_watcher_reads_complete_rows_and_the_cycle_length(tmp_path, caplog):
         w(60.0)
     assert "step 5000" in caplog.text and "25.0% done" in caplog.text
     assert "ETA 3.0 min" in caplog.text
+
+
+def test_run_deck_calls_the_watcher_while_lammps_runs_and_survives_a_failing_one(
+        monkeypatch, tmp_path, caplog):
+    import time
+
+    from pamflow.lammps import run as lammps_run
+
+    class Proc:
+        returncode = 0
+
+    def slow_run(cmd, cwd, stdout, **kw):  # LAMMPS, 0.5 s long
+        time.sleep(0.5)
+        stdout.write("PAMFLOW_DONE\n")
+        return Proc()
+
+    monkeypatch.setattr(lammps_run.subprocess, "run", slow_run)
+    monkeypatch.setattr(lammps_run, "lmp_executable", lambda: "lmp")
+    seen: list[float] = []
+    lammps_run.run_deck(tmp_path, watch=seen.append, watch_every=0.1)
+    assert len(seen) >= 2 and seen == sorted(seen) and 0.05 < seen[0] < 0.5
+
+    def broken(elapsed):
+        raise RuntimeError("no series")
+
+    with caplog.at_level(logging.WARNING):
+        lammps_run.run_deck(tmp_path, watch=broken, watch_every=0.1)  # the run still counts
+    assert "progress report failed (no series)" in caplog.text
