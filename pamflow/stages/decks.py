@@ -620,7 +620,7 @@ def actuation_deck(scene: Scene, inp: StageInputs) -> Deck:
     wall = fx.floor_block(deck, scene)
     fx.rigid_block(deck, scene, scene.damping("actuation"), scene.dynamics.seed + 4)
     _ke_variable(deck, inp.n_rings)
-    fx.timestep_block(deck, dt)
+    fx.timestep_block(deck, dt, resume=inp.resume is not None)
     deck.add(
         "Shape metrics of the surface points: bounding box, centre-of-mass height, gyration\n"
         "(mass-weighted; compute gyration's vector is the tensor xx yy zz xy xz yz)",
@@ -636,10 +636,15 @@ def actuation_deck(scene: Scene, inp: StageInputs) -> Deck:
         names.append(f"f_{wall}[1]")
     # sampled, not averaged: the analysis measures the shape change from the first row, the
     # state when the charges come on; the floor force here is not analysed
-    fx.series_block(deck, spec.output_every, names, average=False)
+    series, traj = _outputs(inp)
+    fx.series_block(deck, spec.output_every, names, series, average=False)
     fx.health_block(deck, scene, spec.output_every, dt)
-    fx.trajectory_block(deck, spec.dump_every)
-    deck.add(f"Free motion under the charges: {steps} steps", f"run             {steps}")
+    fx.trajectory_block(deck, spec.dump_every, traj)
+    if inp.resume is not None:
+        deck.add(f"Free motion under the charges, resumed: up to step {steps}",
+                 f"run             {steps} upto")
+    else:
+        deck.add(f"Free motion under the charges: {steps} steps", f"run             {steps}")
     fx.finish_block(deck)
     return deck
 

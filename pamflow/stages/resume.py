@@ -10,9 +10,9 @@ frozen start values (`protocol.json`), writes `series.resume.txt` / `traj.resume
 these are spliced onto the first part at the resume step.
 
 Resumable: the settles (equilibrate, charge: the settle loop continues at the checkpoint's
-step, see `pamflow.stages.decks._settle_loop`) and the continuous loading cycles
-(compression, shear). Not resumable: the actuation and a quasi-static compression (restart
-from scratch).
+step, see `pamflow.stages.decks._settle_loop`), the continuous loading cycles (compression,
+shear) and the actuation (its run continues up to its last step). Not resumable: a
+quasi-static compression (restarts from scratch).
 """
 
 from __future__ import annotations
@@ -32,8 +32,9 @@ PART_TRAJ = "traj.part.dcd"
 RESUME_TRAJ = "traj.resume.dcd"
 SERIES = "series.txt"
 RESUME_SERIES = "series.resume.txt"
-RESUMABLE = ("equilibrate", "charge", "compression", "shear")
-SETTLES = ("equilibrate", "charge")  # no protocol.json: nothing measured at the start
+RESUMABLE = ("equilibrate", "charge", "compression", "shear", "actuation")
+# no protocol.json: nothing measured at the start that a resumed deck must keep
+UNMEASURED = ("equilibrate", "charge", "actuation")
 
 
 @dataclass(frozen=True)
@@ -59,7 +60,7 @@ def resume_point(out: Path, stage: str, fp: str) -> ResumeFrom | None:
         return None
     try:
         saved = json.loads((out / FINGERPRINT).read_text())["fingerprint"]
-        measured = ({} if stage in SETTLES else
+        measured = ({} if stage in UNMEASURED else
                     json.loads((out / "protocol.json").read_text()))
     except (OSError, ValueError, KeyError):
         return None

@@ -72,8 +72,8 @@ run_stage(scene, {stage!r}, {results!r})
 """
 
 
-def _kill_and_resume(tmp_path_factory, stage: str):
-    changes = CASES[stage]
+def kill_and_resume(tmp_path_factory, stage: str, changes: dict):
+    """Run `stage` straight, and killed once both checkpoints exist then run again."""
     scene = load_scenes(make_config(**changes))["tiny"]
     straight = tmp_path_factory.mktemp(f"straight_{stage}")
     build_lattice_files(scene, straight / "tiny" / "lattice")
@@ -104,7 +104,7 @@ def _kill_and_resume(tmp_path_factory, stage: str):
 
 @pytest.fixture(scope="module", params=list(CASES))
 def twin(request, tmp_path_factory):
-    return _kill_and_resume(tmp_path_factory, request.param)
+    return kill_and_resume(tmp_path_factory, request.param, CASES[request.param])
 
 
 def test_the_killed_stage_resumes_from_a_checkpoint(twin):

@@ -42,13 +42,27 @@ def test_a_resumed_settle_reads_the_checkpoint_and_keeps_the_step_count(stage):
     assert "run           1000 post no" in fresh
 
 
-def test_settles_resume_without_a_protocol_file(tmp_path):
+def test_settles_and_actuations_resume_without_a_protocol_file(tmp_path):
     (tmp_path / resume.FINGERPRINT).write_text(json.dumps({"fingerprint": "abc"}))
     (tmp_path / "checkpoint.a.restart").write_text("")
     (tmp_path / resume.SERIES).write_text("")
-    for stage in ("equilibrate", "charge"):
+    for stage in ("equilibrate", "charge", "actuation"):
         point = resume.resume_point(tmp_path, stage, "abc")
         assert point == ResumeFrom("checkpoint.a.restart", {})
         assert resume.resume_point(tmp_path, stage, "other deck") is None
     assert resume.resume_point(tmp_path, "compression", "abc") is None  # needs protocol.json
-    assert resume.resume_point(tmp_path, "actuation", "abc") is None
+    assert resume.resume_point(tmp_path, "actuation", "abc") is not None
+
+
+def test_a_resumed_actuation_runs_up_to_the_same_last_step():
+    scene = load_scenes(make_config(**CHARGED, **{
+        "protocols": {"actuation": {"duration": "1 ms", "output_every": 100}}}))["tiny"]
+    inp = replace(INPUTS, sites_file="sites.data")
+    fresh = [c.strip() for c in DECK_BUILDERS["actuation"](scene, inp).commands()]
+    resumed = [c.strip() for c in
+               DECK_BUILDERS["actuation"](scene, replace(inp, resume=AT)).commands()]
+    assert "run             1000" in fresh and "reset_timestep  0" in fresh
+    assert "run             1000 upto" in resumed and "reset_timestep  0" not in resumed
+    assert "read_restart    checkpoint.b.restart" in resumed
+    assert not any(c.startswith("read_data") for c in resumed)
+    assert any(c.endswith("file series.resume.txt") for c in resumed)
