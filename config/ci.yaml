@@ -10,7 +10,7 @@ threads: 1
 
 x-common: &common
   dynamics: {timestep: 1 us, damping: 100 us}
-  settle: {timestep: 5 us, damping: 1 ms, residual_force: 0.01, max_steps: 400000}
+  settle: {timestep: 5 us, damping: 1 ms, residual_force: 0.01, max_steps: 3000000}
   charging: {steps: 2000}
 
 scenes:
@@ -46,7 +46,7 @@ scenes:
 
   ci_t6:
     <<: *common
-    settle: {timestep: 2 us, damping: 1 ms, residual_force: 0.01, max_steps: 1000000}
+    settle: {timestep: 2 us, damping: 1 ms, residual_force: 0.01, max_steps: 6000000}
     lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 40, mass: 10 g}
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm, wall_epsilon: 0.05 J}
@@ -57,7 +57,7 @@ scenes:
 
   ci_t6_charged:
     <<: *common
-    settle: {timestep: 2 us, damping: 1 ms, residual_force: 0.01, max_steps: 1000000}
+    settle: {timestep: 2 us, damping: 1 ms, residual_force: 0.01, max_steps: 6000000}
     lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 40, mass: 10 g}
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm, wall_epsilon: 0.05 J}

@@ -283,10 +283,11 @@ study:
           - {effects.charge.model: sites, effects.charge.cutoff: 1 cm}
 
 # Convergence in sample size (`snakemake --cores 2 convergence`, results/convergence/): the
-# paper's Fig. 3 rings at growing sizes, uncharged and charged, 3 replicas each, settled and
-# loaded like the demo cells. The charge sits on 12 (J4) / 18 (T6) sites per ring (model
-# sites, the balanced preset's; the paper's every-point model costs ~80 ms/step at 48 rings).
-# planned_sizes run only with `convergence_planned` (plan them with -n, or under SLURM).
+# paper's Fig. 3 rings (100 / 95 points) at growing sizes, uncharged and charged with the
+# paper's 1 nC on every point (T6 0.3 nC: 1 nC blows the small T6 samples apart), 3 replicas
+# each, settled and loaded like the demo cells; the charged twin starts from the uncharged
+# replica's settle. `sizes` are what fits beside the demo on 2 cores; planned_sizes run only
+# with `convergence_planned` (plan them with -n, or under SLURM).
 x-conv-j4: &conv_j4
   lattice: {topology: J4, R: 2.68 mm, d: 0.80 mm, points: 100, mass: 10 g}
   effects:
@@ -307,15 +308,14 @@ x-conv-t6: &conv_t6
     compression: {strain: 0.1, rate: 5 cm/s}
 convergence:
   replicas: 3
-  charge: {model: sites, n_sites: 12, amount: 1 nC, per: point, cutoff: 20 cm}
+  charge: {model: points, amount: 1 nC, per: point, cutoff: 20 cm}
   topologies:
     J4:
       scene: *conv_j4
-      sizes: [[1, 1, 1], [2, 2, 2]]          # 6, 48 rings
-      planned_sizes: [[3, 3, 3], [4, 4, 4]]  # 162 (the paper's Fig. 3), 384 rings
+      sizes: [[1, 1, 1], [2, 1, 1]]                     # 6, 12 rings
+      planned_sizes: [[2, 2, 1], [2, 2, 2], [3, 3, 3]]  # 24, 48, 162 (the paper's Fig. 3)
     T6:
       scene: *conv_t6
-      # 0.3 nC per point: 1 nC blows the small T6 samples apart (the demo's t6_charged)
-      charge: {model: sites, n_sites: 18, amount: 0.3 nC, per: point, cutoff: 20 cm}
-      sizes: [[2, 2, 1], [2, 2, 2]]          # 12, 28 rings
-      planned_sizes: [[3, 3, 3]]
+      charge: {model: points, amount: 0.3 nC, per: point, cutoff: 20 cm}
+      sizes: [[2, 2, 1]]                                # 12 rings
+      planned_sizes: [[2, 2, 2], [3, 3, 2], [3, 3, 3]]  # 28, 68, 104

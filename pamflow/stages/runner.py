@@ -329,7 +329,9 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
     }
     if stage in ("equilibrate", "charge"):
         info["ke_threshold_J"] = scene.settle.ke_per_ring
-        info["settled"] = info["final_ke_per_ring_J"] < scene.settle.ke_per_ring
+        # the settle loop's own verdict (its KE check is instantaneous; the series row is
+        # the mean over the last output interval and may sit above the threshold)
+        info["settled"] = "PAMFLOW_SETTLED" in _log_text(out)
         info["height_m"] = float(series["zmax_m"].iloc[-1] - series["zmin_m"].iloc[-1])
         info["initial_height_m"] = float(series["zmax_m"].iloc[0] - series["zmin_m"].iloc[0])
     if (out / "protocol.json").exists():

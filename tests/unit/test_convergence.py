@@ -1,0 +1,57 @@
+"""Convergence plan (runs are ordinary scenes, twins share settles) and its table."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from pamflow.analysis.convergence import convergence_table, stage_costs
+from pamflow.convergence import convergence_points, convergence_scenes
+from pamflow.scene import shared_settles
+
+
+@pytest.fixture(scope="module")
+def config():
+    return yaml.safe_load(open("config/config.yaml"))
+
+
+def test_plan_has_sizes_roles_and_replicas(config):
+    points = convergence_points(config)
+    planned = convergence_points(config, planned=True)
+    assert len(planned) > len(points) > 0
+    scenes = convergence_scenes(config)
+    name = points[0]["scene"]
+    assert {f"{name}_r{k}" for k in (1, 2, 3)} <= set(scenes)
+    first = scenes[f"{name}_r1"]
+    assert first.lattice.cells == tuple(points[0]["cells"]) and first.lattice.points == 100
+    donors = shared_settles(scenes)
+    charged = next(p["scene"] for p in points if p["role"] == "charged")
+    assert donors[f"{charged}_r2"] == f"{charged.replace('charged', 'uncharged')}_r2"
+
+
+def test_table_means_ratio_and_cost():
+    rng = np.random.default_rng(0)
+    points = [{"topology": "J4", "cells": [1, 1, 1], "role": r, "scene": f"c_{r}"}
+              for r in ("uncharged", "charged")]
+    rows, runs = [], []
+    for role, mean in (("uncharged", 2.0), ("charged", 8.0)):
+        for k in range(1, 5):
+            run = f"c_{role}_r{k}"
+            rows.append({"scene": f"c_{role}", "run": run, "replica": k, "protocol": "compression",
+                         "rings": 6, "modulus_MPa": mean + 0.1 * rng.normal(),
+                         "modulus_r2": 0.9, "peak_stress_MPa": 1.0, "hysteresis_kJ_m3": 1.0,
+                         "max_strain": 0.1, "catenation_intact": True, "contacts_per_ring": 3.0,
+                         "paper_modulus_MPa": np.nan})
+            stages = ["equilibrate", "compression"] if role == "uncharged" else \
+                ["charge", "compression"]
+            runs += [{"scene": run, "ensemble": f"c_{role}", "stage": st, "wall_time_s": 10.0,
+                      "steps": 100} for st in stages]
+    table = convergence_table(pd.DataFrame(rows), points, stage_costs(runs))
+    row = table.iloc[0]
+    assert row["rings"] == 6 and row["uncharged_n"] == 4
+    assert row["ratio_ci_low"] < 4.0 < row["ratio_ci_high"] and row["ratio_resolved"]
+    assert row["uncharged_wall_s_per_replica"] == pytest.approx(20.0)
+    # the charged replica is charged for the settle it shares: 10 + 10 + 10
+    assert row["charged_wall_s_per_replica"] == pytest.approx(30.0)
