@@ -10,6 +10,10 @@
 # 10 us state (config/paper.yaml settles at 100 us, which is), but 26x cheaper to reach.
 x-settle-j4: &settle_j4 {timestep: 5 us, damping: 1 ms, residual_force: 0.01, max_steps: 4000000}
 x-settle-t6: &settle_t6 {timestep: 2 us, damping: 1 ms, residual_force: 0.01, max_steps: 8000000}
+# The actuation scenes start from a light settle (TDAMP 10 ms, same 1 % criterion): at 1 ms the
+# 78-ring ladder took 1.07e6 steps (627 s) and the 30-ring T-shape (400 points per ring) was
+# still 2e3 x above its threshold after 6e4 steps; their start shape is one draw of a packing.
+x-settle-act: &settle_act {timestep: 5 us, damping: 10 ms, residual_force: 0.01}
 
 scenes:
   j4_cube:
@@ -111,7 +115,7 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: sites, amount: 1 uC, per: ring, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: *settle_j4
+    settle: *settle_act
     protocols:
       actuation: {duration: 60 ms, output_every: 100, dump_every: 1200}
 
@@ -134,7 +138,7 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: sites, amount: 0.1 uC, per: ring, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: *settle_j4
+    settle: *settle_act
     protocols:
       actuation: {duration: 120 ms, output_every: 500, dump_every: 4000}
 
