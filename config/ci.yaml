@@ -12,6 +12,10 @@ x-common: &common
   dynamics: {timestep: 1 us, damping: 100 us}
   settle: {timestep: 5 us, damping: 1 ms, residual_force: 0.01, max_steps: 3000000}
   charging: {steps: 2000}
+# The charged sentinels settle and relax to 5 % of the weight: charged, the 12-ring cells
+# were still 1e3 x above the 1 % threshold after 1.75e5 charge steps (1.3 ms/step).
+x-loose: &loose {timestep: 5 us, damping: 1 ms, residual_force: 0.05, max_steps: 3000000}
+x-loose-t6: &loose_t6 {timestep: 2 us, damping: 1 ms, residual_force: 0.05, max_steps: 6000000}
 
 scenes:
   ci_j4:
@@ -26,6 +30,7 @@ scenes:
 
   ci_j4_charged:
     <<: *common
+    settle: *loose
     lattice: {topology: J4, cells: [1, 1, 2], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
@@ -36,6 +41,7 @@ scenes:
 
   ci_j4_sites:  # the charged J4 with the charge on 12 sites per ring (model sites)
     <<: *common
+    settle: *loose
     lattice: {topology: J4, cells: [1, 1, 2], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
@@ -57,7 +63,7 @@ scenes:
 
   ci_t6_charged:
     <<: *common
-    settle: {timestep: 2 us, damping: 1 ms, residual_force: 0.01, max_steps: 6000000}
+    settle: *loose_t6
     lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 40, mass: 10 g}
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm, wall_epsilon: 0.05 J}
