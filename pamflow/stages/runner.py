@@ -22,7 +22,7 @@ from pamflow.errors import FailureKind, StageError
 from pamflow.geometry.torus import centreline_radius
 from pamflow.lammps.data_file import read_data_atoms
 from pamflow.lammps.effects import WALL_TABLE, eq1_hint
-from pamflow.lammps.run import lammps_version, run_deck, tripped
+from pamflow.lammps.run import RunResult, lammps_version, run_deck, tripped
 from pamflow.lammps.sites import SITES_DATA, site_mass, site_type, write_sites_data
 from pamflow.lammps.tables import write_wall_table
 from pamflow.layout import StagePaths, stage_dir, stage_input_files
@@ -264,24 +264,56 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
     record: dict = {"scene": scene.name, "stage": stage,
                     "limits": health.limits(scene, scene.timestep(stage))}
     fp = resume.fingerprint(deck, out / inputs.source)
+    result, resumed_from = _launch(scene, stage, inputs, out, fp, threads, ranks, record)
+    series = read_series(out / "series.txt")
+    series.to_csv(out / "thermo.csv", index=False)
+    resume.finish(out)
+    record |= health.series_extremes(series)
+    record["catenation"] = health.final_catenation(
+        scene, files.lattice_dir, out / "final.data")
+    _check_catenation(scene, stage, out, record)
+    record["status"] = "ok"
+    health.write_health(out, record)
+    info = _run_info(scene, stage, inputs, out, series, result, started, threads, ranks)
+    info["catenation_intact"] = record["catenation"]["intact"]
+    if probe is not None:
+        info["shear_to_failure"] = probe
+    info["resumed_from_step"] = resumed_from
+    if resumed_from is not None:
+        info["steps_recomputed"] = info["steps"] - resumed_from
+    if stage == "shear":
+        info["top_rings"] = list(inputs.top_rings)
+        info["bottom_rings"] = list(inputs.bottom_rings)
+    (out / "run.json").write_text(json.dumps(info, indent=2) + "\n")
+    return info
+
+
+def _resume_point(scene: Scene, stage: str, out: Path, fp: str) -> resume.ResumeFrom | None:
+    """The checkpoint to continue from, or None; a quasi-static compression always starts
+    fresh (its increment loops cannot restart mid-way: the deck would redo the whole cycle
+    from the checkpoint's state with the start geometry of the first attempt)."""
     point = resume.resume_point(out, stage, fp)
     spec = scene.protocols.get(stage)
     if point is not None and getattr(spec, "quasistatic", None) is not None:
-        # its increment loops cannot restart mid-way: the deck would redo the whole cycle
-        # from the checkpoint's state with the start geometry of the first attempt
         log.warning("scene %s, stage %s: quasi-static compression interrupted at %s; "
                     "restarting from scratch (no mid-loop resume)", scene.name, stage,
                     point.checkpoint)
-        point = None
-    resumed_from = None
+        return None
+    return point
+
+
+def _launch(scene: Scene, stage: str, inputs: StageInputs, out: Path, fp: str, threads: int,
+            ranks: int, record: dict) -> tuple[RunResult, int | None]:
+    """Run LAMMPS fresh or from a checkpoint; return its result and the step it resumed at
+    (None if fresh). A failed run keeps what it computed and is recorded via _fail."""
+    point = _resume_point(scene, stage, out, fp)
     try:
         if point is None:
             resume.start_fresh(out, fp)
             result = run_deck(out, threads=threads, ranks=ranks, scene=scene.name, stage=stage,
                               **_progress(scene, stage, out, resume.SERIES))
-        else:
-            result, resumed_from = _run_resumed(scene, stage, inputs, out, point, threads,
-                                                ranks)
+            return result, None
+        return _run_resumed(scene, stage, inputs, out, point, threads, ranks)
     except StageError as err:
         resume.splice(out)  # keep what the resumed run computed before it failed
         cause = err.cause
@@ -289,21 +321,23 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
         if hint:
             cause += " " + hint
         raise _fail(scene, stage, out, record, cause, err.kind) from None
-    series = read_series(out / "series.txt")
-    series.to_csv(out / "thermo.csv", index=False)
-    resume.finish(out)
-    record |= health.series_extremes(series)
-    record["catenation"] = health.final_catenation(
-        scene, files.lattice_dir, out / "final.data")
-    if not record["catenation"]["intact"]:
-        c = record["catenation"]
-        cause = (f"catenation broke: {c['edges_total'] - c['edges_linked']} of "
-                 f"{c['edges_total']} lattice edges unlinked (rings {c['broken_edges'][:5]}), "
-                 f"{len(c['unexpected_links'])} new links; a ring passed through another "
-                 "(too few points per ring for sigma, or contacts overrun)")
-        raise _fail(scene, stage, out, record, cause, FailureKind.CATENATION_BROKEN)
-    record["status"] = "ok"
-    health.write_health(out, record)
+
+
+def _check_catenation(scene: Scene, stage: str, out: Path, record: dict) -> None:
+    """Fail the stage if a ring passed through another (the record holds the catenation)."""
+    c = record["catenation"]
+    if c["intact"]:
+        return
+    cause = (f"catenation broke: {c['edges_total'] - c['edges_linked']} of "
+             f"{c['edges_total']} lattice edges unlinked (rings {c['broken_edges'][:5]}), "
+             f"{len(c['unexpected_links'])} new links; a ring passed through another "
+             "(too few points per ring for sigma, or contacts overrun)")
+    raise _fail(scene, stage, out, record, cause, FailureKind.CATENATION_BROKEN)
+
+
+def _run_info(scene: Scene, stage: str, inputs: StageInputs, out: Path, series: pd.DataFrame,
+              result: RunResult, started: float, threads: int, ranks: int) -> dict:
+    """The run's provenance and outcome for run.json (the caller adds the checks' verdicts)."""
     info = {
         "scene": scene.name,
         "stage": stage,
@@ -336,14 +370,4 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
         info["initial_height_m"] = float(series["zmax_m"].iloc[0] - series["zmin_m"].iloc[0])
     if (out / "protocol.json").exists():
         info["protocol"] = json.loads((out / "protocol.json").read_text())
-    info["catenation_intact"] = record["catenation"]["intact"]
-    if probe is not None:
-        info["shear_to_failure"] = probe
-    info["resumed_from_step"] = resumed_from
-    if resumed_from is not None:
-        info["steps_recomputed"] = info["steps"] - resumed_from
-    if stage == "shear":
-        info["top_rings"] = list(inputs.top_rings)
-        info["bottom_rings"] = list(inputs.bottom_rings)
-    (out / "run.json").write_text(json.dumps(info, indent=2) + "\n")
     return info
