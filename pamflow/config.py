@@ -288,68 +288,76 @@ def _rest_threshold(s: Mapping[str, Any], sp: str, mass: float, gravity: Gravity
     return 0.5 * mass * (f * gravity.g * damping) ** 2
 
 
-def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
-    """Build one Scene from its validated, default-filled config section."""
-    p = f"scenes.{name}"
-    effects = raw["effects"]
+def _contact(effects: Mapping[str, Any], p: str) -> ContactSpec:
+    """The contact law, which every scene needs (rings must not interpenetrate)."""
     if "contact" not in effects:
         raise ConfigError(
             f"{p}.effects", "every scene needs 'contact' (rings must not interpenetrate)"
         )
     c = effects["contact"]
     cp = f"{p}.effects.contact"
-    contact = ContactSpec(
+    return ContactSpec(
         law=c["law"],
         epsilon=_qpos(c, "epsilon", "energy", cp),
         sigma=_qpos(c, "sigma", "length", cp),
         wall_epsilon=_qpos(c, "wall_epsilon", "energy", cp),
         wall_sigma=_qpos(c, "wall_sigma", "length", cp),
     )
-    gravity = None
-    if "gravity" in effects:
-        g = _q(effects["gravity"], "g", "acceleration", f"{p}.effects.gravity")
-        if g < 0:
-            raise ConfigError(f"{p}.effects.gravity.g", "must be >= 0 (it points down, -z)")
-        gravity = GravitySpec(g=g) if g > 0 else None
-    charge = None
-    if "charge" in effects:
-        q = effects["charge"]
-        qp = f"{p}.effects.charge"
-        amount = _q(q, "amount", "charge", qp)
-        if amount == 0:
-            raise ConfigError(f"{qp}.amount", "is zero: remove the charge effect instead")
-        ring_map = {}
-        for k, v in q.get("ring_map", {}).items():
-            try:
-                ring_map[int(k)] = float(v)
-            except ValueError:
-                raise ConfigError(f"{qp}.ring_map.{k}", "ring ids are integers (1-based)") from None
-        charge = ChargeSpec(
-            model=q["model"],
-            amount=amount,
-            per=q["per"],
-            cutoff=_qpos(q, "cutoff", "length", qp),
-            ring_map=ring_map,
-            n_sites=_n_sites(q, raw["lattice"]["topology"]),
-        )
-    dp = f"{p}.dynamics"
-    dyn = raw["dynamics"]
-    dynamics = Dynamics(
+
+
+def _gravity(effects: Mapping[str, Any], p: str) -> GravitySpec | None:
+    """Gravity, or None when absent or g = 0 (a zero pull is no effect)."""
+    if "gravity" not in effects:
+        return None
+    g = _q(effects["gravity"], "g", "acceleration", f"{p}.effects.gravity")
+    if g < 0:
+        raise ConfigError(f"{p}.effects.gravity.g", "must be >= 0 (it points down, -z)")
+    return GravitySpec(g=g) if g > 0 else None
+
+
+def _charge(effects: Mapping[str, Any], topology: str, p: str) -> ChargeSpec | None:
+    """The charge effect, or None; a zero amount is refused (remove the effect instead)."""
+    if "charge" not in effects:
+        return None
+    q = effects["charge"]
+    qp = f"{p}.effects.charge"
+    amount = _q(q, "amount", "charge", qp)
+    if amount == 0:
+        raise ConfigError(f"{qp}.amount", "is zero: remove the charge effect instead")
+    ring_map = {}
+    for k, v in q.get("ring_map", {}).items():
+        try:
+            ring_map[int(k)] = float(v)
+        except ValueError:
+            raise ConfigError(f"{qp}.ring_map.{k}", "ring ids are integers (1-based)") from None
+    return ChargeSpec(
+        model=q["model"],
+        amount=amount,
+        per=q["per"],
+        cutoff=_qpos(q, "cutoff", "length", qp),
+        ring_map=ring_map,
+        n_sites=_n_sites(q, topology),
+    )
+
+
+def _dynamics(dyn: Mapping[str, Any], dp: str) -> Dynamics:
+    """The integration settings of the protocols."""
+    return Dynamics(
         timestep=_qpos(dyn, "timestep", "time", dp),
         damping=_qpos(dyn, "damping", "time", dp),
         seed=int(dyn["seed"]),
         neighbor_skin=_qpos(dyn, "neighbor_skin", "length", dp),
     )
-    lattice = _lattice(raw["lattice"], f"{p}.lattice")
-    _check_geometry(lattice, contact, f"{p}.lattice")
-    s = raw["settle"]
-    sp = f"{p}.settle"
+
+
+def _settle(s: Mapping[str, Any], sp: str, mass: float, gravity: GravitySpec | None) -> SettleSpec:
+    """The settle loop's settings; its rest threshold may depend on the ring's weight."""
     settle_damping = _qpos(s, "damping", "time", sp)
     settle = SettleSpec(
         damping=settle_damping,
         timestep=_qpos(s, "timestep", "time", sp) if "timestep" in s else None,
         contact_law=s.get("contact_law"),
-        ke_per_ring=_rest_threshold(s, sp, lattice.mass, gravity, settle_damping),
+        ke_per_ring=_rest_threshold(s, sp, mass, gravity, settle_damping),
         residual_force=float(s["residual_force"]) if "residual_force" in s else None,
         check_every=s["check_every"],
         calm_checks=s["calm_checks"],
@@ -359,30 +367,47 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
     )
     if settle.max_steps <= settle.min_steps:
         raise ConfigError(f"{sp}.max_steps", "must exceed settle.min_steps")
-    protocols: dict[str, Protocol] = {}
-    for proto, spec in raw.get("protocols", {}).items():
-        pp = f"{p}.protocols.{proto}"
-        if proto == "actuation":
-            protocols[proto] = _actuation(spec, pp, charge is not None)
-            continue
-        if spec["strain"] >= 1:
-            raise ConfigError(f"{pp}.strain", f"must be < 1 (a fraction), got {spec['strain']}")
-        dt = _qpos(spec, "timestep", "time", pp) if "timestep" in spec else None
-        common = dict(
-            strain=float(spec["strain"]),
-            rate=_qpos(spec, "rate", "speed", pp),
-            timestep=dt,
-            output_every=spec["output_every"],
-            dump_every=spec["dump_every"],
-        )
-        if proto == "compression":
-            qs = _quasistatic(spec["quasistatic"], f"{pp}.quasistatic", spec["output_every"]) \
-                if "quasistatic" in spec else None
-            protocols[proto] = CompressionSpec(**common, quasistatic=qs)
-        else:
-            protocols[proto] = ShearSpec(direction=spec["direction"], layer=spec["layer"],
-                                         to_failure=bool(spec["to_failure"]),
-                                         failure_margin=float(spec["failure_margin"]), **common)
+    return settle
+
+
+def _protocol(proto: str, spec: Mapping[str, Any], pp: str, charged: bool) -> Protocol:
+    """One protocol's spec (actuation, compression or shear) from its config section."""
+    if proto == "actuation":
+        return _actuation(spec, pp, charged)
+    if spec["strain"] >= 1:
+        raise ConfigError(f"{pp}.strain", f"must be < 1 (a fraction), got {spec['strain']}")
+    dt = _qpos(spec, "timestep", "time", pp) if "timestep" in spec else None
+    common = dict(
+        strain=float(spec["strain"]),
+        rate=_qpos(spec, "rate", "speed", pp),
+        timestep=dt,
+        output_every=spec["output_every"],
+        dump_every=spec["dump_every"],
+    )
+    if proto == "compression":
+        qs = _quasistatic(spec["quasistatic"], f"{pp}.quasistatic", spec["output_every"]) \
+            if "quasistatic" in spec else None
+        return CompressionSpec(**common, quasistatic=qs)
+    return ShearSpec(direction=spec["direction"], layer=spec["layer"],
+                     to_failure=bool(spec["to_failure"]),
+                     failure_margin=float(spec["failure_margin"]), **common)
+
+
+def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
+    """Build one Scene from its validated, default-filled config section."""
+    p = f"scenes.{name}"
+    effects = raw["effects"]
+    contact = _contact(effects, p)
+    gravity = _gravity(effects, p)
+    charge = _charge(effects, raw["lattice"]["topology"], p)
+    dynamics = _dynamics(raw["dynamics"], f"{p}.dynamics")
+    lattice = _lattice(raw["lattice"], f"{p}.lattice")
+    _check_geometry(lattice, contact, f"{p}.lattice")
+    settle = _settle(raw["settle"], f"{p}.settle", lattice.mass, gravity)
+    protocols: dict[str, Protocol] = {
+        proto: _protocol(proto, spec, f"{p}.protocols.{proto}", charge is not None)
+        for proto, spec in raw.get("protocols", {}).items()
+    }
     scene = Scene(
         name=name,
         lattice=lattice,
