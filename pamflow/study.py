@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -68,6 +68,86 @@ def _build(name: str, raw: Mapping[str, Any], presets: Mapping[str, Any]) -> tup
     return scene, text
 
 
+@dataclass
+class _Runs:
+    """The points planned so far and their distinct runs: points whose scenes simulate the
+    same (equal SI text) share one run, the first point's."""
+
+    presets: Mapping[str, Any]
+    points: list[StudyPoint] = field(default_factory=list)
+    runs: dict[str, Scene] = field(default_factory=dict)
+    by_text: dict[str, str] = field(default_factory=dict)
+
+    def add(self, reference: str, knob: str, label: str, order: int, raw: dict[str, Any],
+            settings: dict[str, Any], where: str) -> None:
+        name = _run_name(reference, knob, label)
+        try:
+            scene, text = _build(name, raw, self.presets)
+        except ConfigError as exc:
+            raise ConfigError(where, f"gives an invalid scene: {exc}") from None
+        run = self.by_text.setdefault(text, name)
+        if run == name:
+            self.runs[name] = scene
+        self.points.append(StudyPoint(reference, knob, label, order, run, settings))
+
+
+def _reference_base(study: Mapping[str, Any], base_scenes: Mapping[str, Any],
+                    reference: str) -> dict[str, Any]:
+    """The reference scene's raw section with the study's common settings applied."""
+    where = f"study.sweeps.{reference}"
+    if reference not in base_scenes:
+        raise ConfigError(where, f"no scene named '{reference}' (scenes: "
+                                 f"{', '.join(sorted(base_scenes))})")
+    scene_raw = base_scenes[reference]
+    protocol = study["protocol"]
+    if protocol not in scene_raw.get("protocols", {}):
+        raise ConfigError(where, f"scene '{reference}' has no {protocol} protocol, which "
+                                 "the study measures")
+    base = apply_settings({k: v for k, v in scene_raw.items() if k != "preset"},
+                          study["set"], "study.set")
+    base["description"] = f"accuracy-cost study run of scene '{reference}'"
+    return base
+
+
+def _knob_values(spec: Mapping[str, Any], kw: str) -> Iterator[tuple[int, str, dict[str, Any]]]:
+    """A knob's values as (order, label, settings), checked one by one as they are planned."""
+    labels = spec.get("labels")
+    values = spec["values"]
+    if labels is not None and len(labels) != len(values):
+        raise ConfigError(f"{kw}.labels", f"{len(labels)} labels for "
+                                          f"{len(values)} values")
+    if len(set(labels or [])) != len(labels or []):
+        raise ConfigError(f"{kw}.labels", "labels must differ from each other")
+    for i, value in enumerate(values):
+        if isinstance(value, Mapping):
+            settings = dict(value)
+        elif "key" in spec:
+            settings = {spec["key"]: value}
+        else:
+            raise ConfigError(f"{kw}.values.{i}", "give the knob's 'key', or make "
+                                                  "each value a settings map")
+        if labels is not None:
+            label = labels[i]
+        else:
+            try:
+                label = _label(value)
+            except ValueError:
+                raise ConfigError(f"{kw}.labels", "give labels: the values do not "
+                                                  "make names") from None
+        yield i, label, settings
+
+
+def _check_labels_distinct(points: list[StudyPoint]) -> None:
+    """Two points of one knob with one label would share a run name and a plot label."""
+    labels_seen: dict[tuple[str, str], set[str]] = {}
+    for p in points:
+        seen = labels_seen.setdefault((p.reference, p.knob), set())
+        if p.label in seen:
+            raise ConfigError(f"study.sweeps.{p.reference}.{p.knob}",
+                              f"two values have the label '{p.label}'; give distinct labels")
+        seen.add(p.label)
+
+
 def plan_study(config: Mapping[str, Any]) -> StudyPlan | None:
     """The study's runs and points, or None when the config has no `study` section."""
     data = validate(config)
@@ -76,82 +156,30 @@ def plan_study(config: Mapping[str, Any]) -> StudyPlan | None:
         return None
     presets = data.get("presets", {})
     base_scenes = expand_presets(data)["scenes"]
-    protocol = study["protocol"]
-    points: list[StudyPoint] = []
-    runs: dict[str, Scene] = {}
-    by_text: dict[str, str] = {}
-
-    def add(reference: str, knob: str, label: str, order: int, raw: dict[str, Any],
-            settings: dict[str, Any], where: str) -> None:
-        name = _run_name(reference, knob, label)
-        try:
-            scene, text = _build(name, raw, presets)
-        except ConfigError as exc:
-            raise ConfigError(where, f"gives an invalid scene: {exc}") from None
-        run = by_text.setdefault(text, name)
-        if run == name:
-            runs[name] = scene
-        points.append(StudyPoint(reference, knob, label, order, run, settings))
-
+    plan = _Runs(presets)
     for reference, knobs in study["sweeps"].items():
-        where = f"study.sweeps.{reference}"
-        if reference not in base_scenes:
-            raise ConfigError(where, f"no scene named '{reference}' (scenes: "
-                                     f"{', '.join(sorted(base_scenes))})")
-        scene_raw = base_scenes[reference]
-        if protocol not in scene_raw.get("protocols", {}):
-            raise ConfigError(where, f"scene '{reference}' has no {protocol} protocol, which "
-                                     "the study measures")
-        base = apply_settings({k: v for k, v in scene_raw.items() if k != "preset"},
-                              study["set"], "study.set")
-        base["description"] = f"accuracy-cost study run of scene '{reference}'"
+        base = _reference_base(study, base_scenes, reference)
         for knob, spec in knobs.items():
-            kw = f"{where}.{knob}"
-            labels = spec.get("labels")
-            values = spec["values"]
-            if labels is not None and len(labels) != len(values):
-                raise ConfigError(f"{kw}.labels", f"{len(labels)} labels for "
-                                                  f"{len(values)} values")
-            if len(set(labels or [])) != len(labels or []):
-                raise ConfigError(f"{kw}.labels", "labels must differ from each other")
-            for i, value in enumerate(values):
-                if isinstance(value, Mapping):
-                    settings = dict(value)
-                elif "key" in spec:
-                    settings = {spec["key"]: value}
-                else:
-                    raise ConfigError(f"{kw}.values.{i}", "give the knob's 'key', or make "
-                                                          "each value a settings map")
-                if labels is not None:
-                    label = labels[i]
-                else:
-                    try:
-                        label = _label(value)
-                    except ValueError:
-                        raise ConfigError(f"{kw}.labels", "give labels: the values do not "
-                                                          "make names") from None
-                add(reference, knob, label, i, apply_settings(base, settings, f"{kw}.values.{i}"),
-                    settings, f"{kw}.values.{i}")
+            kw = f"study.sweeps.{reference}.{knob}"
+            for i, label, settings in _knob_values(spec, kw):
+                plan.add(reference, knob, label, i,
+                         apply_settings(base, settings, f"{kw}.values.{i}"),
+                         settings, f"{kw}.values.{i}")
         preset_scenes = study.get("preset_scenes", list(study["sweeps"]))
         for i, preset in enumerate(study["presets"] if reference in preset_scenes else []):
             pw = f"study.presets.{i}"
             if preset not in presets:
                 raise ConfigError(pw, f"no preset named '{preset}' (presets: "
                                       f"{', '.join(sorted(presets)) or 'none defined'})")
-            add(reference, PRESET_KNOB, preset, i, base | {"preset": preset},
-                dict(presets[preset]["set"]), pw)
+            plan.add(reference, PRESET_KNOB, preset, i, base | {"preset": preset},
+                     dict(presets[preset]["set"]), pw)
     for i, name in enumerate(study.get("preset_scenes", [])):
         if name not in study["sweeps"]:
             raise ConfigError(f"study.preset_scenes.{i}", f"'{name}' is not a reference scene "
                                                           "of study.sweeps")
-    labels_seen: dict[tuple[str, str], set[str]] = {}
-    for p in points:
-        seen = labels_seen.setdefault((p.reference, p.knob), set())
-        if p.label in seen:
-            raise ConfigError(f"study.sweeps.{p.reference}.{p.knob}",
-                              f"two values have the label '{p.label}'; give distinct labels")
-        seen.add(p.label)
-    return StudyPlan(protocol=protocol, threads=study["threads"], points=points, runs=runs)
+    _check_labels_distinct(plan.points)
+    return StudyPlan(protocol=study["protocol"], threads=study["threads"], points=plan.points,
+                     runs=plan.runs)
 
 
 def study_scenes(config: Mapping[str, Any], plan: StudyPlan | None = None) -> dict[str, Scene]:
