@@ -286,23 +286,48 @@ def _compression_walls(deck: Deck, scene: Scene, inp: StageInputs) -> str:
     return wall
 
 
+def _nleg(spec: CompressionSpec | ShearSpec, r: dict | None) -> str:
+    """The steps per leg: as measured by the interrupted run, or else rounded up to whole
+    output intervals so the peak and the return to zero end an interval and no averaged row
+    mixes the two legs."""
+    if r:
+        return f"variable        nleg equal {count(r['steps_per_leg'])}"
+    return (f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)/"
+            f"{count(spec.output_every)})*{count(spec.output_every)})")
+
+
+def _protocol_deck(scene: Scene, inp: StageInputs, stage: str, purpose: str) -> Deck:
+    """A protocol deck's start, the same for every protocol: header, the system read from
+    the previous stage's restart, and the timestep (continued when resumed)."""
+    deck = Deck(_header(scene, stage, purpose))
+    _common(deck, scene, inp, restart=True)
+    fx.timestep_block(deck, scene.timestep(stage), resume=inp.resume is not None)
+    return deck
+
+
+def _compression_legs(deck: Deck, resume: bool) -> None:
+    """Loading down to the peak, then unloading back up at the same speed."""
+    deck.add(*_leg_run("Loading: top wall down", resume=resume))
+    deck.add(
+        "Unloading: top wall back up at the same speed (absolute steps: the same numbers\n"
+        "whether the run went through or was resumed from a checkpoint)",
+        "variable        zlow equal $(v_ztop0-v_rate*dt*(v_nleg-v_s0))",
+        "variable        s1 equal ${nleg}",
+        "variable        ztop equal v_zlow+v_rate*dt*(step-v_s1)",
+        "variable        leg equal -1",
+        "run             $(2*v_nleg) upto",
+    )
+
+
 def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     spec = scene.protocols["compression"]
     assert isinstance(spec, CompressionSpec)
     if spec.quasistatic is not None:
         return quasistatic_compression_deck(scene, inp)
     c = scene.contact
-    dt = scene.timestep("compression")
-    deck = Deck(
-        _header(
-            scene,
-            "compression",
-            f"One loading-unloading cycle to strain {spec.strain:g} at "
-            f"{num(spec.rate)} m/s between two walls.",
-        )
-    )
-    _common(deck, scene, inp, restart=True)
-    fx.timestep_block(deck, dt, resume=inp.resume is not None)
+    deck = _protocol_deck(scene, inp, "compression",
+                          f"One loading-unloading cycle to strain {spec.strain:g} at "
+                          f"{num(spec.rate)} m/s between two walls.")
     _protocol_measure(deck, inp.resume)
     r = inp.resume.measured if inp.resume else None
     deck.add(
@@ -311,11 +336,7 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         f"variable        rate equal {num(spec.rate)}",
         f"variable        ztop0 equal {r['ztop0']!r}" if r else
         f"variable        ztop0 equal $(v_zmax0+{num(c.wall_sigma)})",
-        # steps per leg, rounded up to whole output intervals so the peak and the return
-        # to zero end an interval and no averaged row mixes the two legs
-        f"variable        nleg equal {count(r['steps_per_leg'])}" if r else
-        f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)/"
-        f"{count(spec.output_every)})*{count(spec.output_every)})",
+        _nleg(spec, r),
         "variable        s0 equal 0",
         "variable        ztop equal v_ztop0-v_rate*dt*(step-v_s0)",
         "variable        disp equal v_ztop0-v_ztop",
@@ -338,18 +359,32 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
             '"zmax0": ${zmax0}, "ztop0": ${ztop0}, "steps_per_leg": ${nleg}, '
             '"timestep": $(dt)}""" file protocol.json',
         )
-    deck.add(*_leg_run("Loading: top wall down", resume=r is not None))
-    deck.add(
-        "Unloading: top wall back up at the same speed (absolute steps: the same numbers\n"
-        "whether the run went through or was resumed from a checkpoint)",
-        "variable        zlow equal $(v_ztop0-v_rate*dt*(v_nleg-v_s0))",
-        "variable        s1 equal ${nleg}",
-        "variable        ztop equal v_zlow+v_rate*dt*(step-v_s1)",
-        "variable        leg equal -1",
-        "run             $(2*v_nleg) upto",
-    )
+    _compression_legs(deck, resume=r is not None)
     fx.finish_block(deck)
     return deck
+
+
+def _qs_leg_comment(spec: CompressionSpec, qs: QuasistaticSpec, loading: bool) -> str:
+    """What one quasi-static leg does, step by step, for the reader of the deck."""
+    n, every, calm = int(count(qs.increments)), count(qs.check_every), count(qs.calm_checks)
+    max_steps, out_every = count(qs.max_steps), count(spec.output_every)
+    thr = num(qs.ke_per_ring)
+    what = "Loading" if loading else "Unloading"
+    return (
+        f"{what}: {n} increments of strain {spec.strain / n:.10g} "
+        + ("down" if loading else "back up") + ". Each increment:\n"
+        f"  1. move the top wall by dz at {num(spec.rate)} m/s ({'down' if loading else 'up'}; "
+        "it stops at the target, ${nmove} steps in all),\n"
+        "  2. hold it there (position frozen with $(...)) and relax in chunks of "
+        f"{every} steps until KE per ring < {thr} J\n"
+        f"     for {calm} checks in a row; fail after {max_steps} steps "
+        "(an unrelaxed state is never reported as quasi-static),\n"
+        f"  3. sample: with v_sample = 1 up to the end of the next whole {out_every}-"
+        "step output interval;\n     that interval's series row (its mean) is the relaxed "
+        "state\n"
+        "     (v_relaxed = 1 if KE per ring stayed below the threshold on every step of it; "
+        "if not, relax again)"
+    )
 
 
 def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: bool,
@@ -373,19 +408,7 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
     sign = "-" if loading else "+"
     what = "Loading" if loading else "Unloading"
     deck.add(
-        f"{what}: {n} increments of strain {spec.strain / n:.10g} "
-        + ("down" if loading else "back up") + ". Each increment:\n"
-        f"  1. move the top wall by dz at {num(spec.rate)} m/s ({'down' if loading else 'up'}; "
-        "it stops at the target, ${nmove} steps in all),\n"
-        "  2. hold it there (position frozen with $(...)) and relax in chunks of "
-        f"{every} steps until KE per ring < {thr} J\n"
-        f"     for {calm} checks in a row; fail after {max_steps} steps "
-        "(an unrelaxed state is never reported as quasi-static),\n"
-        f"  3. sample: with v_sample = 1 up to the end of the next whole {out_every}-"
-        "step output interval;\n     that interval's series row (its mean) is the relaxed "
-        "state\n"
-        "     (v_relaxed = 1 if KE per ring stayed below the threshold on every step of it; "
-        "if not, relax again)",
+        _qs_leg_comment(spec, qs, loading),
         f"variable        leg equal {1 if loading else -1}",
         f"variable        {k} loop {n}",
         f"label           qs_{name}_step",
@@ -423,6 +446,24 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
     )
 
 
+def _qs_wall(deck: Deck, spec: CompressionSpec, wall_sigma: float, n: int) -> None:
+    """The top wall's start, increment dz and steps per move; it starts held at ztop0."""
+    deck.add(
+        "Top wall: starts one wall sigma above the highest point (no first-step kick), moves\n"
+        f"down in {n} increments of dz = strain*h0/{n} and back up the same way; the bottom "
+        "wall stays at z = 0",
+        f"variable        rate equal {num(spec.rate)}",
+        f"variable        ztop0 equal $(v_zmax0+{num(wall_sigma)})",
+        f"variable        dz equal $({spec.strain / n:.10g}*v_h0)",
+        # steps per move, rounded up to whole output intervals (the wall stops at its target)
+        f"variable        nmove equal $(ceil(v_dz/(v_rate*dt)/{count(spec.output_every)})*"
+        f"{count(spec.output_every)})",
+        "variable        ztop equal v_ztop0",
+        "variable        disp equal v_ztop0-v_ztop",
+        "variable        strain equal v_disp/v_h0",
+    )
+
+
 def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     """The compression in small strain steps, each relaxed before its state is sampled.
 
@@ -436,35 +477,16 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         raise ValueError("a quasi-static compression cannot resume from a checkpoint (its "
                          "increment loops do not restart mid-way); run the stage from scratch")
     qs = spec.quasistatic
-    c = scene.contact
     dt = scene.timestep("compression")
     n = int(count(qs.increments))
-    deck = Deck(
-        _header(
-            scene,
-            "compression",
-            f"Quasi-static loading-unloading cycle to strain {spec.strain:g} in {n} increments "
-            f"per leg, each moved at {num(spec.rate)} m/s and relaxed to KE per ring < "
-            f"{num(qs.ke_per_ring)} J; stress sampled in the relaxed states (v_relaxed = 1).",
-        )
+    deck = _protocol_deck(
+        scene, inp, "compression",
+        f"Quasi-static loading-unloading cycle to strain {spec.strain:g} in {n} increments "
+        f"per leg, each moved at {num(spec.rate)} m/s and relaxed to KE per ring < "
+        f"{num(qs.ke_per_ring)} J; stress sampled in the relaxed states (v_relaxed = 1).",
     )
-    _common(deck, scene, inp, restart=True)
-    fx.timestep_block(deck, dt)
     _protocol_measure(deck)
-    deck.add(
-        "Top wall: starts one wall sigma above the highest point (no first-step kick), moves\n"
-        f"down in {n} increments of dz = strain*h0/{n} and back up the same way; the bottom "
-        "wall stays at z = 0",
-        f"variable        rate equal {num(spec.rate)}",
-        f"variable        ztop0 equal $(v_zmax0+{num(c.wall_sigma)})",
-        f"variable        dz equal $({spec.strain / n:.10g}*v_h0)",
-        # steps per move, rounded up to whole output intervals (the wall stops at its target)
-        f"variable        nmove equal $(ceil(v_dz/(v_rate*dt)/{count(spec.output_every)})*"
-        f"{count(spec.output_every)})",
-        "variable        ztop equal v_ztop0",
-        "variable        disp equal v_ztop0-v_ztop",
-        "variable        strain equal v_disp/v_h0",
-    )
+    _qs_wall(deck, spec, scene.contact.wall_sigma, n)
     wall = _compression_walls(deck, scene, inp)
     deck.add(
         "Relaxed states: while the wall moves, or the rings still move, the wall force holds\n"
@@ -503,56 +525,22 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
     assert isinstance(spec, ShearSpec)
     if not inp.top_rings or not inp.bottom_rings:
         raise ValueError("shear needs top and bottom ring layers")
-    dt = scene.timestep("shear")
     axis = spec.direction
-    deck = Deck(
-        _header(
-            scene,
-            "shear",
-            f"Simple shear along {axis} to strain {spec.strain:g} and back at "
-            f"{num(spec.rate)} m/s; top and bottom ring layers held rigid.",
-        )
-    )
-    _common(deck, scene, inp, restart=True)
-    fx.timestep_block(deck, dt, resume=inp.resume is not None)
-    deck.add(
-        f"Layers held rigid: the {len(inp.top_rings)} top and {len(inp.bottom_rings)} bottom "
-        f"rings (centres in the top and bottom {spec.layer:g} of the centre-height span)",
-        "group           top molecule " + " ".join(map(str, inp.top_rings)),
-        "group           bottom molecule " + " ".join(map(str, inp.bottom_rings)),
-        "group           held union top bottom",
-        "group           mobile subtract all held",
-        "velocity        held set 0 0 0",
-    )
+    deck = _protocol_deck(scene, inp, "shear",
+                          f"Simple shear along {axis} to strain {spec.strain:g} and back at "
+                          f"{num(spec.rate)} m/s; top and bottom ring layers held rigid.")
+    _shear_layers(deck, spec, inp)
     _protocol_measure(deck, inp.resume)
     r = inp.resume.measured if inp.resume else None
-    vel = {"x": f"{num(spec.rate)} 0 0", "y": f"0 {num(spec.rate)} 0"}[axis]
-    back = {"x": f"{num(-spec.rate)} 0 0", "y": f"0 {num(-spec.rate)} 0"}[axis]
     deck.add(
         "Shear: the top layer translates at constant speed; strain = displacement / h0",
         f"variable        rate equal {num(spec.rate)}",
-        # steps per leg, rounded up to whole output intervals so the peak and the return
-        # to zero end an interval and no averaged row mixes the two legs
-        f"variable        nleg equal {count(r['steps_per_leg'])}" if r else
-        f"variable        nleg equal $(ceil({spec.strain:.10g}*v_h0/(v_rate*dt)/"
-        f"{count(spec.output_every)})*{count(spec.output_every)})",
+        _nleg(spec, r),
         "variable        s0 equal 0",
         "variable        disp equal v_rate*dt*(step-v_s0)",
         "variable        strain equal v_disp/v_h0",
     )
-    fx.gravity_block(deck, scene, group="mobile")
-    fx.floor_block(deck, scene)
-    fx.rigid_block(deck, scene, scene.dynamics.damping, scene.dynamics.seed + 3, group="mobile")
-    _ke_variable(deck, inp.n_rings - len(inp.top_rings) - len(inp.bottom_rings))
-    deck.add(
-        "Force of the sample on the top layer (pair forces only: gravity acts on 'mobile')",
-        f"compute         ftop top reduce sum f{axis} fz",
-        "variable        t equal time",
-        "variable        ftop equal c_ftop[1]",
-        "variable        fnorm equal c_ftop[2]",
-        "variable        stress equal -v_ftop/v_area0  # stress needed to drive the top layer",
-        "variable        leg equal 1",
-    )
+    _shear_mobile(deck, scene, inp, axis)
     series, traj = _outputs(inp)
     fx.series_block(
         deck,
@@ -571,12 +559,52 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
             '"zmax0": ${zmax0}, "steps_per_leg": ${nleg}, "timestep": $(dt)}""" '
             "file protocol.json",
         )
+    vel = {"x": f"{num(spec.rate)} 0 0", "y": f"0 {num(spec.rate)} 0"}[axis]
     deck.add("Loading: the top layer moves", f"fix             drive top move linear {vel}")
     deck.add(*_leg_run("Loading", resume=r is not None))
     if inp.probe:
         deck.add("Probe for the max sustainable strain: no unloading",
                  'print           "PAMFLOW_DONE"')
         return deck
+    _shear_unload(deck, spec)
+    fx.finish_block(deck)
+    return deck
+
+
+def _shear_layers(deck: Deck, spec: ShearSpec, inp: StageInputs) -> None:
+    """The top and bottom ring layers, held rigid (at rest); the rest is 'mobile'."""
+    deck.add(
+        f"Layers held rigid: the {len(inp.top_rings)} top and {len(inp.bottom_rings)} bottom "
+        f"rings (centres in the top and bottom {spec.layer:g} of the centre-height span)",
+        "group           top molecule " + " ".join(map(str, inp.top_rings)),
+        "group           bottom molecule " + " ".join(map(str, inp.bottom_rings)),
+        "group           held union top bottom",
+        "group           mobile subtract all held",
+        "velocity        held set 0 0 0",
+    )
+
+
+def _shear_mobile(deck: Deck, scene: Scene, inp: StageInputs, axis: str) -> None:
+    """Gravity, floor and damped rigid-body motion of the mobile rings only, and the force
+    of the sample on the top layer (the measured stress)."""
+    fx.gravity_block(deck, scene, group="mobile")
+    fx.floor_block(deck, scene)
+    fx.rigid_block(deck, scene, scene.dynamics.damping, scene.dynamics.seed + 3, group="mobile")
+    _ke_variable(deck, inp.n_rings - len(inp.top_rings) - len(inp.bottom_rings))
+    deck.add(
+        "Force of the sample on the top layer (pair forces only: gravity acts on 'mobile')",
+        f"compute         ftop top reduce sum f{axis} fz",
+        "variable        t equal time",
+        "variable        ftop equal c_ftop[1]",
+        "variable        fnorm equal c_ftop[2]",
+        "variable        stress equal -v_ftop/v_area0  # stress needed to drive the top layer",
+        "variable        leg equal 1",
+    )
+
+
+def _shear_unload(deck: Deck, spec: ShearSpec) -> None:
+    """Unloading: the top layer back to the start at the same speed."""
+    back = {"x": f"{num(-spec.rate)} 0 0", "y": f"0 {num(-spec.rate)} 0"}[spec.direction]
     deck.add(
         "Unloading: back to the start at the same speed (absolute steps: the same numbers\n"
         "whether the run went through or was resumed from a checkpoint)",
@@ -588,8 +616,6 @@ def shear_deck(scene: Scene, inp: StageInputs) -> Deck:
         "variable        leg equal -1",
         "run             $(2*v_nleg) upto",
     )
-    fx.finish_block(deck)
-    return deck
 
 
 def actuation_steps(scene: Scene) -> int:
