@@ -143,6 +143,27 @@ def _ke_variable(deck: Deck, n_rings: int) -> None:
     )
 
 
+def _settle_dynamics(deck: Deck, scene: Scene, inp: StageInputs, stage: str,
+                     seed: int) -> str | None:
+    """A settle's forces and damped rigid-body motion of all rings (equilibrate and charge
+    alike); returns the floor fix's name, None without a floor."""
+    fx.gravity_block(deck, scene)
+    wall = fx.floor_block(deck, scene)
+    fx.rigid_block(deck, scene, scene.settle.damping, seed)
+    _ke_variable(deck, inp.n_rings)
+    fx.timestep_block(deck, scene.timestep(stage), resume=inp.resume is not None)
+    return wall
+
+
+def _settle_outputs(deck: Deck, scene: Scene, inp: StageInputs, stage: str,
+                    names: list[str]) -> None:
+    """A settle's series (ten rows per check), health checks and trajectory."""
+    series, traj = _outputs(inp)
+    fx.series_block(deck, scene.settle.check_every // 10 or 1, names, series)
+    fx.health_block(deck, scene, scene.settle.check_every // 10 or 1, scene.timestep(stage))
+    fx.trajectory_block(deck, scene.settle.dump_every, traj)
+
+
 def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
     deck = Deck(
         _header(
@@ -153,11 +174,7 @@ def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
         )
     )
     _common(deck, scene, inp, restart=False, coulomb=False)
-    fx.gravity_block(deck, scene)
-    wall = fx.floor_block(deck, scene)
-    fx.rigid_block(deck, scene, scene.settle.damping, scene.dynamics.seed)
-    _ke_variable(deck, inp.n_rings)
-    fx.timestep_block(deck, scene.timestep("equilibrate"), resume=inp.resume is not None)
+    wall = _settle_dynamics(deck, scene, inp, "equilibrate", scene.dynamics.seed)
     deck.add(
         "Sample extent, for the series",
         "variable        zmax equal bound(all,zmax)",
@@ -172,11 +189,7 @@ def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
     )
     if wall:
         names.append(f"f_{wall}[1]")
-    series, traj = _outputs(inp)
-    fx.series_block(deck, scene.settle.check_every // 10 or 1, names, series)
-    fx.health_block(deck, scene, scene.settle.check_every // 10 or 1,
-                    scene.timestep("equilibrate"))
-    fx.trajectory_block(deck, scene.settle.dump_every, traj)
+    _settle_outputs(deck, scene, inp, "equilibrate", names)
     _settle_loop(deck, scene, inp, scene.settle.min_steps, scene.settle.max_steps, "Settle")
     fx.finish_block(deck)
     return deck
@@ -217,11 +230,7 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
     )
     _common(deck, scene, inp, restart=True)
     _charges(deck, scene, inp)
-    fx.gravity_block(deck, scene)
-    wall = fx.floor_block(deck, scene)
-    fx.rigid_block(deck, scene, scene.settle.damping, scene.dynamics.seed + 1)
-    _ke_variable(deck, inp.n_rings)
-    fx.timestep_block(deck, scene.timestep("charge"), resume=inp.resume is not None)
+    wall = _settle_dynamics(deck, scene, inp, "charge", scene.dynamics.seed + 1)
     deck.add(
         "Sample extent, for the series",
         "variable        zmax equal bound(all,zmax)",
@@ -231,10 +240,7 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
         "variable        pe equal c_epot",
     )
     names = ["v_t", "v_ke_ring", "v_zmin", "v_zmax", "v_pe"] + ([f"f_{wall}[1]"] if wall else [])
-    series, traj = _outputs(inp)
-    fx.series_block(deck, scene.settle.check_every // 10 or 1, names, series)
-    fx.health_block(deck, scene, scene.settle.check_every // 10 or 1, scene.timestep("charge"))
-    fx.trajectory_block(deck, scene.settle.dump_every, traj)
+    _settle_outputs(deck, scene, inp, "charge", names)
     _settle_loop(deck, scene, inp, scene.charging.steps, scene.charging.max_steps, "Relax")
     fx.finish_block(deck)
     return deck
