@@ -8,6 +8,8 @@ from __future__ import annotations
 import logging
 import sys
 import traceback
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -31,31 +33,34 @@ def _setup_logging(logfile: str | None) -> None:
     )
 
 
-def _run(smk: Any, job) -> None:  # type: ignore[no-untyped-def]
+@contextmanager
+def _job(smk: Any, log_unexpected: bool = True) -> Iterator[None]:
+    """A job's body, logged to the rule's log: a PamflowError is the user's to fix, so it is
+    logged and the job exits 1 without a traceback; anything else propagates (logged with
+    its traceback if `log_unexpected`)."""
     _setup_logging(smk.log[0] if smk.log else None)
     try:
-        scene = scene_named(smk.config, smk.wildcards.scene)
-        job(scene, smk)
+        yield
     except PamflowError as exc:
         log.error("%s", exc)
         raise SystemExit(1) from None
     except Exception:
-        log.error("unexpected failure:\n%s", traceback.format_exc())
+        if log_unexpected:
+            log.error("unexpected failure:\n%s", traceback.format_exc())
         raise
+
+
+def _run(smk: Any, job) -> None:  # type: ignore[no-untyped-def]
+    with _job(smk):
+        scene = scene_named(smk.config, smk.wildcards.scene)
+        job(scene, smk)
 
 
 def _run_view(smk: Any, job) -> None:  # type: ignore[no-untyped-def]
     """A stage job: its scene is the stage view the rule hands it as params (the same value
     Snakemake's rerun trigger compares), not a new read of the config."""
-    _setup_logging(smk.log[0] if smk.log else None)
-    try:
+    with _job(smk):
         job(scene_from_params(smk.params.scene), smk)
-    except PamflowError as exc:
-        log.error("%s", exc)
-        raise SystemExit(1) from None
-    except Exception:
-        log.error("unexpected failure:\n%s", traceback.format_exc())
-        raise
 
 
 def lattice_job(smk: Any) -> None:
@@ -151,8 +156,7 @@ def figure_job(smk: Any) -> None:
     """Per-scene figures (protocol curve, snapshots) and the composites (figure2, figure3)."""
     from pamflow import figures
 
-    _setup_logging(smk.log[0] if smk.log else None)
-    try:
+    with _job(smk, log_unexpected=False):
         kind = smk.params.kind
         out = Path(smk.output[0])
         out.parent.mkdir(parents=True, exist_ok=True)
@@ -167,9 +171,6 @@ def figure_job(smk: Any) -> None:
             figures.snapshots_figure(scene, smk.wildcards.protocol, Path(smk.input.traj),
                                      Path(smk.input.thermo), Path(smk.input.data), out)
         log.info("wrote %s", out)
-    except PamflowError as exc:
-        log.error("%s", exc)
-        raise SystemExit(1) from None
 
 
 def tables_job(smk: Any) -> None:
@@ -199,8 +200,7 @@ def study_job(smk: Any) -> None:
     from pamflow.analysis.study import drag_table, preset_table, study_table
     from pamflow.plots.study import plot_drag, plot_error_vs_time, plot_pareto
 
-    _setup_logging(smk.log[0] if smk.log else None)
-    try:
+    with _job(smk, log_unexpected=False):
         results = Path(smk.output.settings).parent.parent
         table = study_table(smk.params.plan["points"], results, smk.params.plan["protocol"])
         table.to_csv(smk.output.settings, index=False)
@@ -212,9 +212,6 @@ def study_job(smk: Any) -> None:
         plot_drag(table, drag, Path(smk.output.drag_plot))
         log.info("study: %d settings in %d runs -> %s", len(table), table["run"].nunique(),
                  Path(smk.output.settings).parent)
-    except PamflowError as exc:
-        log.error("%s", exc)
-        raise SystemExit(1) from None
 
 
 def convergence_job(smk: Any) -> None:
