@@ -125,6 +125,70 @@ def _cell_indices(cells, boxes, trim, a: float, sites: np.ndarray) -> np.ndarray
     return np.concatenate(blocks)
 
 
+def _edge_length(net: Net, R: float, d: float, Rm: float, edge_length: float | None) -> float:
+    """The edge length: the clearance-maximising one, or the one given; refused if the
+    rings could not catenate or their tubes would overlap."""
+    if edge_length is None:
+        ratio, c = best_edge_ratio(net)
+        if c * Rm <= d:
+            limit = max_d_over_R(net)
+            raise GeometryError(
+                f"d/R = {d / R:.4g} exceeds the {net.name} limit {limit:.4g}: tubes of "
+                f"thickness d = {d:.4g} m would overlap (best centreline clearance "
+                f"{c:.4f} Rm = {c * Rm:.4g} m at L = {ratio:.4f} Rm)"
+            )
+        return ratio * Rm
+    L = float(edge_length)
+    if not (np.isfinite(L) and 0.0 < L < 2.0 * Rm):
+        raise GeometryError(
+            f"edge length L = {L:.4g} m must lie in (0, 2 Rm) = (0, {2 * Rm:.4g} m) for "
+            f"rings of centreline radius Rm = {Rm:.4g} m to catenate"
+        )
+    c = net_clearance(net, L / Rm)
+    if c * Rm <= d:
+        raise GeometryError(
+            f"tubes overlap: at L = {L:.4g} m (L/Rm = {L / Rm:.4f}) the {net.name} "
+            f"centreline clearance is {c * Rm:.4g} m = {c:.4f} Rm <= d = {d:.4g} m; "
+            f"the best spacing for {net.name} is L/Rm = {best_edge_ratio(net)[0]:.4f}"
+        )
+    return L
+
+
+def _trim_box(trim: tuple[Sequence[float], Sequence[float]] | None
+              ) -> tuple[np.ndarray, np.ndarray] | None:
+    """The trim box as two float 3-vectors, checked (finite, hi > lo)."""
+    if trim is None:
+        return None
+    try:
+        lo = np.asarray(trim[0], dtype=float).reshape(3)
+        hi = np.asarray(trim[1], dtype=float).reshape(3)
+    except (TypeError, ValueError, IndexError) as exc:
+        raise GeometryError(f"trim is ((x0, y0, z0), (x1, y1, z1)) in m, got {trim!r}") from exc
+    if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi)) and np.all(hi > lo)):
+        raise GeometryError(f"trim box needs finite hi > lo, got lo = {lo}, hi = {hi}")
+    return lo, hi
+
+
+def _sites(net: Net, cell_idx: np.ndarray, a: float,
+           trim: tuple[np.ndarray, np.ndarray] | None) -> tuple[np.ndarray, np.ndarray]:
+    """Ring centres (m) and normals on the given cells: each site once (overlapping boxes
+    share cells), in first-occurrence order, only those in the trim box if any."""
+    k = len(net.sites)
+    frac = (cell_idx[:, None, :] + net.sites[None, :, :]).reshape(-1, 3)
+    site_of = np.tile(np.arange(k), len(cell_idx))
+    # deduplicate overlapping boxes, keeping first-occurrence order
+    _, first = np.unique(np.round(frac * 1e6).astype(np.int64), axis=0, return_index=True)
+    first = np.sort(first)
+    centres = frac[first] * a
+    normals = np.array(net.normals[site_of[first]])
+    if trim is not None:
+        lo, hi = trim
+        tol = 1e-9 * a
+        inside = np.all((centres >= lo - tol) & (centres <= hi + tol), axis=1)
+        centres, normals = centres[inside], normals[inside]
+    return centres, normals
+
+
 def build_lattice(
     net: str | Net,
     R: float,
@@ -152,56 +216,10 @@ def build_lattice(
     net = get_net(net)
     _check_ring(R, d)
     R, d = float(R), float(d)
-    Rm = centreline_radius(R, d)
-    if edge_length is None:
-        ratio, c = best_edge_ratio(net)
-        L = ratio * Rm
-        if c * Rm <= d:
-            limit = max_d_over_R(net)
-            raise GeometryError(
-                f"d/R = {d / R:.4g} exceeds the {net.name} limit {limit:.4g}: tubes of "
-                f"thickness d = {d:.4g} m would overlap (best centreline clearance "
-                f"{c:.4f} Rm = {c * Rm:.4g} m at L = {ratio:.4f} Rm)"
-            )
-    else:
-        L = float(edge_length)
-        if not (np.isfinite(L) and 0.0 < L < 2.0 * Rm):
-            raise GeometryError(
-                f"edge length L = {L:.4g} m must lie in (0, 2 Rm) = (0, {2 * Rm:.4g} m) for "
-                f"rings of centreline radius Rm = {Rm:.4g} m to catenate"
-            )
-        c = net_clearance(net, L / Rm)
-        if c * Rm <= d:
-            raise GeometryError(
-                f"tubes overlap: at L = {L:.4g} m (L/Rm = {L / Rm:.4f}) the {net.name} "
-                f"centreline clearance is {c * Rm:.4g} m = {c:.4f} Rm <= d = {d:.4g} m; "
-                f"the best spacing for {net.name} is L/Rm = {best_edge_ratio(net)[0]:.4f}"
-            )
+    L = _edge_length(net, R, d, centreline_radius(R, d), edge_length)
     a = L / net.edge_factor
-    if trim is not None:
-        try:
-            lo = np.asarray(trim[0], dtype=float).reshape(3)
-            hi = np.asarray(trim[1], dtype=float).reshape(3)
-        except (TypeError, ValueError, IndexError) as exc:
-            raise GeometryError(f"trim is ((x0, y0, z0), (x1, y1, z1)) in m, got {trim!r}") from exc
-        if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi)) and np.all(hi > lo)):
-            raise GeometryError(f"trim box needs finite hi > lo, got lo = {lo}, hi = {hi}")
-        trim = (lo, hi)
-
-    cell_idx = _cell_indices(cells, boxes, trim, a, net.sites)
-    k = len(net.sites)
-    frac = (cell_idx[:, None, :] + net.sites[None, :, :]).reshape(-1, 3)
-    site_of = np.tile(np.arange(k), len(cell_idx))
-    # deduplicate overlapping boxes, keeping first-occurrence order
-    _, first = np.unique(np.round(frac * 1e6).astype(np.int64), axis=0, return_index=True)
-    first = np.sort(first)
-    centres = frac[first] * a
-    normals = np.array(net.normals[site_of[first]])
-    if trim is not None:
-        lo, hi = trim
-        tol = 1e-9 * a
-        inside = np.all((centres >= lo - tol) & (centres <= hi + tol), axis=1)
-        centres, normals = centres[inside], normals[inside]
+    box = _trim_box(trim)
+    centres, normals = _sites(net, _cell_indices(cells, boxes, box, a, net.sites), a, box)
 
     edges = net_edges(centres, normals, L)
     # Removing a ring with no link changes no other ring's degree, so one pass is final.
