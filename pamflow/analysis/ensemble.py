@@ -37,6 +37,7 @@ import inspect
 import warnings
 import zlib
 from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -325,67 +326,23 @@ def stiffening_table(moduli: pd.DataFrame, pairs: Mapping[str, Mapping[str, str]
     _check_common(confidence, n_resamples, min_n_ci)
     _require(moduli, ("scene", "protocol", "catenation_intact", "modulus_r2", "modulus_MPa"),
              "moduli table")
-    table = moduli[moduli["protocol"] == protocol]
-    intact_all = _intact(table["catenation_intact"])
-    poor_all = _poor_fit(table["modulus_r2"], r2_min)
-    modulus_all = pd.to_numeric(table["modulus_MPa"], errors="coerce").to_numpy(dtype=float)
-    scenes = table["scene"].to_numpy()
-
-    def sample(scene: str) -> tuple[np.ndarray, int, int, float]:
-        rows = scenes == scene
-        if not rows.any():
-            raise AnalysisError(f"figure-3 pair names scene '{scene}', which has no "
-                                f"{protocol} rows in the moduli table")
-        use = rows & intact_all & (~poor_all if exclude_poor_fit else True)
-        x = modulus_all[use]
-        paper = float("nan")
-        if "paper_modulus_MPa" in table.columns:
-            paper = float(pd.to_numeric(table["paper_modulus_MPa"][rows], errors="coerce")
-                          .iloc[0])
-        return (np.sort(x[np.isfinite(x)]), int((rows & ~intact_all).sum()),
-                int((rows & intact_all & poor_all).sum()), paper)
-
+    table = _PairTable.of(moduli[moduli["protocol"] == protocol], r2_min)
     out = []
     for topology, pair in pairs.items():
         un_scene, ch_scene = pair["uncharged"], pair["charged"]
-        un, un_broken, un_poor, un_paper = sample(un_scene)
-        ch, ch_broken, ch_poor, ch_paper = sample(ch_scene)
+        un, un_broken, un_poor, un_paper = table.sample(un_scene, protocol, exclude_poor_fit)
+        ch, ch_broken, ch_poor, ch_paper = table.sample(ch_scene, protocol, exclude_poor_fit)
         un_stats = _mean_stats(un, confidence, n_resamples, min_n_ci,
                                _generator(seed, un_scene, protocol, "modulus_MPa"))
         ch_stats = _mean_stats(ch, confidence, n_resamples, min_n_ci,
                                _generator(seed, ch_scene, protocol, "modulus_MPa"))
-        notes = []
         with np.errstate(divide="ignore", invalid="ignore"):
             ratio = float(ch_stats["mean"] / un_stats["mean"]) if un.size and ch.size \
                 else float("nan")
-        low = high = float("nan")
-        method = ""
-        n_min = min(un.size, ch.size)
-        if n_min == 0:
-            notes.append("no intact replicas of "
-                         + " and ".join(s for s, x in ((un_scene, un), (ch_scene, ch))
-                                        if not x.size))
-        elif n_min < min_n_ci:
-            notes.append(f"too few replicas for a CI (uncharged n={un.size}, charged "
-                         f"n={ch.size}; need {min_n_ci} each)")
-        else:
-            method = _method(n_min)
-            if np.all(un == un[0]) and np.all(ch == ch[0]):
-                low = high = ratio
-                method = "constant"
-            else:
-                low, high, method = _bootstrap(
-                    (ch, un), _ratio_of_means, method, confidence, n_resamples,
-                    _generator(seed, "ratio", topology, ch_scene, un_scene, protocol))
-        if un.size and un_stats["mean"] <= 0:
-            notes.append("uncharged mean modulus <= 0: the ratio is not a stiffening factor")
-        elif np.isfinite(un_stats["ci_low"]) and un_stats["ci_low"] <= 0:
-            notes.append("uncharged modulus CI spans 0: the ratio is unbounded")
-        if np.isfinite(ch_stats["ci_low"]) and ch_stats["ci_low"] <= 0 <= ch_stats["ci_high"]:
-            notes.append("charged modulus CI spans 0")
-        for what, broken in (("uncharged", un_broken), ("charged", ch_broken)):
-            if broken:
-                notes.append(f"{broken} broken-catenation {what} replica(s) left out")
+        low, high, method, notes = _ratio_ci(
+            un, ch, ratio, (un_scene, ch_scene), confidence, n_resamples, min_n_ci,
+            _generator(seed, "ratio", topology, ch_scene, un_scene, protocol))
+        notes += _modulus_notes(un, un_stats, ch_stats, un_broken, ch_broken)
         ratio_ok = bool(np.isfinite(low) and np.isfinite(high) and (low > 1 or high < 1))
         uncharged_positive = bool(np.isfinite(un_stats["ci_low"]) and un_stats["ci_low"] > 0)
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -409,6 +366,83 @@ def stiffening_table(moduli: pd.DataFrame, pairs: Mapping[str, Mapping[str, str]
             "note": "; ".join(notes),
         })
     return pd.DataFrame(out, columns=STIFFENING_COLUMNS)
+
+
+@dataclass(frozen=True)
+class _PairTable:
+    """The protocol's rows of the moduli table, as arrays a pair's samples are cut from."""
+
+    table: pd.DataFrame
+    scenes: np.ndarray
+    intact: np.ndarray
+    poor: np.ndarray
+    modulus: np.ndarray
+
+    @classmethod
+    def of(cls, table: pd.DataFrame, r2_min: float) -> _PairTable:
+        return cls(table, table["scene"].to_numpy(), _intact(table["catenation_intact"]),
+                   _poor_fit(table["modulus_r2"], r2_min),
+                   pd.to_numeric(table["modulus_MPa"], errors="coerce").to_numpy(dtype=float))
+
+    def sample(self, scene: str, protocol: str, exclude_poor_fit: bool
+               ) -> tuple[np.ndarray, int, int, float]:
+        """A scene's finite moduli of intact replicas (sorted), its broken and poor-fit
+        counts and its paper modulus (NaN if none)."""
+        rows = self.scenes == scene
+        if not rows.any():
+            raise AnalysisError(f"figure-3 pair names scene '{scene}', which has no "
+                                f"{protocol} rows in the moduli table")
+        use = rows & self.intact & (~self.poor if exclude_poor_fit else True)
+        x = self.modulus[use]
+        paper = float("nan")
+        if "paper_modulus_MPa" in self.table.columns:
+            paper = float(pd.to_numeric(self.table["paper_modulus_MPa"][rows], errors="coerce")
+                          .iloc[0])
+        return (np.sort(x[np.isfinite(x)]), int((rows & ~self.intact).sum()),
+                int((rows & self.intact & self.poor).sum()), paper)
+
+
+def _ratio_ci(un: np.ndarray, ch: np.ndarray, ratio: float, names: tuple[str, str],
+              confidence: float, n_resamples: int, min_n_ci: int, rng: np.random.Generator
+              ) -> tuple[float, float, str, list[str]]:
+    """The bootstrap CI of the ratio of means (low, high, method), or NaNs and a note on
+    why there is none (too few replicas)."""
+    low = high = float("nan")
+    method = ""
+    notes = []
+    n_min = min(un.size, ch.size)
+    if n_min == 0:
+        notes.append("no intact replicas of "
+                     + " and ".join(s for s, x in zip(names, (un, ch), strict=True)
+                                    if not x.size))
+    elif n_min < min_n_ci:
+        notes.append(f"too few replicas for a CI (uncharged n={un.size}, charged "
+                     f"n={ch.size}; need {min_n_ci} each)")
+    else:
+        method = _method(n_min)
+        if np.all(un == un[0]) and np.all(ch == ch[0]):
+            low = high = ratio
+            method = "constant"
+        else:
+            low, high, method = _bootstrap(
+                (ch, un), _ratio_of_means, method, confidence, n_resamples, rng)
+    return low, high, method, notes
+
+
+def _modulus_notes(un: np.ndarray, un_stats: Mapping[str, float],
+                   ch_stats: Mapping[str, float], un_broken: int, ch_broken: int) -> list[str]:
+    """Why the two means make the ratio no plain stiffening factor, and what was left out."""
+    notes = []
+    if un.size and un_stats["mean"] <= 0:
+        notes.append("uncharged mean modulus <= 0: the ratio is not a stiffening factor")
+    elif np.isfinite(un_stats["ci_low"]) and un_stats["ci_low"] <= 0:
+        notes.append("uncharged modulus CI spans 0: the ratio is unbounded")
+    if np.isfinite(ch_stats["ci_low"]) and ch_stats["ci_low"] <= 0 <= ch_stats["ci_high"]:
+        notes.append("charged modulus CI spans 0")
+    for what, broken in (("uncharged", un_broken), ("charged", ch_broken)):
+        if broken:
+            notes.append(f"{broken} broken-catenation {what} replica(s) left out")
+    return notes
 
 
 # --- 3. ensemble mean curve -------------------------------------------------------------
