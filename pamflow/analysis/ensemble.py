@@ -497,7 +497,19 @@ def ensemble_curve(curves: Mapping[str, pd.DataFrame] | Iterable[pd.DataFrame],
     tables = list(curves.values()) if isinstance(curves, Mapping) else list(curves)
     if not tables:
         raise AnalysisError("ensemble_curve needs at least one replica curve")
-    paths = {LOADING: [], UNLOADING: []}
+    paths = _replica_paths(tables)
+    grid = _common_grid(paths, n_points, grid)
+    parts = []
+    for name, branch in paths.items():
+        part = _branch_band(name, branch, grid)
+        parts.append(part if name == LOADING else part.iloc[::-1])
+    return pd.concat(parts, ignore_index=True)
+
+
+def _replica_paths(tables: list[pd.DataFrame]
+                   ) -> dict[str, list[tuple[np.ndarray, np.ndarray]]]:
+    """Each replica's loading and unloading path (see _branch_path), its table checked."""
+    paths: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {LOADING: [], UNLOADING: []}
     for i, curve in enumerate(tables):
         _require(curve, ("strain", "stress_Pa", "branch"), f"replica curve {i}")
         for column in ("strain", "stress_Pa"):
@@ -508,7 +520,12 @@ def ensemble_curve(curves: Mapping[str, pd.DataFrame] | Iterable[pd.DataFrame],
             raise AnalysisError(f"replica curve {i} has no loading rows")
         for name in paths:
             paths[name].append(_branch_path(curve, name))
+    return paths
 
+
+def _common_grid(paths: Mapping[str, list[tuple[np.ndarray, np.ndarray]]], n_points: int,
+                 grid: Sequence[float] | np.ndarray | None) -> np.ndarray:
+    """The strain grid given, checked, or else `n_points` over every replica's range."""
     if grid is None:
         if int(n_points) < 2:
             raise AnalysisError(f"n_points must be at least 2, got {n_points!r}")
@@ -519,28 +536,30 @@ def ensemble_curve(curves: Mapping[str, pd.DataFrame] | Iterable[pd.DataFrame],
     if grid.ndim != 1 or grid.size == 0 or not np.isfinite(grid).all() \
             or np.any(np.diff(grid) <= 0):
         raise AnalysisError("grid must be a non-empty, finite, strictly increasing 1-D array")
+    return grid
 
-    parts = []
-    for name, branch in paths.items():
-        values = np.full((len(branch), grid.size), np.nan)
-        for i, (x, y) in enumerate(branch):
-            if x.size == 0:
-                continue
-            slack = _INCLUSIVE_RTOL * max(abs(x[0]), abs(x[-1]), 1e-300)
-            inside = (grid >= x[0] - slack) & (grid <= x[-1] + slack)
-            values[i, inside] = np.interp(grid[inside], x, y)
-        n = np.isfinite(values).sum(axis=0)
-        keep = n > 0
-        v, g, n = values[:, keep], grid[keep], n[keep]
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN columns are dropped
-            mean = np.nanmean(v, axis=0) if v.size else np.empty(0)
-            p16, p84 = (np.nanpercentile(v, [16, 84], axis=0) if v.size
-                        else (np.empty(0), np.empty(0)))
-        p16 = np.where(n >= 2, p16, np.nan)
-        p84 = np.where(n >= 2, p84, np.nan)
-        part = pd.DataFrame({"branch": name, "strain": g, "n": n.astype(int),
-                             "stress_mean_Pa": mean, "stress_p16_Pa": p16,
-                             "stress_p84_Pa": p84}, columns=CURVE_COLUMNS)
-        parts.append(part if name == LOADING else part.iloc[::-1])
-    return pd.concat(parts, ignore_index=True)
+
+def _branch_band(name: str, branch: list[tuple[np.ndarray, np.ndarray]], grid: np.ndarray
+                 ) -> pd.DataFrame:
+    """One branch's mean and 16-84 band on the grid, by rising strain; each replica counts
+    only inside its own strain range, and points no replica reaches are dropped."""
+    values = np.full((len(branch), grid.size), np.nan)
+    for i, (x, y) in enumerate(branch):
+        if x.size == 0:
+            continue
+        slack = _INCLUSIVE_RTOL * max(abs(x[0]), abs(x[-1]), 1e-300)
+        inside = (grid >= x[0] - slack) & (grid <= x[-1] + slack)
+        values[i, inside] = np.interp(grid[inside], x, y)
+    n = np.isfinite(values).sum(axis=0)
+    keep = n > 0
+    v, g, n = values[:, keep], grid[keep], n[keep]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN columns are dropped
+        mean = np.nanmean(v, axis=0) if v.size else np.empty(0)
+        p16, p84 = (np.nanpercentile(v, [16, 84], axis=0) if v.size
+                    else (np.empty(0), np.empty(0)))
+    p16 = np.where(n >= 2, p16, np.nan)
+    p84 = np.where(n >= 2, p84, np.nan)
+    return pd.DataFrame({"branch": name, "strain": g, "n": n.astype(int),
+                         "stress_mean_Pa": mean, "stress_p16_Pa": p16,
+                         "stress_p84_Pa": p84}, columns=CURVE_COLUMNS)
