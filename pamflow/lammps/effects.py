@@ -7,7 +7,7 @@ without a charge effect, no gravity fix without gravity, no walls outside a comp
 from __future__ import annotations
 
 from pamflow.lammps.deck import Deck, count, num
-from pamflow.scene import Scene
+from pamflow.scene import ChargeSpec, ContactSpec, Scene
 
 WALL_TABLE = "walls.table"
 WCA_SIGMA_FACTOR = 2.0 ** (-1.0 / 6.0)  # LJ sigma whose minimum sits at the contact sigma
@@ -52,15 +52,8 @@ def system_block(deck: Deck, source: str, restart: bool, n_points: int,
     )
 
 
-def contact_block(deck: Deck, scene: Scene, ring_extent: float, coulomb: bool,
-                  site_type: int = 0) -> None:
-    """Ring-ring contacts (and Coulomb once charges are on) between distinct rings only.
-
-    With charge sites (`site_type` > 0) the contacts act between the points' types and
-    Coulomb between sites only; `neighbor multi` then bins each type by its own cutoff, so
-    the points do not pay for the Coulomb cutoff."""
-    c = scene.contact
-    charge = scene.charge if coulomb else None
+def _contact_law(c: ContactSpec) -> tuple[str, str, str]:
+    """The contact law as LAMMPS pair style, coefficients and a note for the reader."""
     if c.law == "wca":
         pair_contact = f"lj/cut {num(c.sigma)}"
         coeff = f"{num(c.epsilon)} {num(c.sigma * WCA_SIGMA_FACTOR)}"
@@ -75,7 +68,19 @@ def contact_block(deck: Deck, scene: Scene, ring_extent: float, coulomb: bool,
             "contact law eq1 (the paper's Eq. 1): eps*(s/r)^12 for r < s, unshifted; "
             "the force jumps by 12 eps/s at r = s"
         )
-    skin = scene.dynamics.neighbor_skin
+    return pair_contact, coeff, law_note
+
+
+def contact_block(deck: Deck, scene: Scene, ring_extent: float, coulomb: bool,
+                  site_type: int = 0) -> None:
+    """Ring-ring contacts (and Coulomb once charges are on) between distinct rings only.
+
+    With charge sites (`site_type` > 0) the contacts act between the points' types and
+    Coulomb between sites only; `neighbor multi` then bins each type by its own cutoff, so
+    the points do not pay for the Coulomb cutoff."""
+    c = scene.contact
+    charge = scene.charge if coulomb else None
+    pair_contact, coeff, law_note = _contact_law(c)
     style = pair_contact.split()[0]
     points = f"1*{site_type - 1}"  # the points' atom types, when there are sites
     if charge is None:  # (a reserved site type has no atoms yet: * * covers it harmlessly)
@@ -110,6 +115,14 @@ def contact_block(deck: Deck, scene: Scene, ring_extent: float, coulomb: bool,
             f"rings, cut at {num(charge.cutoff)} m (the paper's model)",
             *lines,
         )
+    _neighbours(deck, scene, ring_extent, charge, site_type)
+
+
+def _neighbours(deck: Deck, scene: Scene, ring_extent: float, charge: ChargeSpec | None,
+                site_type: int) -> None:
+    """Neighbour lists without intra-ring pairs, and ghosts out to the full ring extent."""
+    c = scene.contact
+    skin = scene.dynamics.neighbor_skin
     # Rigid bodies need ghost atoms out to the full ring extent, or LAMMPS stops with
     # "Rigid body extent > ghost atom cutoff".
     ghost = ring_extent + max(c.sigma, charge.cutoff if charge else 0.0) + skin
