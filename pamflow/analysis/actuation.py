@@ -142,6 +142,54 @@ def _tail_movement(time: np.ndarray, values: np.ndarray, tail: float) -> float:
     return float(window.max() - window.min())
 
 
+def _check_time_options(fraction: float, min_relative_change: float, tail: float) -> None:
+    """Refuse options that make no actuation time (see actuation_times)."""
+    if not (math.isfinite(fraction) and 0.0 < fraction < 1.0):
+        raise AnalysisError(f"fraction must be strictly between 0 and 1, got {fraction!r}")
+    if not (math.isfinite(min_relative_change) and min_relative_change >= 0.0):
+        raise AnalysisError(
+            f"min_relative_change must be a finite number >= 0, got {min_relative_change!r}"
+        )
+    if not (math.isfinite(tail) and 0.0 < tail <= 1.0):
+        raise AnalysisError(f"tail must be in (0, 1], got {tail!r}")
+
+
+def _metric_time(name: str, time: np.ndarray, values: np.ndarray, fraction: float,
+                 min_relative_change: float, tail: float) -> dict:
+    """One metric's row of actuation_times: its change, actuation time and settling."""
+    initial, final = float(values[0]), float(values[-1])
+    change = final - initial
+    if change == 0.0:
+        relative = 0.0
+    elif initial != 0.0:
+        relative = change / abs(initial)
+    else:
+        relative = float("nan")
+    movement = _tail_movement(time, values, tail)
+    settled = bool(movement < _SETTLED_SHARE * abs(change) or movement == 0.0)
+
+    notes = []
+    if change == 0.0 or abs(relative) < min_relative_change:
+        t_act = float("nan")
+        notes.append(f"change below {_short(min_relative_change)} relative: no actuation time")
+    else:
+        t_act = _crossing_time(time, values, fraction * abs(change))
+        if not math.isfinite(relative):
+            notes.append("initial value is 0: relative change undefined")
+    if not settled:
+        notes.append("still changing at the end of the run")
+    return {
+        "metric": name,
+        "initial": initial,
+        "final": final,
+        "change": change,
+        "relative_change": relative,
+        "t_actuation_s": t_act,
+        "settled": settled,
+        "note": "; ".join(notes),
+    }
+
+
 def actuation_times(
     metrics: pd.DataFrame,
     fraction: float = 0.9,
@@ -158,14 +206,7 @@ def actuation_times(
     True when, over the last ``tail`` share of the run's duration, the metric moves by less
     than 5 % of |change|. ``note`` is empty, or says why the time is missing or doubtful.
     """
-    if not (math.isfinite(fraction) and 0.0 < fraction < 1.0):
-        raise AnalysisError(f"fraction must be strictly between 0 and 1, got {fraction!r}")
-    if not (math.isfinite(min_relative_change) and min_relative_change >= 0.0):
-        raise AnalysisError(
-            f"min_relative_change must be a finite number >= 0, got {min_relative_change!r}"
-        )
-    if not (math.isfinite(tail) and 0.0 < tail <= 1.0):
-        raise AnalysisError(f"tail must be in (0, 1], got {tail!r}")
+    _check_time_options(fraction, min_relative_change, tail)
     _require_columns(metrics, ("time_s",), "metrics table")
     names = [str(c) for c in metrics.columns if c != "time_s"]
     if not names:
@@ -175,42 +216,8 @@ def actuation_times(
     time = _finite_column(metrics, "time_s", "metrics table")
     _check_time(time, "metrics table")
 
-    rows = []
-    for name in names:
-        values = _finite_column(metrics, name, "metrics table")
-        initial, final = float(values[0]), float(values[-1])
-        change = final - initial
-        if change == 0.0:
-            relative = 0.0
-        elif initial != 0.0:
-            relative = change / abs(initial)
-        else:
-            relative = float("nan")
-        movement = _tail_movement(time, values, tail)
-        settled = bool(movement < _SETTLED_SHARE * abs(change) or movement == 0.0)
-
-        notes = []
-        if change == 0.0 or abs(relative) < min_relative_change:
-            t_act = float("nan")
-            notes.append(f"change below {_short(min_relative_change)} relative: no actuation time")
-        else:
-            t_act = _crossing_time(time, values, fraction * abs(change))
-            if not math.isfinite(relative):
-                notes.append("initial value is 0: relative change undefined")
-        if not settled:
-            notes.append("still changing at the end of the run")
-        rows.append(
-            {
-                "metric": name,
-                "initial": initial,
-                "final": final,
-                "change": change,
-                "relative_change": relative,
-                "t_actuation_s": t_act,
-                "settled": settled,
-                "note": "; ".join(notes),
-            }
-        )
+    rows = [_metric_time(name, time, _finite_column(metrics, name, "metrics table"), fraction,
+                         min_relative_change, tail) for name in names]
     out = pd.DataFrame(rows, columns=list(_TIMES_COLUMNS))
     out["settled"] = out["settled"].astype(bool)
     return out
