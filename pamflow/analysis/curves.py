@@ -72,15 +72,34 @@ def stress_strain(thermo: pd.DataFrame) -> pd.DataFrame:
     if len(thermo) == 0:
         raise AnalysisError("thermo table has no rows")
     if RELAXED in thermo.columns:
-        flag = pd.to_numeric(thermo[RELAXED], errors="coerce").to_numpy(dtype=float)
-        keep = flag == 1.0
-        keep[0] = True
-        if keep.sum() < 2:
-            raise AnalysisError("quasi-static thermo table has no relaxed rows (column "
-                                f"'{RELAXED}' is never 1)")
-        thermo = thermo[keep].reset_index(drop=True)
-
+        thermo = _relaxed_rows(thermo)
     steps = thermo["step"].to_numpy()
+    numeric = _finite_columns(thermo, steps)
+    leg = numeric["leg"]
+    _check_one_cycle(leg, steps)
+    return pd.DataFrame(
+        {
+            "strain": numeric["strain"],
+            "stress_Pa": numeric["stress_Pa"],
+            "branch": np.where(leg > 0, LOADING, UNLOADING),
+            "time_s": numeric["time_s"],
+        }
+    )
+
+
+def _relaxed_rows(thermo: pd.DataFrame) -> pd.DataFrame:
+    """A quasi-static table's start row and relaxed rows: the others hold drag and inertia."""
+    flag = pd.to_numeric(thermo[RELAXED], errors="coerce").to_numpy(dtype=float)
+    keep = flag == 1.0
+    keep[0] = True
+    if keep.sum() < 2:
+        raise AnalysisError("quasi-static thermo table has no relaxed rows (column "
+                            f"'{RELAXED}' is never 1)")
+    return thermo[keep].reset_index(drop=True)
+
+
+def _finite_columns(thermo: pd.DataFrame, steps: np.ndarray) -> dict[str, np.ndarray]:
+    """The curve's columns as floats; a non-finite value is refused, named by its step."""
     numeric: dict[str, np.ndarray] = {}
     for column, label in (
         ("stress_Pa", "stress"),
@@ -94,8 +113,11 @@ def stress_strain(thermo: pd.DataFrame) -> pd.DataFrame:
             i = int(np.argmax(bad))
             raise AnalysisError(f"non-finite {label} at step {steps[i]} (row {i})")
         numeric[column] = values
+    return numeric
 
-    leg = numeric["leg"]
+
+def _check_one_cycle(leg: np.ndarray, steps: np.ndarray) -> None:
+    """Refuse leg codes other than one loading leg then at most one unloading leg."""
     unknown = ~np.isin(leg, (1.0, -1.0))
     if unknown.any():
         i = int(np.argmax(unknown))
@@ -110,15 +132,6 @@ def stress_strain(thermo: pd.DataFrame) -> pd.DataFrame:
         raise AnalysisError(
             f"leg returns to loading at step {steps[i]}; only one load-unload cycle is supported"
         )
-
-    return pd.DataFrame(
-        {
-            "strain": numeric["strain"],
-            "stress_Pa": numeric["stress_Pa"],
-            "branch": np.where(leg > 0, LOADING, UNLOADING),
-            "time_s": numeric["time_s"],
-        }
-    )
 
 
 def _branch(curve: pd.DataFrame, name: str) -> tuple[np.ndarray, np.ndarray]:
