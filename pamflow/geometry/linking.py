@@ -103,6 +103,16 @@ def _ring_polylines(centres: np.ndarray, normals: np.ndarray, Rm: np.ndarray, n:
     return np.einsum("nij,kj->nki", frames, local) * Rm[:, None, None] + centres[:, None, :]
 
 
+def _pairs_to_check(centres: np.ndarray, edges: np.ndarray, reach: float
+                    ) -> tuple[set[tuple[int, int]], list[tuple[int, int]]]:
+    """The edges as (i < j) pairs, and every pair to check: the edges and all pairs of
+    centres within `reach`, sorted."""
+    edges = np.asarray(edges, dtype=int).reshape(-1, 2)
+    edge_set = {(int(min(i, j)), int(max(i, j))) for i, j in edges}
+    near = cKDTree(centres).query_pairs(float(reach)) if len(centres) > 1 else set()
+    return edge_set, sorted(near | edge_set)
+
+
 def linking_matrix_check(
     centres: np.ndarray,
     normals: np.ndarray,
@@ -131,10 +141,7 @@ def linking_matrix_check(
     normals = np.asarray(normals, dtype=float).reshape(-1, 3)
     N = len(centres)
     Rm_arr = np.broadcast_to(np.asarray(Rm, dtype=float), (N,)).astype(float)
-    edges = np.asarray(edges, dtype=int).reshape(-1, 2)
-    edge_set = {(int(min(i, j)), int(max(i, j))) for i, j in edges}
-    near = cKDTree(centres).query_pairs(float(reach)) if N > 1 else set()
-    pairs = sorted(near | edge_set)
+    edge_set, pairs = _pairs_to_check(centres, edges, reach)
     report: dict = {
         "pairs_checked": len(pairs),
         "edges_total": len(edge_set),
