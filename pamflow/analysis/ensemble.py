@@ -327,45 +327,51 @@ def stiffening_table(moduli: pd.DataFrame, pairs: Mapping[str, Mapping[str, str]
     _require(moduli, ("scene", "protocol", "catenation_intact", "modulus_r2", "modulus_MPa"),
              "moduli table")
     table = _PairTable.of(moduli[moduli["protocol"] == protocol], r2_min)
-    out = []
-    for topology, pair in pairs.items():
-        un_scene, ch_scene = pair["uncharged"], pair["charged"]
-        un, un_broken, un_poor, un_paper = table.sample(un_scene, protocol, exclude_poor_fit)
-        ch, ch_broken, ch_poor, ch_paper = table.sample(ch_scene, protocol, exclude_poor_fit)
-        un_stats = _mean_stats(un, confidence, n_resamples, min_n_ci,
-                               _generator(seed, un_scene, protocol, "modulus_MPa"))
-        ch_stats = _mean_stats(ch, confidence, n_resamples, min_n_ci,
-                               _generator(seed, ch_scene, protocol, "modulus_MPa"))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ratio = float(ch_stats["mean"] / un_stats["mean"]) if un.size and ch.size \
-                else float("nan")
-        low, high, method, notes = _ratio_ci(
-            un, ch, ratio, (un_scene, ch_scene), confidence, n_resamples, min_n_ci,
-            _generator(seed, "ratio", topology, ch_scene, un_scene, protocol))
-        notes += _modulus_notes(un, un_stats, ch_stats, un_broken, ch_broken)
-        ratio_ok = bool(np.isfinite(low) and np.isfinite(high) and (low > 1 or high < 1))
-        uncharged_positive = bool(np.isfinite(un_stats["ci_low"]) and un_stats["ci_low"] > 0)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            paper = ch_paper / un_paper
-        out.append({
-            "topology": topology, "uncharged_scene": un_scene, "charged_scene": ch_scene,
-            "protocol": protocol, "n_uncharged": int(un.size), "n_charged": int(ch.size),
-            "n_broken_uncharged": un_broken, "n_broken_charged": ch_broken,
-            "n_poor_fit_uncharged": un_poor, "n_poor_fit_charged": ch_poor,
-            "poor_fit_excluded": bool(exclude_poor_fit),
-            "modulus_uncharged_MPa": un_stats["mean"],
-            "modulus_uncharged_ci_low": un_stats["ci_low"],
-            "modulus_uncharged_ci_high": un_stats["ci_high"],
-            "modulus_charged_MPa": ch_stats["mean"],
-            "modulus_charged_ci_low": ch_stats["ci_low"],
-            "modulus_charged_ci_high": ch_stats["ci_high"],
-            "stiffening_ratio": ratio, "ratio_ci_low": low, "ratio_ci_high": high,
-            "ci_method": method, "confidence": float(confidence),
-            "resolved": ratio_ok and uncharged_positive,
-            "paper_ratio": float(paper) if np.isfinite(paper) else float("nan"),
-            "note": "; ".join(notes),
-        })
+    out = [_stiffening_row(table, topology, pair, protocol, confidence, n_resamples, seed,
+                           exclude_poor_fit, min_n_ci) for topology, pair in pairs.items()]
     return pd.DataFrame(out, columns=STIFFENING_COLUMNS)
+
+
+def _stiffening_row(table: _PairTable, topology: str, pair: Mapping[str, str], protocol: str,
+                    confidence: float, n_resamples: int, seed: int, exclude_poor_fit: bool,
+                    min_n_ci: int) -> dict[str, Any]:
+    """One figure-3 pair's row of stiffening_table."""
+    un_scene, ch_scene = pair["uncharged"], pair["charged"]
+    un, un_broken, un_poor, un_paper = table.sample(un_scene, protocol, exclude_poor_fit)
+    ch, ch_broken, ch_poor, ch_paper = table.sample(ch_scene, protocol, exclude_poor_fit)
+    un_stats = _mean_stats(un, confidence, n_resamples, min_n_ci,
+                           _generator(seed, un_scene, protocol, "modulus_MPa"))
+    ch_stats = _mean_stats(ch, confidence, n_resamples, min_n_ci,
+                           _generator(seed, ch_scene, protocol, "modulus_MPa"))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = float(ch_stats["mean"] / un_stats["mean"]) if un.size and ch.size \
+            else float("nan")
+    low, high, method, notes = _ratio_ci(
+        un, ch, ratio, (un_scene, ch_scene), confidence, n_resamples, min_n_ci,
+        _generator(seed, "ratio", topology, ch_scene, un_scene, protocol))
+    notes += _modulus_notes(un, un_stats, ch_stats, un_broken, ch_broken)
+    ratio_ok = bool(np.isfinite(low) and np.isfinite(high) and (low > 1 or high < 1))
+    uncharged_positive = bool(np.isfinite(un_stats["ci_low"]) and un_stats["ci_low"] > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        paper = ch_paper / un_paper
+    return {
+        "topology": topology, "uncharged_scene": un_scene, "charged_scene": ch_scene,
+        "protocol": protocol, "n_uncharged": int(un.size), "n_charged": int(ch.size),
+        "n_broken_uncharged": un_broken, "n_broken_charged": ch_broken,
+        "n_poor_fit_uncharged": un_poor, "n_poor_fit_charged": ch_poor,
+        "poor_fit_excluded": bool(exclude_poor_fit),
+        "modulus_uncharged_MPa": un_stats["mean"],
+        "modulus_uncharged_ci_low": un_stats["ci_low"],
+        "modulus_uncharged_ci_high": un_stats["ci_high"],
+        "modulus_charged_MPa": ch_stats["mean"],
+        "modulus_charged_ci_low": ch_stats["ci_low"],
+        "modulus_charged_ci_high": ch_stats["ci_high"],
+        "stiffening_ratio": ratio, "ratio_ci_low": low, "ratio_ci_high": high,
+        "ci_method": method, "confidence": float(confidence),
+        "resolved": ratio_ok and uncharged_positive,
+        "paper_ratio": float(paper) if np.isfinite(paper) else float("nan"),
+        "note": "; ".join(notes),
+    }
 
 
 @dataclass(frozen=True)
