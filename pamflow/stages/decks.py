@@ -11,10 +11,9 @@ from dataclasses import dataclass
 from pamflow import __version__
 from pamflow.lammps import effects as fx
 from pamflow.lammps.deck import Deck, count, num
+from pamflow.lammps.run import FAIL_MARK  # the mark the runner reads the failure by
 from pamflow.scene import ActuationSpec, CompressionSpec, QuasistaticSpec, Scene, ShearSpec
 from pamflow.stages.resume import ResumeFrom
-
-FAIL_MARK = "PAMFLOW_FAIL"
 
 
 @dataclass(frozen=True)
