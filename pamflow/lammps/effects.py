@@ -7,6 +7,7 @@ without a charge effect, no gravity fix without gravity, no walls outside a comp
 from __future__ import annotations
 
 from pamflow.lammps.deck import Deck, count, num
+from pamflow.lammps.tables import WALL_TABLE_POINTS
 from pamflow.scene import ChargeSpec, ContactSpec, Scene
 
 WALL_TABLE = "walls.table"
@@ -177,7 +178,8 @@ def floor_block(deck: Deck, scene: Scene, top_variable: str | None = None) -> st
     )
     if top_variable is not None:
         comment += "\nbottom wall fixed at z = 0 (the floor), top wall driven by v_" + top_variable
-    deck.add(comment, "fix             walls points wall/table linear 2000 " + " ".join(faces))
+    deck.add(comment, f"fix             walls points wall/table linear {WALL_TABLE_POINTS} "
+             + " ".join(faces))
     return "walls"
 
 
