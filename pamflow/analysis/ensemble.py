@@ -37,6 +37,7 @@ import inspect
 import warnings
 import zlib
 from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -325,90 +326,129 @@ def stiffening_table(moduli: pd.DataFrame, pairs: Mapping[str, Mapping[str, str]
     _check_common(confidence, n_resamples, min_n_ci)
     _require(moduli, ("scene", "protocol", "catenation_intact", "modulus_r2", "modulus_MPa"),
              "moduli table")
-    table = moduli[moduli["protocol"] == protocol]
-    intact_all = _intact(table["catenation_intact"])
-    poor_all = _poor_fit(table["modulus_r2"], r2_min)
-    modulus_all = pd.to_numeric(table["modulus_MPa"], errors="coerce").to_numpy(dtype=float)
-    scenes = table["scene"].to_numpy()
+    table = _PairTable.of(moduli[moduli["protocol"] == protocol], r2_min)
+    out = [_stiffening_row(table, topology, pair, protocol, confidence, n_resamples, seed,
+                           exclude_poor_fit, min_n_ci) for topology, pair in pairs.items()]
+    return pd.DataFrame(out, columns=STIFFENING_COLUMNS)
 
-    def sample(scene: str) -> tuple[np.ndarray, int, int, float]:
-        rows = scenes == scene
+
+def _stiffening_row(table: _PairTable, topology: str, pair: Mapping[str, str], protocol: str,
+                    confidence: float, n_resamples: int, seed: int, exclude_poor_fit: bool,
+                    min_n_ci: int) -> dict[str, Any]:
+    """One figure-3 pair's row of stiffening_table."""
+    un_scene, ch_scene = pair["uncharged"], pair["charged"]
+    un, un_broken, un_poor, un_paper = table.sample(un_scene, protocol, exclude_poor_fit)
+    ch, ch_broken, ch_poor, ch_paper = table.sample(ch_scene, protocol, exclude_poor_fit)
+    un_stats = _mean_stats(un, confidence, n_resamples, min_n_ci,
+                           _generator(seed, un_scene, protocol, "modulus_MPa"))
+    ch_stats = _mean_stats(ch, confidence, n_resamples, min_n_ci,
+                           _generator(seed, ch_scene, protocol, "modulus_MPa"))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = float(ch_stats["mean"] / un_stats["mean"]) if un.size and ch.size \
+            else float("nan")
+    low, high, method, notes = _ratio_ci(
+        un, ch, ratio, (un_scene, ch_scene), confidence, n_resamples, min_n_ci,
+        _generator(seed, "ratio", topology, ch_scene, un_scene, protocol))
+    notes += _modulus_notes(un, un_stats, ch_stats, un_broken, ch_broken)
+    ratio_ok = bool(np.isfinite(low) and np.isfinite(high) and (low > 1 or high < 1))
+    uncharged_positive = bool(np.isfinite(un_stats["ci_low"]) and un_stats["ci_low"] > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        paper = ch_paper / un_paper
+    return {
+        "topology": topology, "uncharged_scene": un_scene, "charged_scene": ch_scene,
+        "protocol": protocol, "n_uncharged": int(un.size), "n_charged": int(ch.size),
+        "n_broken_uncharged": un_broken, "n_broken_charged": ch_broken,
+        "n_poor_fit_uncharged": un_poor, "n_poor_fit_charged": ch_poor,
+        "poor_fit_excluded": bool(exclude_poor_fit),
+        "modulus_uncharged_MPa": un_stats["mean"],
+        "modulus_uncharged_ci_low": un_stats["ci_low"],
+        "modulus_uncharged_ci_high": un_stats["ci_high"],
+        "modulus_charged_MPa": ch_stats["mean"],
+        "modulus_charged_ci_low": ch_stats["ci_low"],
+        "modulus_charged_ci_high": ch_stats["ci_high"],
+        "stiffening_ratio": ratio, "ratio_ci_low": low, "ratio_ci_high": high,
+        "ci_method": method, "confidence": float(confidence),
+        "resolved": ratio_ok and uncharged_positive,
+        "paper_ratio": float(paper) if np.isfinite(paper) else float("nan"),
+        "note": "; ".join(notes),
+    }
+
+
+@dataclass(frozen=True)
+class _PairTable:
+    """The protocol's rows of the moduli table, as arrays a pair's samples are cut from."""
+
+    table: pd.DataFrame
+    scenes: np.ndarray
+    intact: np.ndarray
+    poor: np.ndarray
+    modulus: np.ndarray
+
+    @classmethod
+    def of(cls, table: pd.DataFrame, r2_min: float) -> _PairTable:
+        return cls(table, table["scene"].to_numpy(), _intact(table["catenation_intact"]),
+                   _poor_fit(table["modulus_r2"], r2_min),
+                   pd.to_numeric(table["modulus_MPa"], errors="coerce").to_numpy(dtype=float))
+
+    def sample(self, scene: str, protocol: str, exclude_poor_fit: bool
+               ) -> tuple[np.ndarray, int, int, float]:
+        """A scene's finite moduli of intact replicas (sorted), its broken and poor-fit
+        counts and its paper modulus (NaN if none)."""
+        rows = self.scenes == scene
         if not rows.any():
             raise AnalysisError(f"figure-3 pair names scene '{scene}', which has no "
                                 f"{protocol} rows in the moduli table")
-        use = rows & intact_all & (~poor_all if exclude_poor_fit else True)
-        x = modulus_all[use]
+        use = rows & self.intact & (~self.poor if exclude_poor_fit else True)
+        x = self.modulus[use]
         paper = float("nan")
-        if "paper_modulus_MPa" in table.columns:
-            paper = float(pd.to_numeric(table["paper_modulus_MPa"][rows], errors="coerce")
+        if "paper_modulus_MPa" in self.table.columns:
+            paper = float(pd.to_numeric(self.table["paper_modulus_MPa"][rows], errors="coerce")
                           .iloc[0])
-        return (np.sort(x[np.isfinite(x)]), int((rows & ~intact_all).sum()),
-                int((rows & intact_all & poor_all).sum()), paper)
+        return (np.sort(x[np.isfinite(x)]), int((rows & ~self.intact).sum()),
+                int((rows & self.intact & self.poor).sum()), paper)
 
-    out = []
-    for topology, pair in pairs.items():
-        un_scene, ch_scene = pair["uncharged"], pair["charged"]
-        un, un_broken, un_poor, un_paper = sample(un_scene)
-        ch, ch_broken, ch_poor, ch_paper = sample(ch_scene)
-        un_stats = _mean_stats(un, confidence, n_resamples, min_n_ci,
-                               _generator(seed, un_scene, protocol, "modulus_MPa"))
-        ch_stats = _mean_stats(ch, confidence, n_resamples, min_n_ci,
-                               _generator(seed, ch_scene, protocol, "modulus_MPa"))
-        notes = []
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ratio = float(ch_stats["mean"] / un_stats["mean"]) if un.size and ch.size \
-                else float("nan")
-        low = high = float("nan")
-        method = ""
-        n_min = min(un.size, ch.size)
-        if n_min == 0:
-            notes.append("no intact replicas of "
-                         + " and ".join(s for s, x in ((un_scene, un), (ch_scene, ch))
-                                        if not x.size))
-        elif n_min < min_n_ci:
-            notes.append(f"too few replicas for a CI (uncharged n={un.size}, charged "
-                         f"n={ch.size}; need {min_n_ci} each)")
+
+def _ratio_ci(un: np.ndarray, ch: np.ndarray, ratio: float, names: tuple[str, str],
+              confidence: float, n_resamples: int, min_n_ci: int, rng: np.random.Generator
+              ) -> tuple[float, float, str, list[str]]:
+    """The bootstrap CI of the ratio of means (low, high, method), or NaNs and a note on
+    why there is none (too few replicas)."""
+    low = high = float("nan")
+    method = ""
+    notes = []
+    n_min = min(un.size, ch.size)
+    if n_min == 0:
+        notes.append("no intact replicas of "
+                     + " and ".join(s for s, x in zip(names, (un, ch), strict=True)
+                                    if not x.size))
+    elif n_min < min_n_ci:
+        notes.append(f"too few replicas for a CI (uncharged n={un.size}, charged "
+                     f"n={ch.size}; need {min_n_ci} each)")
+    else:
+        method = _method(n_min)
+        if np.all(un == un[0]) and np.all(ch == ch[0]):
+            low = high = ratio
+            method = "constant"
         else:
-            method = _method(n_min)
-            if np.all(un == un[0]) and np.all(ch == ch[0]):
-                low = high = ratio
-                method = "constant"
-            else:
-                low, high, method = _bootstrap(
-                    (ch, un), _ratio_of_means, method, confidence, n_resamples,
-                    _generator(seed, "ratio", topology, ch_scene, un_scene, protocol))
-        if un.size and un_stats["mean"] <= 0:
-            notes.append("uncharged mean modulus <= 0: the ratio is not a stiffening factor")
-        elif np.isfinite(un_stats["ci_low"]) and un_stats["ci_low"] <= 0:
-            notes.append("uncharged modulus CI spans 0: the ratio is unbounded")
-        if np.isfinite(ch_stats["ci_low"]) and ch_stats["ci_low"] <= 0 <= ch_stats["ci_high"]:
-            notes.append("charged modulus CI spans 0")
-        for what, broken in (("uncharged", un_broken), ("charged", ch_broken)):
-            if broken:
-                notes.append(f"{broken} broken-catenation {what} replica(s) left out")
-        ratio_ok = bool(np.isfinite(low) and np.isfinite(high) and (low > 1 or high < 1))
-        uncharged_positive = bool(np.isfinite(un_stats["ci_low"]) and un_stats["ci_low"] > 0)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            paper = ch_paper / un_paper
-        out.append({
-            "topology": topology, "uncharged_scene": un_scene, "charged_scene": ch_scene,
-            "protocol": protocol, "n_uncharged": int(un.size), "n_charged": int(ch.size),
-            "n_broken_uncharged": un_broken, "n_broken_charged": ch_broken,
-            "n_poor_fit_uncharged": un_poor, "n_poor_fit_charged": ch_poor,
-            "poor_fit_excluded": bool(exclude_poor_fit),
-            "modulus_uncharged_MPa": un_stats["mean"],
-            "modulus_uncharged_ci_low": un_stats["ci_low"],
-            "modulus_uncharged_ci_high": un_stats["ci_high"],
-            "modulus_charged_MPa": ch_stats["mean"],
-            "modulus_charged_ci_low": ch_stats["ci_low"],
-            "modulus_charged_ci_high": ch_stats["ci_high"],
-            "stiffening_ratio": ratio, "ratio_ci_low": low, "ratio_ci_high": high,
-            "ci_method": method, "confidence": float(confidence),
-            "resolved": ratio_ok and uncharged_positive,
-            "paper_ratio": float(paper) if np.isfinite(paper) else float("nan"),
-            "note": "; ".join(notes),
-        })
-    return pd.DataFrame(out, columns=STIFFENING_COLUMNS)
+            low, high, method = _bootstrap(
+                (ch, un), _ratio_of_means, method, confidence, n_resamples, rng)
+    return low, high, method, notes
+
+
+def _modulus_notes(un: np.ndarray, un_stats: Mapping[str, float],
+                   ch_stats: Mapping[str, float], un_broken: int, ch_broken: int) -> list[str]:
+    """Why the two means make the ratio no plain stiffening factor, and what was left out."""
+    notes = []
+    if un.size and un_stats["mean"] <= 0:
+        notes.append("uncharged mean modulus <= 0: the ratio is not a stiffening factor")
+    elif np.isfinite(un_stats["ci_low"]) and un_stats["ci_low"] <= 0:
+        notes.append("uncharged modulus CI spans 0: the ratio is unbounded")
+    if np.isfinite(ch_stats["ci_low"]) and ch_stats["ci_low"] <= 0 <= ch_stats["ci_high"]:
+        notes.append("charged modulus CI spans 0")
+    for what, broken in (("uncharged", un_broken), ("charged", ch_broken)):
+        if broken:
+            notes.append(f"{broken} broken-catenation {what} replica(s) left out")
+    return notes
 
 
 # --- 3. ensemble mean curve -------------------------------------------------------------
@@ -463,7 +503,19 @@ def ensemble_curve(curves: Mapping[str, pd.DataFrame] | Iterable[pd.DataFrame],
     tables = list(curves.values()) if isinstance(curves, Mapping) else list(curves)
     if not tables:
         raise AnalysisError("ensemble_curve needs at least one replica curve")
-    paths = {LOADING: [], UNLOADING: []}
+    paths = _replica_paths(tables)
+    grid = _common_grid(paths, n_points, grid)
+    parts = []
+    for name, branch in paths.items():
+        part = _branch_band(name, branch, grid)
+        parts.append(part if name == LOADING else part.iloc[::-1])
+    return pd.concat(parts, ignore_index=True)
+
+
+def _replica_paths(tables: list[pd.DataFrame]
+                   ) -> dict[str, list[tuple[np.ndarray, np.ndarray]]]:
+    """Each replica's loading and unloading path (see _branch_path), its table checked."""
+    paths: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {LOADING: [], UNLOADING: []}
     for i, curve in enumerate(tables):
         _require(curve, ("strain", "stress_Pa", "branch"), f"replica curve {i}")
         for column in ("strain", "stress_Pa"):
@@ -474,7 +526,12 @@ def ensemble_curve(curves: Mapping[str, pd.DataFrame] | Iterable[pd.DataFrame],
             raise AnalysisError(f"replica curve {i} has no loading rows")
         for name in paths:
             paths[name].append(_branch_path(curve, name))
+    return paths
 
+
+def _common_grid(paths: Mapping[str, list[tuple[np.ndarray, np.ndarray]]], n_points: int,
+                 grid: Sequence[float] | np.ndarray | None) -> np.ndarray:
+    """The strain grid given, checked, or else `n_points` over every replica's range."""
     if grid is None:
         if int(n_points) < 2:
             raise AnalysisError(f"n_points must be at least 2, got {n_points!r}")
@@ -485,28 +542,30 @@ def ensemble_curve(curves: Mapping[str, pd.DataFrame] | Iterable[pd.DataFrame],
     if grid.ndim != 1 or grid.size == 0 or not np.isfinite(grid).all() \
             or np.any(np.diff(grid) <= 0):
         raise AnalysisError("grid must be a non-empty, finite, strictly increasing 1-D array")
+    return grid
 
-    parts = []
-    for name, branch in paths.items():
-        values = np.full((len(branch), grid.size), np.nan)
-        for i, (x, y) in enumerate(branch):
-            if x.size == 0:
-                continue
-            slack = _INCLUSIVE_RTOL * max(abs(x[0]), abs(x[-1]), 1e-300)
-            inside = (grid >= x[0] - slack) & (grid <= x[-1] + slack)
-            values[i, inside] = np.interp(grid[inside], x, y)
-        n = np.isfinite(values).sum(axis=0)
-        keep = n > 0
-        v, g, n = values[:, keep], grid[keep], n[keep]
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN columns are dropped
-            mean = np.nanmean(v, axis=0) if v.size else np.empty(0)
-            p16, p84 = (np.nanpercentile(v, [16, 84], axis=0) if v.size
-                        else (np.empty(0), np.empty(0)))
-        p16 = np.where(n >= 2, p16, np.nan)
-        p84 = np.where(n >= 2, p84, np.nan)
-        part = pd.DataFrame({"branch": name, "strain": g, "n": n.astype(int),
-                             "stress_mean_Pa": mean, "stress_p16_Pa": p16,
-                             "stress_p84_Pa": p84}, columns=CURVE_COLUMNS)
-        parts.append(part if name == LOADING else part.iloc[::-1])
-    return pd.concat(parts, ignore_index=True)
+
+def _branch_band(name: str, branch: list[tuple[np.ndarray, np.ndarray]], grid: np.ndarray
+                 ) -> pd.DataFrame:
+    """One branch's mean and 16-84 band on the grid, by rising strain; each replica counts
+    only inside its own strain range, and points no replica reaches are dropped."""
+    values = np.full((len(branch), grid.size), np.nan)
+    for i, (x, y) in enumerate(branch):
+        if x.size == 0:
+            continue
+        slack = _INCLUSIVE_RTOL * max(abs(x[0]), abs(x[-1]), 1e-300)
+        inside = (grid >= x[0] - slack) & (grid <= x[-1] + slack)
+        values[i, inside] = np.interp(grid[inside], x, y)
+    n = np.isfinite(values).sum(axis=0)
+    keep = n > 0
+    v, g, n = values[:, keep], grid[keep], n[keep]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN columns are dropped
+        mean = np.nanmean(v, axis=0) if v.size else np.empty(0)
+        p16, p84 = (np.nanpercentile(v, [16, 84], axis=0) if v.size
+                    else (np.empty(0), np.empty(0)))
+    p16 = np.where(n >= 2, p16, np.nan)
+    p84 = np.where(n >= 2, p84, np.nan)
+    return pd.DataFrame({"branch": name, "strain": g, "n": n.astype(int),
+                         "stress_mean_Pa": mean, "stress_p16_Pa": p16,
+                         "stress_p84_Pa": p84}, columns=CURVE_COLUMNS)
