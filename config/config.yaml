@@ -55,15 +55,19 @@ scenes:
 
   j4_charged:
     replicas: 5  # independent realisations: tables give mean and 95 % CI
-    description: one J4 cell, 1 nC on every point (the paper's charge model), compression
+    description: one J4 cell, the paper's 1 nC per point (on 12 sites per ring), compression
     paper: figure3
     lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 60, mass: 10 g}
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm, wall_epsilon: 1 J, wall_sigma: 0.89 mm}
       gravity: {g: 9.81 m/s^2}
-      charge: {model: points, amount: 1 nC, per: point, cutoff: 20 cm}
+      # on 12 sites per ring (model sites: per-ring force within 0.03 % of every point charged,
+      # README "Charge models"; a tenth of the cost per charged step here)
+      charge: {model: sites, n_sites: 12, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 100 us}
     settle: *settle_j4
+    # charged, the cell relaxes to the 1 % criterion in ~2.3e5 steps (more than the 2e5 default)
+    charging: {max_steps: 600000}
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
 
@@ -88,9 +92,10 @@ scenes:
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_epsilon: 1 J, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
-      charge: {model: points, amount: 0.3 nC, per: point, cutoff: 20 cm}
+      charge: {model: sites, n_sites: 18, amount: 0.3 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 100 us}
     settle: *settle_t6
+    charging: {max_steps: 1500000}
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
 
