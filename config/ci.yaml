@@ -12,10 +12,11 @@ x-common: &common
   dynamics: {timestep: 1 us, damping: 100 us}
   settle: {timestep: 5 us, damping: 1 ms, residual_force: 0.01, max_steps: 3000000}
   charging: {steps: 2000}
-# The charged sentinels settle and relax to 5 % of the weight: charged, the 12-ring cells
-# were still 1e3 x above the 1 % threshold after 1.75e5 charge steps (1.3 ms/step).
-x-loose: &loose {timestep: 5 us, damping: 1 ms, residual_force: 0.05, max_steps: 3000000}
-x-loose-t6: &loose_t6 {timestep: 2 us, damping: 1 ms, residual_force: 0.05, max_steps: 6000000}
+# The charged sentinels settle and relax lightly (TDAMP 20 ms to 1e-9 J per ring, a chaotic
+# rest state, fine for a bit-exact sentinel): at TDAMP 1 ms their charge relax was still 45 x
+# (J4) / 1.4 x (T6) above even a 5 % criterion after 2e5 steps (0.8 ms/step every point charged).
+x-loose: &loose {timestep: 5 us, damping: 20 ms, ke_per_ring: 1e-9 J, max_steps: 400000}
+x-loose-t6: &loose_t6 {timestep: 2 us, damping: 20 ms, ke_per_ring: 1e-9 J, max_steps: 400000}
 
 scenes:
   ci_j4:
