@@ -292,11 +292,11 @@ study:
           - {effects.charge.model: sites, effects.charge.cutoff: 1 cm}
 
 # Convergence in sample size (`snakemake --cores 2 convergence`, results/convergence/): the
-# paper's Fig. 3 rings (100 / 95 points) at growing sizes, uncharged and charged with the
-# paper's 1 nC on every point (T6 0.3 nC: 1 nC blows the small T6 samples apart), 3 replicas
-# each, settled and loaded like the demo cells; the charged twin starts from the uncharged
-# replica's settle. `sizes` are what fits beside the demo on 2 cores; planned_sizes run only
-# with `convergence_planned` (plan them with -n, or under SLURM).
+# paper's Fig. 3 rings (100 / 95 points) at growing sizes, uncharged and charged (the paper's
+# 1 nC per point, T6 0.3 nC: 1 nC blows the small T6 samples apart), on 12 (J4) / 18 (T6)
+# sites per ring as in the demo cells, 3 replicas each, settled and loaded like the demo
+# cells. `sizes` run with `convergence`; planned_sizes only with `convergence_planned`
+# (plan them with -n, or under SLURM).
 x-conv-j4: &conv_j4
   lattice: {topology: J4, R: 2.68 mm, d: 0.80 mm, points: 100, mass: 10 g}
   effects:
@@ -304,6 +304,7 @@ x-conv-j4: &conv_j4
     gravity: {g: 9.81 m/s^2}
   dynamics: {timestep: 1 us, damping: 100 us}
   settle: *settle_j4
+  charging: {max_steps: 600000}
   protocols:
     compression: {strain: 0.1, rate: 5 cm/s}
 x-conv-t6: &conv_t6
@@ -313,11 +314,12 @@ x-conv-t6: &conv_t6
     gravity: {g: 9.81 m/s^2}
   dynamics: {timestep: 1 us, damping: 100 us}
   settle: *settle_t6
+  charging: {max_steps: 1500000}
   protocols:
     compression: {strain: 0.1, rate: 5 cm/s}
 convergence:
   replicas: 3
-  charge: {model: points, amount: 1 nC, per: point, cutoff: 20 cm}
+  charge: {model: sites, n_sites: 12, amount: 1 nC, per: point, cutoff: 20 cm}
   topologies:
     J4:
       scene: *conv_j4
@@ -325,6 +327,6 @@ convergence:
       planned_sizes: [[2, 2, 1], [2, 2, 2], [3, 3, 3]]  # 24, 48, 162 (the paper's Fig. 3)
     T6:
       scene: *conv_t6
-      charge: {model: points, amount: 0.3 nC, per: point, cutoff: 20 cm}
+      charge: {model: sites, n_sites: 18, amount: 0.3 nC, per: point, cutoff: 20 cm}
       sizes: [[2, 2, 1]]                                # 12 rings
       planned_sizes: [[2, 2, 2], [3, 3, 2], [3, 3, 3]]  # 28, 68, 104
