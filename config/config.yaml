@@ -66,8 +66,9 @@ scenes:
       charge: {model: sites, n_sites: 12, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 100 us}
     settle: *settle_j4
-    # charged, the cell relaxes to the 1 % criterion in ~2.3e5 steps (more than the 2e5 default)
-    charging: {max_steps: 600000}
+    # charged, the rings stay restless near rest (KE per ring swinging 5-75 x the 1 % threshold
+    # after 4.5e5 steps in a T6 layer): the charged relax stops at 5 % of the weight
+    charging: {residual_force: 0.05, max_steps: 600000}
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
 
@@ -95,7 +96,7 @@ scenes:
       charge: {model: sites, n_sites: 18, amount: 0.3 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 100 us}
     settle: *settle_t6
-    charging: {max_steps: 1500000}
+    charging: {residual_force: 0.05, max_steps: 1500000}
     protocols:
       compression: {strain: 0.1, rate: 5 cm/s}
 
@@ -304,7 +305,7 @@ x-conv-j4: &conv_j4
     gravity: {g: 9.81 m/s^2}
   dynamics: {timestep: 1 us, damping: 100 us}
   settle: *settle_j4
-  charging: {max_steps: 600000}
+  charging: {residual_force: 0.05, max_steps: 600000}
   protocols:
     compression: {strain: 0.1, rate: 5 cm/s}
 x-conv-t6: &conv_t6
@@ -314,7 +315,7 @@ x-conv-t6: &conv_t6
     gravity: {g: 9.81 m/s^2}
   dynamics: {timestep: 1 us, damping: 100 us}
   settle: *settle_t6
-  charging: {max_steps: 1500000}
+  charging: {residual_force: 0.05, max_steps: 1500000}
   protocols:
     compression: {strain: 0.1, rate: 5 cm/s}
 convergence:

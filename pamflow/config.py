@@ -288,6 +288,17 @@ def _rest_threshold(s: Mapping[str, Any], sp: str, mass: float, gravity: Gravity
     return 0.5 * mass * (f * gravity.g * damping) ** 2
 
 
+def _charging(c: Mapping[str, Any], cp: str, mass: float, gravity: GravitySpec | None,
+              settle: SettleSpec) -> ChargingSpec:
+    """The charge stage's step limits and, if given, its own rest threshold (same rules as
+    the settle's, at the settle damping the charge stage runs with)."""
+    own = "residual_force" in c or "ke_per_ring" in c
+    return ChargingSpec(
+        steps=c["steps"], max_steps=c["max_steps"],
+        ke_per_ring=_rest_threshold(c, cp, mass, gravity, settle.damping) if own else None,
+        residual_force=float(c["residual_force"]) if "residual_force" in c else None)
+
+
 def _contact(effects: Mapping[str, Any], p: str) -> ContactSpec:
     """The contact law, which every scene needs (rings must not interpenetrate)."""
     if "contact" not in effects:
@@ -416,9 +427,7 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
         charge=charge,
         dynamics=dynamics,
         settle=settle,
-        charging=ChargingSpec(
-            steps=raw["charging"]["steps"], max_steps=raw["charging"]["max_steps"]
-        ),
+        charging=_charging(raw["charging"], f"{p}.charging", lattice.mass, gravity, settle),
         protocols=protocols,
         paper=raw.get("paper"),
         health=HealthSpec(min_distance=float(raw["health"]["min_distance"]),

@@ -92,6 +92,10 @@ class SettleSpec:
 class ChargingSpec:
     steps: int
     max_steps: int
+    # the charged relax's own rest threshold (None: the settle's): KE per ring (J), and the
+    # fraction of the weight it was derived from
+    ke_per_ring: float | None = None
+    residual_force: float | None = None
 
 
 @dataclass(frozen=True)

@@ -87,7 +87,8 @@ def _common(
 
 
 def _settle_loop(
-    deck: Deck, scene: Scene, inp: StageInputs, min_steps: int, max_steps: int, what: str
+    deck: Deck, scene: Scene, inp: StageInputs, min_steps: int, max_steps: int, what: str,
+    threshold: tuple[str, float, float | None] | None = None,
 ) -> None:
     """Run in chunks until the kinetic energy per ring stays below the threshold.
 
@@ -98,6 +99,7 @@ def _settle_loop(
     through, and it fails at the same max_steps; the count of calm checks restarts from 0
     (a resumed settle may take up to calm_checks - 1 checks more than the straight run)."""
     s = scene.settle
+    key, ke, residual = threshold or ("settle", s.ke_per_ring, s.residual_force)
     n_chunks = max(1, -(-max_steps // s.check_every))
     chunks = count(n_chunks)
     every, calm = count(s.check_every), count(s.calm_checks)
@@ -107,13 +109,13 @@ def _settle_loop(
         left = f"{n_chunks}-floor(step/{every})"
         chunks = f"$(ternary({left}>0,{left},1))"
         run = f"  run           $({every}*(floor(step/{every})+1)) upto post no"
-    why = ("" if s.residual_force is None else
-           f" (settle.residual_force {num(s.residual_force)}: the KE of a ring drifting at "
-           f"{num(s.residual_force)} g TDAMP, where Langevin drag balances that fraction of "
+    why = ("" if residual is None else
+           f" ({key}.residual_force {num(residual)}: the KE of a ring drifting at "
+           f"{num(residual)} g TDAMP, where Langevin drag balances that fraction of "
            "its weight)")
     deck.add(
         f"{what}: run in chunks of {every} steps until KE per ring < "
-        f"{num(s.ke_per_ring)} J{why} for {calm} checks in a row (after >= "
+        f"{num(ke)} J{why} for {calm} checks in a row (after >= "
         f"{min_steps} steps); fail after {max_steps} steps"
         + ("\nResumed: the chunks end at the same steps as before the interruption "
            "(multiples of\n" f"{every}); the calm count restarts from 0"
@@ -122,13 +124,13 @@ def _settle_loop(
         "label           settle_loop",
         f"variable        chunk loop {chunks}",
         run,
-        f'  if "${{ke_ring}} < {num(s.ke_per_ring)}" then '
+        f'  if "${{ke_ring}} < {num(ke)}" then '
         '"variable calm equal $(v_calm+1)" else "variable calm equal 0"',
         f'  if "${{calm}} >= {calm} && $(step) >= {min_steps}" then "jump SELF settled"',
         "next            chunk",
         "jump            SELF settle_loop",
         f'print           "{FAIL_MARK} not settled after $(step) steps: KE per ring '
-        f'${{ke_ring}} J > {num(s.ke_per_ring)} J"',
+        f'${{ke_ring}} J > {num(ke)} J"',
         "quit            3",
         "label           settled",
         'print           "PAMFLOW_SETTLED step $(step) ke_ring ${ke_ring}"',
@@ -240,7 +242,9 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
     )
     names = ["v_t", "v_ke_ring", "v_zmin", "v_zmax", "v_pe"] + ([f"f_{wall}[1]"] if wall else [])
     _settle_outputs(deck, scene, inp, "charge", names)
-    _settle_loop(deck, scene, inp, scene.charging.steps, scene.charging.max_steps, "Relax")
+    c = scene.charging
+    own = ("charging", c.ke_per_ring, c.residual_force) if c.ke_per_ring is not None else None
+    _settle_loop(deck, scene, inp, c.steps, c.max_steps, "Relax", own)
     fx.finish_block(deck)
     return deck
 

@@ -129,3 +129,19 @@ def test_replicas_are_distinct_seeded_scenes_paired_across_twins():
     assert scenes["twin_r2"].lattice == scenes["tiny_r2"].lattice  # the same realisation
     from pamflow.scene import shared_settles
     assert shared_settles(scenes)["twin_r2"] == "tiny_r2"
+
+
+def test_the_charged_relax_may_have_its_own_rest_threshold():
+    base = {"effects.charge": {"amount": "1 nC", "model": "sites"},
+            "settle.ke_per_ring": None, "settle.residual_force": 0.01}
+    same = tiny(**base)
+    own = tiny(**base, **{"charging.residual_force": 0.05})
+    m, g, tdamp = 0.01, 9.81, same.settle.damping
+    assert own.charging.ke_per_ring == pytest.approx(0.5 * m * (0.05 * g * tdamp) ** 2)
+    relax = DECK_BUILDERS["charge"](own, inputs(own, "charge")).render()
+    assert "charging.residual_force 0.05" in relax
+    assert f'if "${{ke_ring}} < {own.charging.ke_per_ring:.7g}' in relax.replace("e-0", "e-0")
+    # the settle is untouched; the charge stage's params hold the new threshold
+    assert scene_params(own.stage_view("equilibrate")) == \
+        scene_params(same.stage_view("equilibrate"))
+    assert scene_params(own.stage_view("charge")) != scene_params(same.stage_view("charge"))

@@ -234,6 +234,16 @@ $defs:
     properties:
       steps: {type: integer, minimum: 0, default: 5000, description: minimum relaxation steps}
       max_steps: {type: integer, minimum: 1, default: 200000}
+      ke_per_ring:
+        $ref: "#/$defs/quantity"
+        description: the charged relax's own KE-per-ring threshold (default the settle's)
+      residual_force:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        description: >
+          the charged relax's own rest threshold as a fraction of the ring's weight (default
+          the settle's criterion); same rule as settle.residual_force
 
   health:
     type: object
