@@ -368,7 +368,10 @@ def _stiffening_row(table: _PairTable, topology: str, pair: Mapping[str, str], p
         "modulus_charged_ci_high": ch_stats["ci_high"],
         "stiffening_ratio": ratio, "ratio_ci_low": low, "ratio_ci_high": high,
         "ci_method": method, "confidence": float(confidence),
-        "resolved": ratio_ok and uncharged_positive,
+        # a charged modulus whose CI lies below 0 (stress falling on loading) gives a ratio
+        # below 1 that is no softening factor either
+        "resolved": ratio_ok and uncharged_positive
+        and not (np.isfinite(ch_stats["ci_high"]) and ch_stats["ci_high"] < 0),
         "paper_ratio": float(paper) if np.isfinite(paper) else float("nan"),
         "note": "; ".join(notes),
     }
@@ -445,6 +448,9 @@ def _modulus_notes(un: np.ndarray, un_stats: Mapping[str, float],
         notes.append("uncharged modulus CI spans 0: the ratio is unbounded")
     if np.isfinite(ch_stats["ci_low"]) and ch_stats["ci_low"] <= 0 <= ch_stats["ci_high"]:
         notes.append("charged modulus CI spans 0")
+    elif np.isfinite(ch_stats["ci_high"]) and ch_stats["ci_high"] < 0:
+        notes.append("charged modulus CI below 0 (stress falls on loading): the ratio is not "
+                     "a stiffening factor")
     for what, broken in (("uncharged", un_broken), ("charged", ch_broken)):
         if broken:
             notes.append(f"{broken} broken-catenation {what} replica(s) left out")

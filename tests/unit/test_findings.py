@@ -53,3 +53,13 @@ def test_ratio_ci_matches_the_stiffening_ratio_and_covers_a_known_ratio():
 def test_mean_ci_small_samples_have_no_interval():
     assert math.isnan(mean_ci([1.0, 2.0])["ci_low"])
     assert mean_ci([1.0, 2.0, 3.0, 4.0])["ci_low"] < 2.5 < mean_ci([1.0, 2.0, 3.0, 4.0])["ci_high"]
+
+
+def test_a_negative_charged_modulus_is_no_resolved_stiffening():
+    rows = [{"scene": sc, "protocol": "compression", "catenation_intact": True,
+             "modulus_r2": 0.9, "modulus_MPa": m}
+            for sc, ms in (("u", [6.0, 6.5, 7.0, 6.2, 6.8]), ("c", [-30, -35, -40, -28, -33]))
+            for m in ms]
+    row = stiffening_table(pd.DataFrame(rows), {"J4": {"uncharged": "u", "charged": "c"}}).iloc[0]
+    assert row["ratio_ci_high"] < 1 and not row["resolved"]
+    assert "charged modulus CI below 0" in row["note"]
