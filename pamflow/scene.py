@@ -7,7 +7,6 @@ so what a scene does not list is never simulated.
 
 from __future__ import annotations
 
-import math
 import typing
 from dataclasses import MISSING, dataclass, field, fields, is_dataclass, replace
 from typing import Any
@@ -233,19 +232,16 @@ class Scene:
 
         Parts the stage does not read are None, and charge values a settle does not use are
         NaN (the deck writer refuses a NaN): a builder that reads one fails at once instead of
-        leaving a dependency out of the params. A settle reads no charge, except that a
-        `sites` settle reserves the sites' atom type (model and n_sites); so an uncharged
-        scene and its `points`-charged twin settle alike (`shared_settles`)."""
+        leaving a dependency out of the params. A settle reads no charge (every settle
+        reserves the atom type of charge sites, charged or not), so an uncharged scene and
+        its charged twins, `points` or `sites`, settle alike (`shared_settles`)."""
         if stage == "lattice":
             return replace(self, gravity=None, charge=None, dynamics=None, settle=None,
                            charging=None, protocols={}, health=None, paper=None,
                            description="")
         view = replace(self.for_stage(stage), description="")
         if stage == "equilibrate":
-            q = self.charge
-            charge = (replace(q, amount=math.nan, cutoff=math.nan, per="", ring_map={})
-                      if q is not None and q.model == "sites" else None)
-            return replace(view, charge=charge, charging=None, protocols={})
+            return replace(view, charge=None, charging=None, protocols={})
         if stage == "charge":
             return replace(view, protocols={})
         if stage not in self.protocols:
@@ -305,7 +301,7 @@ def settle_key(scene: Scene) -> str:
 def shared_settles(scenes: dict[str, Scene]) -> dict[str, str]:
     """For every scene, the scene whose settle it starts from: itself, or the first scene
     (in config order) with the same lattice and settle (e.g. the uncharged twin of a
-    `points`-charged scene, replica by replica), which is then simulated once."""
+    charged scene, replica by replica), which is then simulated once."""
     first: dict[str, str] = {}
     return {name: first.setdefault(settle_key(scene), name) for name, scene in scenes.items()}
 

@@ -18,8 +18,10 @@ def system_block(deck: Deck, source: str, restart: bool, n_points: int,
                  site_type: int = 0, site_mass: float = 0.0, add_sites: str | None = None) -> None:
     """Units, atom style and the starting configuration (data file or previous restart).
 
-    `site_type` > 0 reserves the atom type of the charge sites (model `sites`) in the first
-    stage; `add_sites` is the data file of the sites the charge stage adds."""
+    `site_type` > 0 reserves the atom type of charge sites (model `sites`) in the first
+    stage, charged scene or not, so that any settled state can take sites later (a charged
+    twin sharing the settle, an actuation); `add_sites` is the data file of the sites the
+    charge stage adds."""
     if restart:
         deck.add(
             "System: continue from the previous stage's restart (positions, velocities, charges)",
@@ -30,8 +32,8 @@ def system_block(deck: Deck, source: str, restart: bool, n_points: int,
         extra = " extra/atom/types 1" if site_type else ""
         deck.add(
             "System: one molecule per ring, its surface points consecutive (atom_style full)"
-            + (f"\natom type {site_type} is reserved for the charge sites added when the "
-               "charges come on" if site_type else ""),
+            + (f"\natom type {site_type} is reserved for charge sites (model sites), should "
+               "charges come on later" if site_type else ""),
             "units           si",
             "atom_style      full",
             "atom_modify     map array",
@@ -76,11 +78,12 @@ def contact_block(deck: Deck, scene: Scene, ring_extent: float, coulomb: bool,
                   site_type: int = 0) -> None:
     """Ring-ring contacts (and Coulomb once charges are on) between distinct rings only.
 
-    With charge sites (`site_type` > 0) the contacts act between the points' types and
-    Coulomb between sites only; `neighbor multi` then bins each type by its own cutoff, so
-    the points do not pay for the Coulomb cutoff."""
+    With charge sites (model `sites`, type `site_type`) the contacts act between the points'
+    types and Coulomb between sites only; `neighbor multi` then bins each type by its own
+    cutoff, so the points do not pay for the Coulomb cutoff."""
     c = scene.contact
     charge = scene.charge if coulomb else None
+    sites = charge is not None and charge.model == "sites"
     pair_contact, coeff, law_note = _contact_law(c)
     style = pair_contact.split()[0]
     points = f"1*{site_type - 1}"  # the points' atom types, when there are sites
@@ -89,7 +92,7 @@ def contact_block(deck: Deck, scene: Scene, ring_extent: float, coulomb: bool,
         if c.law == "wca":
             lines.append("pair_modify     shift yes")
         deck.add(law_note, *lines)
-    elif site_type:
+    elif sites:
         lines = [
             f"pair_style      hybrid/overlay {pair_contact} coul/cut {num(charge.cutoff)}",
             f"pair_coeff      {points} {points} {style} {coeff}",
@@ -127,7 +130,7 @@ def _neighbours(deck: Deck, scene: Scene, ring_extent: float, charge: ChargeSpec
     # Rigid bodies need ghost atoms out to the full ring extent, or LAMMPS stops with
     # "Rigid body extent > ghost atom cutoff".
     ghost = ring_extent + max(c.sigma, charge.cutoff if charge else 0.0) + skin
-    if site_type and charge is not None:
+    if charge is not None and charge.model == "sites":
         deck.add(
             "Neighbours: points of one ring never interact (the ring is rigid); points and "
             "sites\nnever pair; per-type bins (multi) keep the contact lists short",

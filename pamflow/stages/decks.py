@@ -16,6 +16,13 @@ from pamflow.scene import ActuationSpec, CompressionSpec, QuasistaticSpec, Scene
 from pamflow.stages.resume import ResumeFrom
 
 
+# The decks' format: a stage rule's param, so a change of what the decks simulate reruns the
+# stages (Snakemake sees a rule's script, not the package behind it). Bump it when a deck
+# change alters a stage's results or what its restart holds. 2: every settle reserves the
+# sites' atom type, so charged twins of either model share the uncharged settle.
+DECK_FORMAT = 2
+
+
 @dataclass(frozen=True)
 class StageInputs:
     """What a deck needs to know beyond the scene."""
@@ -28,7 +35,7 @@ class StageInputs:
     resume: ResumeFrom | None = None  # protocols: continue from this checkpoint
     probe: bool = False  # shear to failure: load only, until the monitors trip
     points_per_ring: int = 0  # surface points per ring (ids 1..n_rings*points_per_ring)
-    site_type: int = 0  # atom type of the charge sites (model sites), 0 without
+    site_type: int = 0  # atom type reserved for charge sites (model sites); 0: none
     site_mass: float = 0.0  # kg, per site
     sites_file: str | None = None  # charge stage, model sites: the data file of the sites
 
@@ -62,15 +69,13 @@ def _header(scene: Scene, stage: str, purpose: str) -> list[str]:
 
 
 def effect_names(scene: Scene, stage: str) -> list[str]:
-    """The effects a stage simulates (a settle has no charges yet: at most reserved sites)."""
+    """The effects a stage simulates (a settle has no charges yet)."""
     names = ["contact"]
     if scene.gravity is not None:
         names.append(f"gravity {num(scene.gravity.g)} m/s^2")
     q = scene.charge
     if q is not None and stage != "equilibrate":
         names.append(f"charge {num(q.amount)} C per {q.per}")
-    elif q is not None and q.model == "sites":
-        names.append(f"charge sites reserved ({q.n_sites} per ring; charges come later)")
     return names
 
 

@@ -83,8 +83,8 @@ def build_inputs(scene: Scene, stage: str, files: StagePaths) -> StageInputs:
         top_rings=tuple(top),
         bottom_rings=tuple(bottom),
         points_per_ring=scene.lattice.points,
-        site_type=site_type(files.data) if sites else 0,
-        site_mass=site_mass(files.data) if sites else 0.0,
+        site_type=site_type(files.data),
+        site_mass=site_mass(files.data),
         sites_file=SITES_DATA if sites and stage in ("charge", "actuation") else None,
     )
 

@@ -241,6 +241,15 @@ def test_sites_model_reserves_a_type_then_adds_sites_with_coulomb_between_sites_
     assert not any("sites.data" in c for c in d["compression"])
 
 
+def test_an_uncharged_settle_reserves_the_sites_type_so_charged_twins_share_it():
+    plain = sites_decks(make_config())["equilibrate"]
+    sites = sites_decks(make_config(**{"effects.charge": {"model": "sites",
+                                                          "amount": "1 nC"}}))["equilibrate"]
+    assert one(plain, "read_data") == ["read_data", "SOURCE", "extra/atom/types", "1"]
+    assert plain == sites
+    assert one(plain, "pair_coeff") == ["pair_coeff", "*", "*", *one(plain, "pair_coeff")[3:]]
+
+
 def test_points_model_keeps_one_neighbour_list_for_all():
     d = decks(make_config(**{"effects.charge": {"model": "points", "amount": "1 nC"}}))
     assert not any("multi" in c for c in d["charge"])

@@ -3,7 +3,6 @@ view equals the one rendered from the whole scene, for every scene of the shippe
 
 from __future__ import annotations
 
-import math
 import pickle
 from pathlib import Path
 
@@ -22,7 +21,7 @@ def inputs(scene, stage) -> StageInputs:
     sites = scene.charge is not None and scene.charge.model == "sites"
     return StageInputs(source="SOURCE", n_rings=6, ring_extent=7e-3, top_rings=(5, 6),
                        bottom_rings=(1, 2), points_per_ring=scene.lattice.points,
-                       site_type=2 if sites else 0, site_mass=1e-9 if sites else 0.0,
+                       site_type=2, site_mass=1e-9,  # every scene reserves the sites' type
                        sites_file="sites.data" if sites and stage in ("charge", "actuation")
                        else None)
 
@@ -63,14 +62,18 @@ def test_wall_sigma_is_a_lattice_input():
     assert scene_params(a.stage_view("lattice")) != scene_params(b.stage_view("lattice"))
 
 
-def test_charge_model_is_a_settle_input_but_the_amount_is_not():
+def test_the_charge_is_no_settle_input_but_a_charge_stage_input():
+    """Every settle reserves the sites' atom type, so neither the model nor the amount
+    changes a settle: uncharged, points- and sites-charged scenes settle alike."""
+    plain = tiny()
     points = tiny(**{"effects.charge": {"amount": "1 nC", "model": "points"}})
     sites = tiny(**{"effects.charge": {"amount": "1 nC", "model": "sites"}})
     more = tiny(**{"effects.charge": {"amount": "2 nC", "model": "points"}})
-    settle = [scene_params(s.stage_view("equilibrate")) for s in (points, sites, more)]
-    assert settle[0] != settle[1]
-    assert repr(settle[0]) == repr(settle[2])
+    settle = {repr(scene_params(s.stage_view("equilibrate"))) for s in (plain, points, sites,
+                                                                         more)}
+    assert len(settle) == 1
     assert scene_params(points.stage_view("charge")) != scene_params(more.stage_view("charge"))
+    assert scene_params(points.stage_view("charge")) != scene_params(sites.stage_view("charge"))
 
 
 def test_a_protocol_edit_leaves_the_settle_params_alone():
@@ -93,13 +96,13 @@ def test_a_deck_reading_a_part_the_view_leaves_out_fails():
         DECK_BUILDERS["compression"](settle_view, inputs(scene, "compression"))
 
 
-def test_settle_view_blanks_the_charge_amount():
+def test_settle_view_has_no_charge():
     scene = tiny(**{"effects.charge": {"amount": "1 nC", "model": "sites"}})
-    q = scene.stage_view("equilibrate").charge
-    assert q is not None and q.model == "sites" and math.isnan(q.amount)
+    assert scene.stage_view("equilibrate").charge is None
+    assert scene.stage_view("charge").charge == scene.charge
 
 
-def test_a_points_charged_twin_shares_the_uncharged_settle_and_sites_do_not():
+def test_charged_twins_of_either_model_share_the_uncharged_settle():
     from pamflow.scene import shared_settles, stage_runs
 
     config = make_config()
@@ -111,10 +114,10 @@ def test_a_points_charged_twin_shares_the_uncharged_settle_and_sites_do_not():
     config["scenes"]["other"] = {**tiny_scene, "settle": {**tiny_scene["settle"],
                                                           "calm_checks": 3}}
     scenes = load_scenes(config)
-    assert shared_settles(scenes) == {"tiny": "tiny", "points": "tiny", "sites": "sites",
+    assert shared_settles(scenes) == {"tiny": "tiny", "points": "tiny", "sites": "tiny",
                                       "other": "other"}
     assert "equilibrate" not in stage_runs(scenes)["points"]
-    assert stage_runs(scenes)["sites"][:2] == ["equilibrate", "charge"]
+    assert stage_runs(scenes)["sites"][:1] == ["charge"]
 
 
 def test_replicas_are_distinct_seeded_scenes_paired_across_twins():

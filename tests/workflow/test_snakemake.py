@@ -170,15 +170,15 @@ def test_editing_wall_sigma_reruns_the_lattice_and_all_after(workflow_run):
     assert not rules & {"compression", "shear"}, rules  # the other scene is untouched
 
 
-def test_switching_the_charge_model_reruns_the_settle(workflow_run):
-    """A sites settle reserves the sites' atom type: its deck is not a points settle's."""
+def test_switching_the_charge_model_reruns_the_actuation_not_the_settle(workflow_run):
+    """Every settle reserves the sites' atom type, so the charge model is no settle input."""
     edited = workflow_run / "model.yaml"
     edited.write_text(TINY.replace("model: sites", "model: points"))
     proc = snakemake(workflow_run, "--configfile", str(edited), "-n")
     assert proc.returncode == 0, proc.stderr[-3000:]
     rules = planned_rules(proc)
-    assert {"equilibrate", "actuation"} <= rules, rules
-    assert not rules & {"lattice", "compression", "shear"}, rules
+    assert "actuation" in rules, rules
+    assert not rules & {"lattice", "equilibrate", "compression", "shear"}, rules
 
 
 def test_respelling_a_unit_reruns_nothing(workflow_run):

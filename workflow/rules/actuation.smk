@@ -11,6 +11,7 @@ rule actuation:
     params:
         stage="actuation",
         scene=stage_params("actuation"),
+        deck_format=DECK_FORMAT,
     threads: stage_threads("actuation")
     resources:
         mem_mb=stage_mem_mb("actuation"),

@@ -11,6 +11,7 @@ rule charge:
     params:
         stage="charge",
         scene=stage_params("charge"),
+        deck_format=DECK_FORMAT,
     threads: stage_threads("charge")
     resources:
         mem_mb=stage_mem_mb("charge"),

@@ -7,6 +7,7 @@ from pamflow.convergence import convergence_points, convergence_scenes
 from pamflow.scene import MECHANICAL
 from pamflow.layout import LATTICE_FILES, STAGE_FILES, stage_file, stage_input_files
 from pamflow.scene import scene_params, shared_settles, stage_runs
+from pamflow.stages.decks import DECK_FORMAT
 from pamflow.study import all_scenes, plan_study, study_scenes
 
 # Structure, types and defaults (the same schema pamflow.config uses), then units and

@@ -10,6 +10,7 @@ rule equilibrate:
     params:
         stage="equilibrate",
         scene=stage_params("equilibrate"),
+        deck_format=DECK_FORMAT,
     threads: stage_threads("equilibrate")
     resources:
         mem_mb=stage_mem_mb("equilibrate"),

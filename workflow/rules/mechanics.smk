@@ -10,6 +10,7 @@ rule compression:
     params:
         stage="compression",
         scene=stage_params("compression"),
+        deck_format=DECK_FORMAT,
     threads: stage_threads("compression")
     resources:
         mem_mb=stage_mem_mb("compression"),
@@ -32,6 +33,7 @@ rule shear:
     params:
         stage="shear",
         scene=stage_params("shear"),
+        deck_format=DECK_FORMAT,
     threads: stage_threads("shear")
     resources:
         mem_mb=stage_mem_mb("shear"),
