@@ -9,12 +9,11 @@ under SLURM. `sizes` run with the `convergence` target; `planned_sizes` only wit
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Mapping
 from typing import Any
 
-from pamflow.config import load_scenes
 from pamflow.scene import Scene
+from pamflow.sweep import point_raw, sweep_scenes
 
 ROLES = ("uncharged", "charged")
 
@@ -52,11 +51,9 @@ def convergence_scenes(config: Mapping[str, Any], planned: bool = True) -> dict[
     raws: dict[str, Any] = {}
     for point in convergence_points(config, planned):
         spec = section["topologies"][point["topology"]]
-        raw = copy.deepcopy(spec["scene"])
-        raw["lattice"]["cells"] = point["cells"]
-        raw["replicas"] = section["replicas"]
-        if point["role"] == "charged":
-            raw.setdefault("effects", {"contact": {}, "gravity": {}})
-            raw["effects"]["charge"] = spec.get("charge", section["charge"])
-        raws[point["scene"]] = raw
-    return load_scenes({"scenes": raws, "presets": config.get("presets", {})})
+        charge = spec.get("charge", section["charge"]) if point["role"] == "charged" else None
+        raws[point["scene"]] = point_raw(
+            spec["scene"], section.get("replicas", 3),
+            f"convergence.topologies.{point['topology']}",
+            {"lattice.cells": point["cells"]}, charge)
+    return sweep_scenes(config, raws)

@@ -189,17 +189,18 @@ def study_scenes(config: Mapping[str, Any], plan: StudyPlan | None = None) -> di
 
 
 def scene_named(config: Mapping[str, Any], name: str) -> Scene:
-    """The scene a job runs: one of the config's (or a replica of one), a convergence run,
-    or else a study run (planning the study, ~2 s on the demo config, only for study jobs)."""
-    from pamflow.convergence import convergence_scenes
+    """The scene a job runs: one of the config's (or a replica of one), a sweep run
+    (convergence, charge map), or else a study run (planning the study, ~2 s on the demo
+    config, only for study jobs)."""
+    from pamflow.sweep import all_sweep_scenes
 
-    for scenes in (lambda: load_scenes(config), lambda: convergence_scenes(config)):
+    for scenes in (lambda: load_scenes(config), lambda: all_sweep_scenes(config)):
         found = scenes().get(name)
         if found is not None:
             return found
     runs = study_scenes(config)
     if name not in runs:
-        raise ConfigError("scenes", f"no scene, replica, convergence or study run named "
+        raise ConfigError("scenes", f"no scene, replica, sweep or study run named "
                                     f"'{name}'")
     return runs[name]
 
