@@ -331,3 +331,47 @@ convergence:
       charge: {model: sites, n_sites: 18, amount: 0.3 nC, per: point, cutoff: 20 cm}
       sizes: [[2, 2, 1]]                                # 12 rings
       planned_sizes: [[2, 2, 2], [3, 3, 2], [3, 3, 3]]  # 28, 68, 104
+
+# The d/R x charge stiffening map (`snakemake --cores 2 charge_map`, results/charge_map/):
+# per topology the demo cell (J4 1 cell, 6 rings; T6 2x2x1, 12 rings; 60 points at the
+# reference d) at four d/R, d = (d/R) R at the Fig. 3 R, with the contact sigma / d and the
+# point spacing / sigma of the reference kept (similar rings: points grow as Rm/d), uncharged
+# and charged to G = Q^2/(4 pi eps0 L^2)/(m g) = 0.5, 2 and 5 (Q per ring on 12 / 18 sites,
+# L the centre spacing of linked rings), 3 replicas each, settled, relaxed and loaded like
+# the demo cells. d/R stops below the limit the contact shell leaves (0.321 J4, 0.226 T6 at
+# sigma/d 1.4 / 1.35; README "d/R x charge map"). charge_map_planned plans the same map at
+# the paper's sizes (3x3x3 cells) with 5 replicas (plan it with -n, or under SLURM).
+x-cmap-j4: &cmap_j4
+  lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 60, mass: 10 g}
+  effects:
+    contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm, wall_epsilon: 1 J, wall_sigma: 0.89 mm}
+    gravity: {g: 9.81 m/s^2}
+  dynamics: {timestep: 1 us, damping: 100 us}
+  settle: *settle_j4
+  charging: {residual_force: 0.05, max_steps: 600000}
+  protocols:
+    compression: {strain: 0.1, rate: 5 cm/s}
+x-cmap-t6: &cmap_t6
+  lattice: {topology: T6, cells: [2, 2, 1], R: 2.35 mm, d: 0.37 mm, points: 60, mass: 10 g}
+  effects:
+    contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_epsilon: 1 J, wall_sigma: 0.50 mm}
+    gravity: {g: 9.81 m/s^2}
+  dynamics: {timestep: 1 us, damping: 100 us}
+  settle: *settle_t6
+  charging: {residual_force: 0.05, max_steps: 1500000}
+  protocols:
+    compression: {strain: 0.1, rate: 5 cm/s}
+charge_map:
+  replicas: 3
+  planned_replicas: 5
+  groups: [0.5, 2, 5]
+  charge: {model: sites, n_sites: auto, cutoff: 20 cm}
+  topologies:
+    J4:
+      scene: *cmap_j4
+      d_over_R: [0.12, 0.16, 0.24, 0.30]  # 0.30: the paper's J4 (0.2985)
+      planned_cells: [3, 3, 3]            # 162 rings, the paper's Fig. 3 J4
+    T6:
+      scene: *cmap_t6
+      d_over_R: [0.08, 0.12, 0.16, 0.20]  # 0.16: the paper's T6 (0.157)
+      planned_cells: [3, 3, 3]            # 104 rings

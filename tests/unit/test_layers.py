@@ -23,7 +23,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("base", ("pamflow", "pamflow.errors", "pamflow.units", "pamflow.scene", "pamflow.layout")),
     ("geometry", ("pamflow.geometry", "pamflow.electrostatics")),
     ("config", ("pamflow.settings", "pamflow.config", "pamflow.study", "pamflow.convergence",
-                "pamflow.resources")),
+                "pamflow.charge_map", "pamflow.sweep", "pamflow.resources")),
     ("lammps", ("pamflow.lammps",)),
     ("stages", ("pamflow.stages",)),
     ("analysis", ("pamflow.analysis",)),
@@ -34,7 +34,8 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
 
 # What `snakemake -n` imports to build the DAG (workflow/rules/common.smk), and what it
 # must not pull in.
-DAG_MODULES = ("pamflow.config", "pamflow.study", "pamflow.convergence", "pamflow.resources",
+DAG_MODULES = ("pamflow.config", "pamflow.study", "pamflow.convergence", "pamflow.charge_map",
+               "pamflow.sweep", "pamflow.resources",
                "pamflow.stages.runner",
                "pamflow.scene", "pamflow.layout")
 HEAVY = ("MDAnalysis", "matplotlib")

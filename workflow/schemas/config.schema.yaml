@@ -480,6 +480,62 @@ properties:
                 items: {type: array, items: {type: integer, minimum: 1}, minItems: 3, maxItems: 3}
                 default: []
                 description: larger sizes only planned (convergence_planned), e.g. for SLURM
+  charge_map:
+    type: object
+    additionalProperties: false
+    required: [topologies, groups]
+    description: >
+      the d/R x charge stiffening map (`snakemake --cores 2 charge_map`): per topology the
+      reference scene at each d/R (sigma/d and spacing/sigma kept), uncharged and charged to
+      each value of the group G = Q^2/(4 pi eps0 L^2)/(m g), with replicas
+    properties:
+      replicas: {type: integer, minimum: 2, default: 3}
+      planned_replicas: {type: integer, minimum: 2, default: 5,
+                         description: replicas per point of the planned map (charge_map_planned)}
+      groups:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+        description: the charged values of G (G = 0, the uncharged twin, is always added)
+      charge:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: the charge effect of the charged runs, without amount (set per point from G, per ring)
+        properties:
+          model: {type: string, enum: [points, sites], default: sites}
+          n_sites:
+            oneOf:
+              - {type: integer, minimum: 3}
+              - {type: string, enum: [auto]}
+            default: auto
+          cutoff: {$ref: "#/$defs/quantity", default: 20 cm}
+      topologies:
+        type: object
+        additionalProperties: false
+        minProperties: 1
+        patternProperties:
+          "^(J4|T6)$":
+            type: object
+            additionalProperties: false
+            required: [scene, d_over_R]
+            properties:
+              scene:
+                type: object
+                description: >
+                  the uncharged reference scene (lattice with cells, R, d, points; contact;
+                  gravity; a compression): its sigma/d and spacing/sigma hold at every d/R
+              d_over_R:
+                type: array
+                minItems: 1
+                items: {type: number, exclusiveMinimum: 0}
+                description: the d/R values, d = (d/R) R at the scene's R; each within the limit
+              planned_cells:
+                type: array
+                items: {type: integer, minimum: 1}
+                minItems: 3
+                maxItems: 3
+                description: the sample size of the planned map (charge_map_planned), e.g. the paper's
   results: {type: string, default: results}
   threads:
     type: integer
