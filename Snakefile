@@ -25,6 +25,7 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/study.smk"
 include: "workflow/rules/convergence.smk"
+include: "workflow/rules/charge_map.smk"
 
 
 # Light rules (analysis, tables, figures) run where snakemake runs, not as cluster jobs.
@@ -40,6 +41,8 @@ localrules:
     accuracy_cost,
     convergence,
     convergence_planned,
+    charge_map,
+    charge_map_planned,
 
 
 rule all:

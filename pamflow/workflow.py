@@ -233,3 +233,26 @@ def convergence_job(smk: Any) -> None:
                  row["cells"], row["rings"], row.get("stiffening_ratio", float("nan")),
                  row.get("ratio_ci_low", float("nan")), row.get("ratio_ci_high", float("nan")),
                  "resolved" if row.get("ratio_resolved") else "not resolved")
+
+
+def charge_map_job(smk: Any) -> None:
+    """The d/R x charge map table and figure from the runs' summaries and stage records."""
+    import json
+
+    from pamflow.analysis.charge_map import charge_map_table
+    from pamflow.analysis.tables import moduli_table
+    from pamflow.plots.charge_map import plot_charge_map
+
+    _setup_logging(smk.log[0] if smk.log else None)
+    moduli = moduli_table([Path(f) for f in smk.input.summaries])
+    runs = [json.loads(Path(f).read_text()) for f in smk.input.runs]
+    table = charge_map_table(moduli, smk.params.points, runs, r2_min=smk.params.r2_min)
+    table.to_csv(smk.output.table, index=False)
+    plot_charge_map(table, Path(smk.output.plot))
+    for _, row in table.iterrows():
+        log.info("%s d/R %g G %g (%.3g nC, n %d): %s", row["topology"], row["d_over_R"],
+                 row["group"], row["charge_nC"], row["n"],
+                 f"modulus {row['modulus_MPa']:.3g} MPa" if row["role"] == "uncharged" else
+                 f"stiffening {row['stiffening_ratio']:.3g} [{row['ratio_ci_low']:.3g}, "
+                 f"{row['ratio_ci_high']:.3g}] "
+                 + ("resolved" if row["resolved"] else f"not resolved ({row['note']})"))

@@ -3,11 +3,13 @@ from snakemake.utils import validate
 
 from pamflow import resources as stage_cost
 from pamflow.config import ensembles, load_scenes
-from pamflow.convergence import convergence_points, convergence_scenes
+from pamflow.charge_map import charge_map_points
+from pamflow.convergence import convergence_points
 from pamflow.scene import MECHANICAL
 from pamflow.layout import LATTICE_FILES, STAGE_FILES, stage_file, stage_input_files
 from pamflow.scene import scene_params, shared_settles, stage_runs
 from pamflow.study import all_scenes, plan_study, study_scenes
+from pamflow.sweep import all_sweep_scenes
 
 # Structure, types and defaults (the same schema pamflow.config uses), then units and
 # physics, both before any job is scheduled: a bad value stops here with its key path.
@@ -17,20 +19,20 @@ SCENES = load_scenes(config)
 # rules, asked for only by the accuracy_cost target.
 STUDY = plan_study(config)
 ALL_SCENES = all_scenes(config, STUDY)  # refuses a scene named like a study run
-# The convergence runs (config 'convergence'), planned sizes included: scenes of their own,
-# asked for only by the convergence targets.
-CONVERGENCE = convergence_scenes(config)
-if set(CONVERGENCE) & set(ALL_SCENES):
-    raise ValueError(f"scene names clash with convergence runs (conv_...): "
-                     f"{sorted(set(CONVERGENCE) & set(ALL_SCENES))[:3]}")
-ALL_SCENES |= CONVERGENCE
+# The sweeps' runs (config 'convergence', 'charge_map'), planned sizes included: scenes of
+# their own, asked for only by the sweep targets.
+SWEEPS = all_sweep_scenes(config)
+if set(SWEEPS) & set(ALL_SCENES):
+    raise ValueError(f"scene names clash with sweep runs (conv_..., cmap_...): "
+                     f"{sorted(set(SWEEPS) & set(ALL_SCENES))[:3]}")
+ALL_SCENES |= SWEEPS
 STUDY_RUNS = study_scenes(config, STUDY)  # the plan's own scenes, not built again
 RESULTS = config.get("results", "results")
 # A settle shared by scenes with the same lattice and settle (a points-charged scene and its
 # uncharged twin) runs once; the others start from it (pamflow.scene.shared_settles).
 # (Study runs keep their own settles: the study times each run's stages.)
-SETTLE_OF = shared_settles(SCENES | CONVERGENCE)
-STAGE_RUNS = stage_runs(SCENES | CONVERGENCE)
+SETTLE_OF = shared_settles(SCENES | SWEEPS)
+STAGE_RUNS = stage_runs(SCENES | SWEEPS)
 # The config's scenes by name, each with its replicas (one scene without replicas).
 ENSEMBLES = ensembles(SCENES)
 ENSEMBLE_PATTERN = "|".join(sorted(ENSEMBLES)) or "NONE"
@@ -169,19 +171,36 @@ def study_inputs(wildcards):
     return files
 
 
+def sweep_inputs(points):
+    """Per run of a sweep's points (the config scenes of its point dicts), its compression
+    summary and the run.json of every stage it runs (wall times, settled heights)."""
+    names = {p["scene"] for p in points}
+    runs = [sc for sc in SWEEPS.values() if sc.ensemble_name in names]
+    return {"summaries": [stage_path(sc.name, "compression", "summary.json") for sc in runs],
+            "runs": [stage_path(sc.name, st, "run.json") for sc in runs
+                     for st in STAGE_RUNS[sc.name]]}
+
+
 def convergence_inputs(planned):
-    """Input function of a convergence target: per run, its compression summary and the
-    run.json of every stage it runs (their wall times are the cost column)."""
+    """Input function of a convergence target (sweep_inputs of its points)."""
 
     def inputs(wildcards):
         points = convergence_points(config, planned)
         if not points:
             raise ValueError("the convergence target needs a 'convergence' section")
-        names = {p["scene"] for p in points}
-        runs = [sc for sc in CONVERGENCE.values() if sc.ensemble_name in names]
-        return {"summaries": [stage_path(sc.name, "compression", "summary.json")
-                              for sc in runs],
-                "runs": [stage_path(sc.name, st, "run.json") for sc in runs
-                         for st in STAGE_RUNS[sc.name]]}
+        return sweep_inputs(points)
+
+    return inputs
+
+
+def charge_map_inputs(planned):
+    """Input function of a charge_map target (sweep_inputs of its points)."""
+
+    def inputs(wildcards):
+        points = charge_map_points(config, planned)
+        if not points:
+            raise ValueError("the charge_map target needs a 'charge_map' section"
+                             + (" with planned_cells" if planned else ""))
+        return sweep_inputs(points)
 
     return inputs
