@@ -83,7 +83,9 @@ def charge_map_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
             "settled_height_mm": height["mean"], "settled_height_ci_low": height["ci_low"],
             "settled_height_ci_high": height["ci_high"],
             "resolved": bool(s["modulus_MPa_resolved"]),
-            "note": "uncharged reference: resolved = modulus CI excludes 0",
+            "note": "uncharged reference (resolved: its modulus CI excludes 0)"
+            + ("" if np.isfinite(s["modulus_MPa_ci_low"]) else
+               f"; too few replicas for a CI (n={int(s['modulus_MPa_n'])}; need 3)"),
             "wall_s_per_replica": float(h["wall_time_s"].mean()) if len(h) else np.nan,
         }
         if p["role"] == "charged":
