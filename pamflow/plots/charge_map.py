@@ -76,6 +76,13 @@ def _profiles(ax: plt.Axes, table: pd.DataFrame) -> None:
                         label=f"{top}, G = {g:g}")
             res = sub["resolved"].to_numpy(bool) & ok
             ax.plot(x[res], y[res], marker, ms=8, mfc="none", color=c)
+    hidden = int((~(charged["stiffening_ratio"] > 0)).sum())
+    if hidden:  # a log axis cannot show them; the map panels do
+        ax.text(0.02, 0.02, f"{hidden} ratio(s) <= 0 or undefined not drawn (see the map)",
+                transform=ax.transAxes, fontsize=7, color="0.3")
+    xs = table["d_over_R"].to_numpy(float)
+    pad = 0.08 * max(float(np.ptp(xs)), 0.05)
+    ax.set_xlim(xs.min() - pad, xs.max() + pad)
     ax.axhline(1, color="0.6", lw=0.8)
     ax.set_yscale("log")
     ax.set(xlabel="d/R", ylabel="charged / uncharged modulus",
