@@ -217,3 +217,10 @@ def test_the_map_figure_is_drawn(tmp_path):
     path = tmp_path / "map.png"
     plot_charge_map(charge_map_table(moduli, points, runs), path)
     assert path.stat().st_size > 10_000
+
+
+def test_the_smoke_map_plans_one_d_over_R_two_charges_two_replicas():
+    config = yaml.safe_load(open("config/charge_map_smoke.yaml"))
+    scenes = charge_map_scenes(config, planned=True)
+    assert sorted(scenes) == [f"cmap_J4_1x1x1_dR0p24_G{g}_r{k}" for g in ("0", "2")
+                              for k in (1, 2)]
