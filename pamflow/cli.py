@@ -50,11 +50,19 @@ def _build_lattice(args: argparse.Namespace) -> int:
 
 
 def _check_config(args: argparse.Namespace) -> int:
-    from pamflow.config import load_config_file
+    """The scenes, then the sweeps' runs (convergence, charge_map): a bad sweep value
+    (e.g. a d/R beyond the net's limit) fails here, as it would before any job."""
+    from pamflow.config import load_config_file, load_yaml
+    from pamflow.sweep import all_sweep_scenes
 
     scenes = load_config_file(args.config)
     for name, scene in scenes.items():
         print(f"{name}: {scene.lattice.topology}, stages {' -> '.join(scene.stages)}")
+    sweeps = all_sweep_scenes(load_yaml(args.config))
+    for prefix, section in (("conv_", "convergence"), ("cmap_", "charge_map")):
+        runs = [n for n in sweeps if n.startswith(prefix)]
+        if runs:
+            print(f"{section}: {len(runs)} runs (planned sizes included)")
     return 0
 
 

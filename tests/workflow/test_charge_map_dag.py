@@ -47,3 +47,17 @@ def test_dry_run_plans_every_point_as_ordinary_scene_jobs(tmp_path):
                  if "rule charge:" in b and f"scene={name}\n" in b + "\n")
     runtime = int(re.search(r"runtime=(\d+)", block)[1])
     assert runtime == resources.runtime_min(charge_map_scenes(config)[name], "charge")
+
+
+def test_a_d_over_R_beyond_the_limit_stops_the_dry_run_naming_the_key(tmp_path):
+    config = yaml.safe_load((REPO / "config" / "charge_map_smoke.yaml").read_text())
+    config["charge_map"]["topologies"]["J4"]["d_over_R"] = [0.24, 0.4]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(config))
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"), "--directory",
+         str(tmp_path), "-n", "charge_map", "--configfile", str(bad)],
+        capture_output=True, text=True, timeout=300)
+    assert proc.returncode != 0
+    assert "config key 'charge_map.topologies.J4.d_over_R.1'" in proc.stdout + proc.stderr
+    assert not (tmp_path / "results").exists()
