@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from pamflow.analysis.convergence import stage_costs
 from pamflow.analysis.ensemble import mean_ci, stiffening_table, summary_table
 
 PROTOCOL = "compression"
@@ -32,21 +33,18 @@ CHARGE_MAP_COLUMNS = [
 
 def start_heights(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
     """Per run: the sample height (m) its protocol starts from, i.e. the height at the end of
-    its last preparation stage (the charged relax if any, else the settle), and the wall
-    time (s) of all its stages, from the stages' run.json records."""
+    its last preparation stage (the charged relax if any, else the settle), from the
+    stages' run.json records."""
     rows: dict[str, dict[str, Any]] = {}
     for r in runs:
         row = rows.setdefault(r["scene"], {"run": r["scene"],
                                            "ensemble": r.get("ensemble") or r["scene"],
-                                           "height_m": np.nan, "rank": len(PREPARATION),
-                                           "wall_time_s": 0.0})
-        row["wall_time_s"] += float(r["wall_time_s"])
+                                           "height_m": np.nan, "rank": len(PREPARATION)})
         if r["stage"] in PREPARATION and "height_m" in r:
             rank = PREPARATION.index(r["stage"])
             if rank < row["rank"]:
                 row["height_m"], row["rank"] = float(r["height_m"]), rank
-    return pd.DataFrame(list(rows.values()),
-                        columns=["run", "ensemble", "height_m", "rank", "wall_time_s"])
+    return pd.DataFrame(list(rows.values()), columns=["run", "ensemble", "height_m", "rank"])
 
 
 def charge_map_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
@@ -60,6 +58,9 @@ def charge_map_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
     sub = moduli[moduli["protocol"] == PROTOCOL]
     stats = summary_table(sub, r2_min=r2_min).set_index("scene")
     heights = start_heights(runs)
+    # wall time per replica: its own stages (a shared settle counts for the run that owns it)
+    wall = stage_costs(runs).groupby(["ensemble", "run"])["wall_time_s"].sum() \
+        .groupby("ensemble").mean()
     rows = []
     for p in sorted(points, key=lambda p: (p["topology"], p["d_over_R"], p["group"])):
         name = p["scene"]
@@ -86,7 +87,7 @@ def charge_map_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
             "note": "uncharged reference (resolved: its modulus CI excludes 0)"
             + ("" if np.isfinite(s["modulus_MPa_ci_low"]) else
                f"; too few replicas for a CI (n={int(s['modulus_MPa_n'])}; need 3)"),
-            "wall_s_per_replica": float(h["wall_time_s"].mean()) if len(h) else np.nan,
+            "wall_s_per_replica": float(wall.get(name, np.nan)),
         }
         if p["role"] == "charged":
             pair = {"uncharged": p["uncharged_scene"], "charged": name}

@@ -171,12 +171,12 @@ def _table_inputs(n_charged: int = 4):
                          "max_strain": 0.05, "catenation_intact": True,
                          "contacts_per_ring": 3.0 if scene == "u" else 2.0})
             runs.append({"scene": run, "ensemble": scene, "stage": "equilibrate",
-                         "height_m": 0.007, "wall_time_s": 10.0})
+                         "height_m": 0.007, "wall_time_s": 10.0, "steps": 100})
             if scene == "c":
                 runs.append({"scene": run, "ensemble": scene, "stage": "charge",
-                             "height_m": 0.009 + 1e-4 * k, "wall_time_s": 5.0})
+                             "height_m": 0.009 + 1e-4 * k, "wall_time_s": 5.0, "steps": 100})
             runs.append({"scene": run, "ensemble": scene, "stage": "compression",
-                         "wall_time_s": 1.0})
+                         "wall_time_s": 1.0, "steps": 100})
     return pd.DataFrame(rows), points, runs
 
 
