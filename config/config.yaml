@@ -334,8 +334,8 @@ convergence:
 
 # The d/R x charge stiffening map (`snakemake --cores 2 charge_map`, results/charge_map/):
 # per topology the demo cell (J4 1 cell, 6 rings; T6 2x2x1, 12 rings; 60 points at the
-# reference d) at four d/R, d = (d/R) R at the Fig. 3 R, with the contact sigma / d and the
-# point spacing / sigma of the reference kept (similar rings: points grow as Rm/d), uncharged
+# reference d) at four d/R, d = (d/R) R at the Fig. 3 R, with the contact sigma / d, epsilon /
+# sigma and point spacing / sigma of the reference kept (similar rings: points grow as Rm/d), uncharged
 # and charged to G = Q^2/(4 pi eps0 L^2)/(m g) = 0.5, 2 and 5 (Q per ring on 12 / 18 sites,
 # L the centre spacing of linked rings), 3 replicas each, settled, relaxed and loaded like
 # the demo cells. d/R stops below the limit the contact shell leaves (0.321 J4, 0.226 T6 at

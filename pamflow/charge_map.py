@@ -8,10 +8,12 @@ replicas; every run is an ordinary scene `cmap_<topology>_<cells>_dR<d/R>_G<grou
 Comparable across d/R, by construction:
 
 * **Similar rings.** Only d/R changes the ring's shape. The contact sigma keeps the reference
-  scene's sigma/d (the paper's Fig. 3 rings both have sigma/d ~ 1.4) and the surface points
-  keep its spacing/sigma (the bumps of the surface, README "Accuracy and cost": points are
-  geometry), so the number of points grows as Rm/d at small d/R. Wall sigma, epsilon, mass,
-  R and the protocol stay as the reference scene has them.
+  scene's sigma/d (the paper's Fig. 3 rings both have sigma/d ~ 1.4), the contact epsilon its
+  epsilon/sigma (the contact's force scale, so the weight over it, m g sigma / epsilon, is
+  the reference's at every d/R), and the surface points its spacing/sigma (the bumps of the
+  surface, README "Accuracy and cost": points are geometry), so the number of points grows
+  as Rm/d at small d/R. The walls (the loading apparatus), mass, R, damping and protocol stay
+  as the reference scene has them.
 * **One charge group.** The charge axis is the Coulomb push between two neighbouring
   (linked) rings at their centre spacing L over a ring's weight,
   G = Q^2 / (4 pi eps0 L^2) / (m g), with Q the charge per ring. L = (L/Rm) Rm, Rm = R + d/2,
@@ -153,6 +155,7 @@ def charge_map_points(config: Mapping[str, Any], planned: bool = False
         for x in sorted(values):
             d = x * lat.R
             sigma = k * d
+            epsilon = ref.contact.epsilon * sigma / ref.contact.sigma
             points = math.ceil(torus_area(lat.R, d) / (spacing_over_sigma * sigma) ** 2 - 1e-9)
             spacing = best_edge_ratio(topology)[0] * (lat.R + d / 2.0)
             for group in groups:
@@ -161,7 +164,8 @@ def charge_map_points(config: Mapping[str, Any], planned: bool = False
                             "group": group, "role": "charged" if group > 0 else "uncharged",
                             "scene": point_name(topology, cells, x, group),
                             "uncharged_scene": point_name(topology, cells, x, 0.0),
-                            "d_m": d, "sigma_m": sigma, "points": points,
+                            "d_m": d, "sigma_m": sigma, "epsilon_J": epsilon,
+                            "points": points,
                             "charge_C": q, "spacing_m": spacing, "mass_kg": lat.mass,
                             "g_m_s2": ref.gravity.g})
     return out
@@ -181,7 +185,8 @@ def charge_map_scenes(config: Mapping[str, Any], planned: bool = True) -> dict[s
         spec = section["topologies"][point["topology"]]
         settings = {"lattice.cells": point["cells"], "lattice.d": f"{point['d_m']!r} m",
                     "lattice.points": point["points"],
-                    "effects.contact.sigma": f"{point['sigma_m']!r} m"}
+                    "effects.contact.sigma": f"{point['sigma_m']!r} m",
+                    "effects.contact.epsilon": f"{point['epsilon_J']!r} J"}
         charge = None
         if point["role"] == "charged":
             charge = {**section["charge"], "amount": f"{point['charge_C']!r} C", "per": "ring"}

@@ -78,11 +78,13 @@ def test_charge_for_group_inverts_coulomb_group():
     assert charge_for_group(0.0, 4e-3, 0.01, 9.81) == 0.0
 
 
-def test_rings_stay_similar_sigma_over_d_and_spacing_over_sigma_held():
+def test_rings_stay_similar_sigma_over_d_epsilon_over_sigma_and_spacing_over_sigma_held():
     points = charge_map_points(small_config())
     ref_spacing = mean_point_spacing(2.68e-3, 0.80e-3, 60) / 1.12e-3
     for p in points:
         assert p["sigma_m"] / p["d_m"] == pytest.approx(1.12 / 0.80, rel=1e-12)
+        # the schema's default contact epsilon, 0.01 J, at the reference sigma 1.12 mm
+        assert p["epsilon_J"] / p["sigma_m"] == pytest.approx(0.01 / 1.12e-3, rel=1e-12)
         ratio = mean_point_spacing(2.68e-3, p["d_m"], p["points"]) / p["sigma_m"]
         # the smallest point count whose spacing / sigma is at most the reference's
         assert ratio <= ref_spacing * (1 + 1e-9)
@@ -101,6 +103,8 @@ def test_scenes_carry_the_point_values_and_pair_the_replicas():
         sc = scenes[f"{name}_r2"]
         assert sc.lattice.d == pytest.approx(p["d_m"]) and sc.lattice.points == p["points"]
         assert sc.contact.sigma == pytest.approx(p["sigma_m"])
+        assert sc.contact.epsilon == pytest.approx(p["epsilon_J"])
+        assert sc.contact.wall_sigma == pytest.approx(0.89e-3)  # the walls stay
         if p["role"] == "charged":
             assert sc.charge.per == "ring" and sc.charge.model == "sites"
             assert sc.charge.amount == pytest.approx(p["charge_C"], rel=1e-12)

@@ -486,8 +486,8 @@ properties:
     required: [topologies, groups]
     description: >
       the d/R x charge stiffening map (`snakemake --cores 2 charge_map`): per topology the
-      reference scene at each d/R (sigma/d and spacing/sigma kept), uncharged and charged to
-      each value of the group G = Q^2/(4 pi eps0 L^2)/(m g), with replicas
+      reference scene at each d/R (sigma/d, epsilon/sigma and spacing/sigma kept), uncharged
+      and charged to each value of the group G = Q^2/(4 pi eps0 L^2)/(m g), with replicas
     properties:
       replicas: {type: integer, minimum: 2, default: 3}
       planned_replicas: {type: integer, minimum: 2, default: 5,
@@ -524,7 +524,8 @@ properties:
                 type: object
                 description: >
                   the uncharged reference scene (lattice with cells, R, d, points; contact;
-                  gravity; a compression): its sigma/d and spacing/sigma hold at every d/R
+                  gravity; a compression): its sigma/d, epsilon/sigma and spacing/sigma hold
+                  at every d/R
               d_over_R:
                 type: array
                 minItems: 1
