@@ -29,6 +29,7 @@ paper's k); the tube-overlap limit c / (1 - c/2) (0.828, 0.536) is its k -> 0 en
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Mapping
 from typing import Any
@@ -190,7 +191,34 @@ def charge_map_scenes(config: Mapping[str, Any], planned: bool = True) -> dict[s
         charge = None
         if point["role"] == "charged":
             charge = {**section["charge"], "amount": f"{point['charge_C']!r} C", "per": "ring"}
-        raws[point["scene"]] = point_raw(spec["scene"], replicas,
+        raws[point["scene"]] = point_raw(_with_contact(spec["scene"]), replicas,
                                          f"charge_map.topologies.{point['topology']}",
                                          settings, charge)
-    return sweep_scenes(config, raws)
+    scenes = sweep_scenes(config, raws)
+    _check_applied(scenes, runs)
+    return scenes
+
+
+def _with_contact(scene: Mapping[str, Any]) -> dict[str, Any]:
+    """The reference scene with its default effects written out: a setting never switches an
+    effect on (pamflow.settings), so an implicit contact would keep its default sigma."""
+    raw = copy.deepcopy(dict(scene))
+    effects = raw.setdefault("effects", {"contact": {}, "gravity": {}})
+    effects.setdefault("contact", {})
+    return raw
+
+
+def _check_applied(scenes: Mapping[str, Scene], runs: list[tuple[dict[str, Any], int]]
+                   ) -> None:
+    """Every run has its point's d, sigma, epsilon, points and charge (a value the map
+    computed but the scene did not take would make the table lie)."""
+    for point, _ in runs:
+        scene = next(s for s in scenes.values() if s.ensemble_name == point["scene"])
+        got = (scene.lattice.d, scene.contact.sigma, scene.contact.epsilon,
+               scene.lattice.points, scene.charge.amount if scene.charge else 0.0)
+        want = (point["d_m"], point["sigma_m"], point["epsilon_J"], point["points"],
+                point["charge_C"])
+        if not all(math.isclose(a, b, rel_tol=1e-9) for a, b in zip(got, want, strict=True)):
+            raise ConfigError(f"charge_map.topologies.{point['topology']}.scene",
+                              f"run {point['scene']} has d, sigma, epsilon, points, Q = {got}, "
+                              f"not the map's {want}")

@@ -115,6 +115,20 @@ def test_scenes_carry_the_point_values_and_pair_the_replicas():
     assert len(big) == 5 * len(points)  # planned_replicas default
 
 
+def test_a_reference_scene_without_effects_still_gets_the_point_contact():
+    """The default contact must follow d too (a setting never creates an effect)."""
+    config = small_config()
+    del config["charge_map"]["topologies"]["J4"]["scene"]["effects"]
+    points = {p["scene"]: p for p in charge_map_points(config)}
+    for sc in charge_map_scenes(config, planned=False).values():
+        p = points[sc.ensemble_name]
+        assert sc.contact.sigma == pytest.approx(p["sigma_m"])
+        assert sc.contact.epsilon == pytest.approx(p["epsilon_J"])
+        assert sc.gravity is not None
+    thin = next(p for p in points.values() if p["d_over_R"] == 0.16)
+    assert thin["sigma_m"] == pytest.approx(0.16 * 2.68e-3 * 1.4)  # not the default 1.12 mm
+
+
 def test_the_limit_is_where_the_config_starts_refusing_the_start_gap():
     """Oracle: pamflow.config's own start-gap check on a scene at sigma = 1.4 d."""
     k = 1.4
