@@ -52,7 +52,7 @@ def _panel(ax: plt.Axes, part: pd.DataFrame, norm: TwoSlopeNorm) -> matplotlib.c
                 bbox={"facecolor": "white", "alpha": 0.75, "edgecolor": "none", "pad": 1.5})
     ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs])
     ax.set_yticks(range(len(gs)), [f"{g:g}" for g in gs])
-    ax.set(xlabel="d/R (σ/d and point spacing/σ held)",
+    ax.set(xlabel="d/R (σ/d, ε/σ and point spacing/σ held)",
            ylabel="G = Q² / (4πε₀ L²) / (m g)")
     return mesh
 
