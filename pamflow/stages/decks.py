@@ -15,7 +15,6 @@ from pamflow.lammps.run import FAIL_MARK  # the mark the runner reads the failur
 from pamflow.scene import ActuationSpec, CompressionSpec, QuasistaticSpec, Scene, ShearSpec
 from pamflow.stages.resume import ResumeFrom
 
-
 # The decks' format: a stage rule's param, so a change of what the decks simulate reruns the
 # stages (Snakemake sees a rule's script, not the package behind it). Bump it when a deck
 # change alters a stage's results or what its restart holds. 2: every settle reserves the

@@ -26,14 +26,12 @@ def test_plan_has_sizes_roles_and_replicas(config):
     assert {f"{name}_r{k}" for k in (1, 2, 3)} <= set(scenes)
     first = scenes[f"{name}_r1"]
     assert first.lattice.cells == tuple(points[0]["cells"]) and first.lattice.points == 100
-    # uncharged and charged replica k are the same realisation (paired); a sites-charged
-    # replica settles on its own (its settle reserves the sites' atom type)
+    # uncharged and charged replica k are the same realisation (paired), and the charged
+    # replica starts from the uncharged one's settle (one run: charges come later)
     charged = next(p["scene"] for p in points if p["role"] == "charged")
     uncharged = charged.replace("_charged", "_uncharged")
     assert scenes[f"{charged}_r2"].lattice == scenes[f"{uncharged}_r2"].lattice
-    model = scenes[f"{charged}_r2"].charge.model
-    donor = shared_settles(scenes)[f"{charged}_r2"]
-    assert donor == (f"{uncharged}_r2" if model == "points" else f"{charged}_r2")
+    assert shared_settles(scenes)[f"{charged}_r2"] == f"{uncharged}_r2"
 
 
 def test_table_means_ratio_and_cost():
