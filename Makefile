@@ -1,4 +1,4 @@
-# Two entry points (see README): `make run` and `make test`.
+# Two entry points (see README): `make run` and `make test` (ruff, snakefmt, lint, pytest).
 # Both create .venv on first use and install pamflow with its pinned dependencies.
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
@@ -17,11 +17,13 @@ study: install
 
 test: install
 	$(VENV)/bin/ruff check pamflow scripts tests
+	$(VENV)/bin/snakefmt --check workflow
 	$(SMK) --lint
 	$(PY) -m pytest -q
 
 lint: install
 	$(VENV)/bin/ruff check pamflow scripts tests
+	$(VENV)/bin/snakefmt --check workflow
 	$(SMK) --lint --configfile $(CONFIG)
 
 install: $(VENV)/.installed

@@ -3,7 +3,7 @@
 # Each LAMMPS stage (lattice, equilibrate, charge, compression, shear, actuation) is one SLURM
 # job whose cores, memory and wall time come from the scene (workflow/rules/common.smk ->
 # pamflow/resources.py; README "Running on a cluster"). Analysis, tables and figures are
-# localrules (Snakefile): they run where snakemake runs.
+# localrules (workflow/Snakefile): they run where snakemake runs.
 # Site settings go on the command line or into a copy of this file, e.g.
 #   --slurm-account=ACCOUNT  --default-resources slurm_partition=PARTITION
 # and, on a cluster without slurmdbd (sacct cannot answer):

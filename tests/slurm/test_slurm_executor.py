@@ -67,7 +67,7 @@ def cluster():
 @pytest.fixture(scope="module")
 def slurm_run(cluster, tmp_path_factory):
     wd = tmp_path_factory.mktemp("slurm")
-    cmd = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"),
+    cmd = [sys.executable, "-m", "snakemake", "-s", str(REPO / "workflow" / "Snakefile"),
            "--directory", str(wd), "--configfile", str(CI_CONFIG),
            "--executor", "slurm", "--profile", str(REPO / "profiles" / "slurm"),
            # this cluster has no accounts and no accounting database (no sacct)

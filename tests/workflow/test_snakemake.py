@@ -60,7 +60,7 @@ def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
         "-m",
         "snakemake",
         "-s",
-        str(REPO / "Snakefile"),
+        str(REPO / "workflow" / "Snakefile"),
         "--directory",
         str(workdir),
         "--cores",

@@ -8,15 +8,15 @@ rule actuation:
         "logs/{scene}/actuation.log",
     benchmark:
         stage_benchmark("actuation")
-    params:
-        stage="actuation",
-        scene=stage_params("actuation"),
+    conda:
+        "../../envs/pamflow.yaml"
     threads: stage_threads("actuation")
     resources:
         mem_mb=stage_mem_mb("actuation"),
         runtime=stage_runtime("actuation"),
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        stage="actuation",
+        scene=stage_params("actuation"),
     script:
         "../../scripts/run_stage.py"
 
@@ -39,13 +39,13 @@ rule analyse_actuation:
         summary=f"{RESULTS}/{{scene}}/actuation/summary.json",
     log:
         "logs/{scene}/actuation_analysis.log",
-    params:
-        analysis=config["analysis"],
+    conda:
+        "../../envs/pamflow.yaml"
     threads: 1
     resources:
         mem_mb=2000,
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        analysis=config["analysis"],
     script:
         "../../scripts/analyse_actuation.py"
 
@@ -72,10 +72,10 @@ rule actuation_figures:
         ),
     log:
         "logs/{scene}/actuation_figures.log",
+    conda:
+        "../../envs/pamflow.yaml"
     threads: 1
     resources:
         mem_mb=2000,
-    conda:
-        "../../envs/pamflow.yaml"
     script:
         "../../scripts/actuation_figures.py"

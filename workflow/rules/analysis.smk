@@ -13,14 +13,14 @@ rule analyse:
         "logs/{scene}/{protocol}_analysis.log",
     wildcard_constraints:
         protocol="compression|shear",
-    params:
-        analysis=config["analysis"],
-        scene=lambda wc: scene_params(ALL_SCENES[wc.scene].stage_view(wc.protocol)),
+    conda:
+        "../../envs/pamflow.yaml"
     threads: 1
     resources:
         mem_mb=2000,
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        analysis=config["analysis"],
+        scene=lambda wc: scene_params(ALL_SCENES[wc.scene].stage_view(wc.protocol)),
     script:
         "../../scripts/analyse_protocol.py"
 
@@ -46,11 +46,11 @@ rule tables:
         ),
     log:
         "logs/tables.log",
+    conda:
+        "../../envs/pamflow.yaml"
+    threads: 1
     params:
         figure3=config["figures"].get("figure3", {}),
         r2_min=config["analysis"]["poor_fit_r2"],
-    threads: 1
-    conda:
-        "../../envs/pamflow.yaml"
     script:
         "../../scripts/make_tables.py"

@@ -8,14 +8,14 @@ rule charge:
         "logs/{scene}/charge.log",
     benchmark:
         stage_benchmark("charge")
-    params:
-        stage="charge",
-        scene=stage_params("charge"),
+    conda:
+        "../../envs/pamflow.yaml"
     threads: stage_threads("charge")
     resources:
         mem_mb=stage_mem_mb("charge"),
         runtime=stage_runtime("charge"),
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        stage="charge",
+        scene=stage_params("charge"),
     script:
         "../../scripts/run_stage.py"

@@ -21,8 +21,10 @@ ALL_SCENES = all_scenes(config, STUDY)  # refuses a scene named like a study run
 # asked for only by the convergence targets.
 CONVERGENCE = convergence_scenes(config)
 if set(CONVERGENCE) & set(ALL_SCENES):
-    raise ValueError(f"scene names clash with convergence runs (conv_...): "
-                     f"{sorted(set(CONVERGENCE) & set(ALL_SCENES))[:3]}")
+    raise ValueError(
+        f"scene names clash with convergence runs (conv_...): "
+        f"{sorted(set(CONVERGENCE) & set(ALL_SCENES))[:3]}"
+    )
 ALL_SCENES |= CONVERGENCE
 STUDY_RUNS = study_scenes(config, STUDY)  # the plan's own scenes, not built again
 RESULTS = config.get("results", "results")
@@ -55,8 +57,9 @@ def stage_inputs(stage):
     def inputs(wildcards):
         previous = ALL_SCENES[wildcards.scene].previous_stage(stage)
         source = SETTLE_OF.get(wildcards.scene, wildcards.scene)
-        return stage_input_files(RESULTS, source if previous == "equilibrate" else
-                                 wildcards.scene, previous)
+        return stage_input_files(
+            RESULTS, source if previous == "equilibrate" else wildcards.scene, previous
+        )
 
     return inputs
 
@@ -110,28 +113,35 @@ def all_summaries():
 def ensemble_curves(wildcards):
     """The stress-strain tables and summaries of every replica of a (config) scene."""
     runs = [sc.name for sc in ENSEMBLES[wildcards.ensemble]]
-    return {"curves": [stage_path(r, wildcards.protocol, "stress_strain.csv") for r in runs],
-            "summaries": [stage_path(r, wildcards.protocol, "summary.json") for r in runs]}
+    return {
+        "curves": [stage_path(r, wildcards.protocol, "stress_strain.csv") for r in runs],
+        "summaries": [stage_path(r, wildcards.protocol, "summary.json") for r in runs],
+    }
 
 
 def first_replica_files(wildcards):
     """What a snapshot figure is drawn from: the first replica's trajectory and series."""
     run = ENSEMBLES[wildcards.ensemble][0].name
-    return {"traj": stage_path(run, wildcards.protocol, "traj.dcd"),
-            "thermo": stage_path(run, wildcards.protocol, "thermo.csv"),
-            "data": stage_path(run, "lattice", LATTICE_FILES["data"])}
+    return {
+        "traj": stage_path(run, wildcards.protocol, "traj.dcd"),
+        "thermo": stage_path(run, wildcards.protocol, "thermo.csv"),
+        "data": stage_path(run, "lattice", LATTICE_FILES["data"]),
+    }
 
 
 def composite_inputs(wildcards):
     """The stress-strain tables and summaries (of every replica) a composite figure (figure2,
     figure3) is drawn from."""
     selection = config["figures"][wildcards.figure]
-    names = [n for ref in selection.values()
-             for n in (ref.values() if isinstance(ref, dict) else [ref])]
+    names = [
+        n for ref in selection.values() for n in (ref.values() if isinstance(ref, dict) else [ref])
+    ]
     protocols = ("compression", "shear") if wildcards.figure == "figure2" else ("compression",)
     runs = [(sc.name, p) for n in names for p in protocols for sc in ENSEMBLES[n]]
-    return {"curves": [stage_path(r, p, "stress_strain.csv") for r, p in runs],
-            "summaries": [stage_path(r, p, "summary.json") for r, p in runs]}
+    return {
+        "curves": [stage_path(r, p, "stress_strain.csv") for r, p in runs],
+        "summaries": [stage_path(r, p, "summary.json") for r, p in runs],
+    }
 
 
 def get_final_output():
@@ -164,8 +174,10 @@ def study_inputs(wildcards):
         files.append(stage_path(name, STUDY.protocol, "summary.json"))
         files += [stage_path(name, "lattice", f) for f in ("rings.csv", "topology.json")]
         for stage in scene.preparation_stages + [STUDY.protocol]:
-            files += [stage_path(name, stage, f) for f in
-                      ("run.json", "benchmark.tsv", "thermo.csv", "log.lammps", "final.data")]
+            files += [
+                stage_path(name, stage, f)
+                for f in ("run.json", "benchmark.tsv", "thermo.csv", "log.lammps", "final.data")
+            ]
     return files
 
 
@@ -179,9 +191,11 @@ def convergence_inputs(planned):
             raise ValueError("the convergence target needs a 'convergence' section")
         names = {p["scene"] for p in points}
         runs = [sc for sc in CONVERGENCE.values() if sc.ensemble_name in names]
-        return {"summaries": [stage_path(sc.name, "compression", "summary.json")
-                              for sc in runs],
-                "runs": [stage_path(sc.name, st, "run.json") for sc in runs
-                         for st in STAGE_RUNS[sc.name]]}
+        return {
+            "summaries": [stage_path(sc.name, "compression", "summary.json") for sc in runs],
+            "runs": [
+                stage_path(sc.name, st, "run.json") for sc in runs for st in STAGE_RUNS[sc.name]
+            ],
+        }
 
     return inputs

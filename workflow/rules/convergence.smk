@@ -19,14 +19,14 @@ rule convergence:
         ),
     log:
         "logs/convergence/convergence.log",
-    params:
-        points=convergence_points(config, planned=False),
-        r2_min=config["analysis"]["poor_fit_r2"],
+    conda:
+        "../../envs/pamflow.yaml"
     threads: 1
     resources:
         mem_mb=2000,
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        points=convergence_points(config, planned=False),
+        r2_min=config["analysis"]["poor_fit_r2"],
     script:
         "../../scripts/convergence.py"
 
@@ -39,13 +39,13 @@ rule convergence_planned:
         plot=f"{RESULTS}/convergence/convergence_planned.png",
     log:
         "logs/convergence/convergence_planned.log",
-    params:
-        points=convergence_points(config, planned=True),
-        r2_min=config["analysis"]["poor_fit_r2"],
+    conda:
+        "../../envs/pamflow.yaml"
     threads: 1
     resources:
         mem_mb=2000,
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        points=convergence_points(config, planned=True),
+        r2_min=config["analysis"]["poor_fit_r2"],
     script:
         "../../scripts/convergence.py"

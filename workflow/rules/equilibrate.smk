@@ -7,14 +7,14 @@ rule equilibrate:
         "logs/{scene}/equilibrate.log",
     benchmark:
         stage_benchmark("equilibrate")
-    params:
-        stage="equilibrate",
-        scene=stage_params("equilibrate"),
+    conda:
+        "../../envs/pamflow.yaml"
     threads: stage_threads("equilibrate")
     resources:
         mem_mb=stage_mem_mb("equilibrate"),
         runtime=stage_runtime("equilibrate"),
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        stage="equilibrate",
+        scene=stage_params("equilibrate"),
     script:
         "../../scripts/run_stage.py"

@@ -13,11 +13,11 @@ rule protocol_figure:
     wildcard_constraints:
         protocol="compression|shear",
         ensemble=ENSEMBLE_PATTERN,
-    params:
-        kind="protocol",
-    threads: 1
     conda:
         "../../envs/pamflow.yaml"
+    threads: 1
+    params:
+        kind="protocol",
     script:
         "../../scripts/make_figure.py"
 
@@ -37,12 +37,12 @@ rule snapshots:
     wildcard_constraints:
         protocol="compression|shear",
         ensemble=ENSEMBLE_PATTERN,
+    conda:
+        "../../envs/pamflow.yaml"
+    threads: 1
     params:
         kind="snapshots",
         scene=lambda wc: ENSEMBLES[wc.ensemble][0].name,
-    threads: 1
-    conda:
-        "../../envs/pamflow.yaml"
     script:
         "../../scripts/make_figure.py"
 
@@ -60,11 +60,11 @@ rule composite_figure:
         "logs/{figure}.log",
     wildcard_constraints:
         figure="figure2|figure3",
+    conda:
+        "../../envs/pamflow.yaml"
+    threads: 1
     params:
         kind=lambda wc: wc.figure,
         selection=lambda wc: config["figures"][wc.figure],
-    threads: 1
-    conda:
-        "../../envs/pamflow.yaml"
     script:
         "../../scripts/make_figure.py"

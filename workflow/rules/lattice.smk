@@ -11,14 +11,14 @@ rule lattice:
         ),
     log:
         "logs/{scene}/lattice.log",
-    params:
-        stage="lattice",
-        scene=stage_params("lattice"),
+    conda:
+        "../../envs/pamflow.yaml"
     threads: 1
     resources:
         mem_mb=2000,
         runtime=30,
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        stage="lattice",
+        scene=stage_params("lattice"),
     script:
         "../../scripts/build_lattice.py"

@@ -7,15 +7,15 @@ rule compression:
         "logs/{scene}/compression.log",
     benchmark:
         stage_benchmark("compression")
-    params:
-        stage="compression",
-        scene=stage_params("compression"),
+    conda:
+        "../../envs/pamflow.yaml"
     threads: stage_threads("compression")
     resources:
         mem_mb=stage_mem_mb("compression"),
         runtime=stage_runtime("compression"),
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        stage="compression",
+        scene=stage_params("compression"),
     script:
         "../../scripts/run_stage.py"
 
@@ -29,14 +29,14 @@ rule shear:
         "logs/{scene}/shear.log",
     benchmark:
         stage_benchmark("shear")
-    params:
-        stage="shear",
-        scene=stage_params("shear"),
+    conda:
+        "../../envs/pamflow.yaml"
     threads: stage_threads("shear")
     resources:
         mem_mb=stage_mem_mb("shear"),
         runtime=stage_runtime("shear"),
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        stage="shear",
+        scene=stage_params("shear"),
     script:
         "../../scripts/run_stage.py"

@@ -38,12 +38,12 @@ rule accuracy_cost:
         ),
     log:
         "logs/study/accuracy_cost.log",
-    params:
-        plan=STUDY.as_params() if STUDY else {},
+    conda:
+        "../../envs/pamflow.yaml"
     threads: 1
     resources:
         mem_mb=2000,
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        plan=STUDY.as_params() if STUDY else {},
     script:
         "../../scripts/accuracy_cost.py"
