@@ -54,13 +54,16 @@ figures:
 """
 
 
-def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+def snakemake(workdir: Path, *args: str,
+              snakefile: Path = REPO / "workflow" / "Snakefile") -> subprocess.CompletedProcess:
+    """Run snakemake on `snakefile` (pamflow's own, or a project's that uses it as a module)
+    in `workdir` on 2 cores."""
     cmd = [
         sys.executable,
         "-m",
         "snakemake",
         "-s",
-        str(REPO / "workflow" / "Snakefile"),
+        str(snakefile),
         "--directory",
         str(workdir),
         "--cores",
