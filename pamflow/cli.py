@@ -1,4 +1,5 @@
-"""Command line for use outside Snakemake: `pamflow build-lattice ...`, `pamflow check-config`."""
+"""Command line for use outside Snakemake: `pamflow build-lattice ...`, `pamflow check-config`,
+`pamflow status`."""
 
 from __future__ import annotations
 
@@ -58,6 +59,15 @@ def _check_config(args: argparse.Namespace) -> int:
     return 0
 
 
+def _status(args: argparse.Namespace) -> int:
+    from pamflow.status import WORKFLOW, format_table, status
+
+    rows = status(Path(args.directory), args.configfile,
+                  Path(args.snakefile) if args.snakefile else WORKFLOW, args.stale_after)
+    print(format_table(rows))
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="pamflow", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
@@ -93,6 +103,18 @@ def parser() -> argparse.ArgumentParser:
     c = sub.add_parser("check-config", help="validate a config and list its scenes' stages")
     c.add_argument("config")
     c.set_defaults(func=_check_config)
+    s = sub.add_parser("status", help="scene x stage: done, running, failed, out of date, "
+                       "not started (Snakemake's --summary decides what would rerun)")
+    s.add_argument("--configfile", help="the run's config (default: config/config.yaml in "
+                   "the directory, like the workflow)")
+    s.add_argument("--directory", "-d", default=".", help="the run's working directory "
+                   "(results/, logs/, .snakemake/; default: here)")
+    s.add_argument("--snakefile", help="the workflow (default: pamflow's workflow/Snakefile)")
+    s.add_argument("--stale-after", type=float, default=None, metavar="SECONDS",
+                   help="a stage without run.json whose log and files were written within this "
+                   "many seconds is running, older is stopped (default: 4 progress intervals, "
+                   "at least 120 s)")
+    s.set_defaults(func=_status)
     return p
 
 

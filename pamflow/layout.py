@@ -4,6 +4,7 @@ points share (no heavy imports: the rules import it while building the DAG).
 results/<scene>/lattice/   the built lattice (LATTICE_FILES)
 results/<scene>/<stage>/   one LAMMPS run (STAGE_FILES), started from the previous stage's
                            final.restart
+logs/<scene>/<stage>.log   the stage job's rule log (rule_log)
 """
 
 from __future__ import annotations
@@ -38,6 +39,12 @@ def stage_dir(results: str | Path, scene: str, stage: str) -> Path:
 
 def stage_file(results: str | Path, scene: str, stage: str, name: str) -> str:
     return str(stage_dir(results, scene, stage) / name)
+
+
+def rule_log(scene: str, stage: str) -> str:
+    """The rule log of one stage job (relative to the working directory, like Snakemake's
+    `log:`): where the job's progress lines and its failure's cause are written."""
+    return f"logs/{scene}/{stage}.log"
 
 
 def stage_input_files(results: str | Path, scene: str, previous: str) -> dict[str, str]:

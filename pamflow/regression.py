@@ -41,8 +41,8 @@ TOLERANCES = {"modulus_MPa": 1e-3, "peak_stress_MPa": 1e-3, "hysteresis_kJ_m3": 
 def run_ci_config(workdir: Path, cores: int = 2, config: Path = CI_CONFIG) -> pd.DataFrame:
     """Run the workflow on `config` (config/ci.yaml) inside `workdir`; return its moduli
     (summary.csv beside it: `ci_summary`)."""
-    cmd = [sys.executable, "-m", "snakemake", "-s", str(REPO / "workflow" / "Snakefile"), "--directory",
-           str(workdir), "--configfile", str(config), "--cores", str(cores),
+    cmd = [sys.executable, "-m", "snakemake", "-s", str(REPO / "workflow" / "Snakefile"),
+           "--directory", str(workdir), "--configfile", str(config), "--cores", str(cores),
            "results/tables/moduli.csv", "results/tables/summary.csv"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:

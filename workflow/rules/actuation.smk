@@ -5,7 +5,7 @@ rule actuation:
     output:
         **stage_outputs("actuation"),
     log:
-        "logs/{scene}/actuation.log",
+        rule_log("{scene}", "actuation"),
     benchmark:
         stage_benchmark("actuation")
     conda:

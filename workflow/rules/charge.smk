@@ -5,7 +5,7 @@ rule charge:
     output:
         **stage_outputs("charge"),
     log:
-        "logs/{scene}/charge.log",
+        rule_log("{scene}", "charge"),
     benchmark:
         stage_benchmark("charge")
     conda:

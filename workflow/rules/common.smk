@@ -5,7 +5,13 @@ from pamflow import resources as stage_cost
 from pamflow.config import ensembles, load_scenes
 from pamflow.convergence import convergence_points, convergence_scenes
 from pamflow.scene import MECHANICAL
-from pamflow.layout import LATTICE_FILES, STAGE_FILES, stage_file, stage_input_files
+from pamflow.layout import (
+    LATTICE_FILES,
+    STAGE_FILES,
+    rule_log,
+    stage_file,
+    stage_input_files,
+)
 from pamflow.scene import scene_params, shared_settles, stage_runs
 from pamflow.study import all_scenes, plan_study, study_scenes
 

@@ -4,7 +4,7 @@ rule equilibrate:
     output:
         **stage_outputs("equilibrate"),
     log:
-        "logs/{scene}/equilibrate.log",
+        rule_log("{scene}", "equilibrate"),
     benchmark:
         stage_benchmark("equilibrate")
     conda:

@@ -10,7 +10,7 @@ rule lattice:
             subcategory="{scene}",
         ),
     log:
-        "logs/{scene}/lattice.log",
+        rule_log("{scene}", "lattice"),
     conda:
         "../../envs/pamflow.yaml"
     threads: 1

@@ -4,7 +4,7 @@ rule compression:
     output:
         **stage_outputs("compression"),
     log:
-        "logs/{scene}/compression.log",
+        rule_log("{scene}", "compression"),
     benchmark:
         stage_benchmark("compression")
     conda:
@@ -26,7 +26,7 @@ rule shear:
     output:
         **stage_outputs("shear"),
     log:
-        "logs/{scene}/shear.log",
+        rule_log("{scene}", "shear"),
     benchmark:
         stage_benchmark("shear")
     conda:
