@@ -96,6 +96,7 @@ def half_finished(tmp_path_factory):
 def test_status_while_running_shows_every_state(half_finished):
     _, proc, _ = half_finished
     assert proc.returncode == 0, proc.stderr[-2000:]
+    print(proc.stdout)  # the table as the README shows it (pytest -s)
     lines = {tuple(line.split()[:2]): line for line in proc.stdout.splitlines()[1:-1]}
     assert " done " in lines[("done", "equilibrate")]  # the rate edit does not touch it
     assert " out of date " in lines[("done", "compression")]
