@@ -29,7 +29,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("analysis", ("pamflow.analysis",)),
     ("plots", ("pamflow.plots",)),
     ("jobs", ("pamflow.lattice_files", "pamflow.figures", "pamflow.workflow", "pamflow.cli",
-              "pamflow.regression")),
+              "pamflow.regression", "pamflow.status")),
 ]
 
 # What `snakemake -n` imports to build the DAG (workflow/rules/common.smk), and what it
