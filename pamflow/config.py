@@ -21,7 +21,7 @@ import jsonschema
 import numpy as np
 import yaml
 
-from pamflow.errors import ConfigError
+from pamflow.errors import ConfigError, PamflowError
 from pamflow.scene import (
     PREPARATION_STAGES,
     ActuationSpec,
@@ -65,6 +65,12 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
 
 @lru_cache(maxsize=1)
 def _schema() -> dict[str, Any]:
+    """The workflow's schema, which the package reads from the clone it is installed from
+    (the catalog and Snakemake's validate want it in workflow/schemas, not in the package)."""
+    if not SCHEMA_PATH.exists():
+        raise PamflowError(f"the config schema {SCHEMA_PATH} is missing: install pamflow from "
+                           "a clone of its repository (pip install -e <clone>), which holds "
+                           "the workflow beside the package")
     return yaml.safe_load(SCHEMA_PATH.read_text())
 
 

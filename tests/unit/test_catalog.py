@@ -42,3 +42,22 @@ def test_rules_name_their_files_relative_to_themselves():
             assert REPO in resolved.parents and resolved.exists(), (smk.name, text)
             named += 1
     assert named > 20  # the scripts, env and captions of every rule
+
+
+def test_a_package_installed_without_its_workflow_says_so(monkeypatch, tmp_path):
+    """A non-editable install has no workflow/schemas beside it: a clear error, not a bare
+    FileNotFoundError from deep inside the config check."""
+    import pytest
+
+    from pamflow import config
+    from pamflow.errors import PamflowError
+
+    monkeypatch.setattr(config, "SCHEMA_PATH", tmp_path / "workflow" / "config.schema.yaml")
+    config._schema.cache_clear()
+    config._validator.cache_clear()
+    try:
+        with pytest.raises(PamflowError, match="pip install -e"):
+            config.load_scenes({"scenes": {}})
+    finally:
+        config._schema.cache_clear()
+        config._validator.cache_clear()
