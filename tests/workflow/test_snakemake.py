@@ -54,23 +54,19 @@ figures:
 """
 
 
+def snakemake_cmd(workdir: Path, *args: str, snakefile: Path = REPO / "workflow" / "Snakefile",
+                  cores: int = 2) -> list[str]:
+    """The snakemake command line on `snakefile` (pamflow's own, or a project's that uses it
+    as a module) in `workdir` (targets before --configfile, which takes all after it)."""
+    return [sys.executable, "-m", "snakemake", "-s", str(snakefile), "--directory", str(workdir),
+            "--cores", str(cores), *args]
+
+
 def snakemake(workdir: Path, *args: str,
               snakefile: Path = REPO / "workflow" / "Snakefile") -> subprocess.CompletedProcess:
-    """Run snakemake on `snakefile` (pamflow's own, or a project's that uses it as a module)
-    in `workdir` on 2 cores."""
-    cmd = [
-        sys.executable,
-        "-m",
-        "snakemake",
-        "-s",
-        str(snakefile),
-        "--directory",
-        str(workdir),
-        "--cores",
-        "2",
-        *args,
-    ]
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    """Run snakemake (snakemake_cmd) on 2 cores and wait for it."""
+    return subprocess.run(snakemake_cmd(workdir, *args, snakefile=snakefile),
+                          capture_output=True, text=True, timeout=900)
 
 
 @pytest.fixture(scope="module")

@@ -22,7 +22,7 @@ import pytest
 
 from pamflow.cli import main
 from pamflow.status import status
-from tests.workflow.test_snakemake import REPO, snakemake
+from tests.workflow.test_snakemake import snakemake, snakemake_cmd
 
 pytestmark = pytest.mark.workflow
 
@@ -74,9 +74,8 @@ def half_finished(tmp_path_factory):
     assert "not settled" in (wd / "logs" / "capped" / "equilibrate.log").read_text()
     edited = wd / "edited.yaml"
     edited.write_text(CONFIG.replace(*EDIT, 1))
-    cmd = [sys.executable, "-m", "snakemake", "-s", str(REPO / "workflow" / "Snakefile"),
-           "results/slow/compression/run.json", "--directory", str(wd), "--cores", "1",
-           "--configfile", str(edited)]
+    cmd = snakemake_cmd(wd, "results/slow/compression/run.json", "--configfile", str(edited),
+                        cores=1)
     run = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                            start_new_session=True,
                            env={**os.environ, "PAMFLOW_PROGRESS_EVERY": "1"})
