@@ -5,18 +5,18 @@ rule charge:
     output:
         **stage_outputs("charge"),
     log:
-        "logs/{scene}/charge.log",
+        rule_log("{scene}", "charge"),
     benchmark:
         stage_benchmark("charge")
-    params:
-        stage="charge",
-        scene=stage_params("charge"),
-        deck_format=DECK_FORMAT,
+    conda:
+        "../../envs/pamflow.yaml"
     threads: stage_threads("charge")
     resources:
         mem_mb=stage_mem_mb("charge"),
         runtime=stage_runtime("charge"),
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        stage="charge",
+        scene=stage_params("charge"),
+        deck_format=DECK_FORMAT,
     script:
         "../../scripts/run_stage.py"

@@ -19,14 +19,14 @@ rule charge_map:
         ),
     log:
         "logs/charge_map/charge_map.log",
-    params:
-        points=charge_map_points(config, planned=False),
-        r2_min=config["analysis"]["poor_fit_r2"],
+    conda:
+        "../../envs/pamflow.yaml"
     threads: 1
     resources:
         mem_mb=2000,
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        points=charge_map_points(config, planned=False),
+        r2_min=config["analysis"]["poor_fit_r2"],
     script:
         "../../scripts/charge_map.py"
 
@@ -39,13 +39,13 @@ rule charge_map_planned:
         plot=f"{RESULTS}/charge_map/charge_map_planned.png",
     log:
         "logs/charge_map/charge_map_planned.log",
-    params:
-        points=charge_map_points(config, planned=True),
-        r2_min=config["analysis"]["poor_fit_r2"],
+    conda:
+        "../../envs/pamflow.yaml"
     threads: 1
     resources:
         mem_mb=2000,
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        points=charge_map_points(config, planned=True),
+        r2_min=config["analysis"]["poor_fit_r2"],
     script:
         "../../scripts/charge_map.py"

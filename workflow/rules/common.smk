@@ -6,7 +6,13 @@ from pamflow.config import ensembles, load_scenes
 from pamflow.charge_map import charge_map_points
 from pamflow.convergence import convergence_points
 from pamflow.scene import MECHANICAL
-from pamflow.layout import LATTICE_FILES, STAGE_FILES, stage_file, stage_input_files
+from pamflow.layout import (
+    LATTICE_FILES,
+    STAGE_FILES,
+    rule_log,
+    stage_file,
+    stage_input_files,
+)
 from pamflow.scene import scene_params, shared_settles, stage_runs
 from pamflow.stages.decks import DECK_FORMAT
 from pamflow.study import all_scenes, plan_study, study_scenes
@@ -24,8 +30,10 @@ ALL_SCENES = all_scenes(config, STUDY)  # refuses a scene named like a study run
 # their own, asked for only by the sweep targets.
 SWEEPS = all_sweep_scenes(config)
 if set(SWEEPS) & set(ALL_SCENES):
-    raise ValueError(f"scene names clash with sweep runs (conv_..., cmap_...): "
-                     f"{sorted(set(SWEEPS) & set(ALL_SCENES))[:3]}")
+    raise ValueError(
+        f"scene names clash with sweep runs (conv_..., cmap_...): "
+        f"{sorted(set(SWEEPS) & set(ALL_SCENES))[:3]}"
+    )
 ALL_SCENES |= SWEEPS
 STUDY_RUNS = study_scenes(config, STUDY)  # the plan's own scenes, not built again
 RESULTS = config.get("results", "results")
@@ -58,8 +66,9 @@ def stage_inputs(stage):
     def inputs(wildcards):
         previous = ALL_SCENES[wildcards.scene].previous_stage(stage)
         source = SETTLE_OF.get(wildcards.scene, wildcards.scene)
-        return stage_input_files(RESULTS, source if previous == "equilibrate" else
-                                 wildcards.scene, previous)
+        return stage_input_files(
+            RESULTS, source if previous == "equilibrate" else wildcards.scene, previous
+        )
 
     return inputs
 
@@ -113,28 +122,35 @@ def all_summaries():
 def ensemble_curves(wildcards):
     """The stress-strain tables and summaries of every replica of a (config) scene."""
     runs = [sc.name for sc in ENSEMBLES[wildcards.ensemble]]
-    return {"curves": [stage_path(r, wildcards.protocol, "stress_strain.csv") for r in runs],
-            "summaries": [stage_path(r, wildcards.protocol, "summary.json") for r in runs]}
+    return {
+        "curves": [stage_path(r, wildcards.protocol, "stress_strain.csv") for r in runs],
+        "summaries": [stage_path(r, wildcards.protocol, "summary.json") for r in runs],
+    }
 
 
 def first_replica_files(wildcards):
     """What a snapshot figure is drawn from: the first replica's trajectory and series."""
     run = ENSEMBLES[wildcards.ensemble][0].name
-    return {"traj": stage_path(run, wildcards.protocol, "traj.dcd"),
-            "thermo": stage_path(run, wildcards.protocol, "thermo.csv"),
-            "data": stage_path(run, "lattice", LATTICE_FILES["data"])}
+    return {
+        "traj": stage_path(run, wildcards.protocol, "traj.dcd"),
+        "thermo": stage_path(run, wildcards.protocol, "thermo.csv"),
+        "data": stage_path(run, "lattice", LATTICE_FILES["data"]),
+    }
 
 
 def composite_inputs(wildcards):
     """The stress-strain tables and summaries (of every replica) a composite figure (figure2,
     figure3) is drawn from."""
     selection = config["figures"][wildcards.figure]
-    names = [n for ref in selection.values()
-             for n in (ref.values() if isinstance(ref, dict) else [ref])]
+    names = [
+        n for ref in selection.values() for n in (ref.values() if isinstance(ref, dict) else [ref])
+    ]
     protocols = ("compression", "shear") if wildcards.figure == "figure2" else ("compression",)
     runs = [(sc.name, p) for n in names for p in protocols for sc in ENSEMBLES[n]]
-    return {"curves": [stage_path(r, p, "stress_strain.csv") for r, p in runs],
-            "summaries": [stage_path(r, p, "summary.json") for r, p in runs]}
+    return {
+        "curves": [stage_path(r, p, "stress_strain.csv") for r, p in runs],
+        "summaries": [stage_path(r, p, "summary.json") for r, p in runs],
+    }
 
 
 def get_final_output():
@@ -167,8 +183,10 @@ def study_inputs(wildcards):
         files.append(stage_path(name, STUDY.protocol, "summary.json"))
         files += [stage_path(name, "lattice", f) for f in ("rings.csv", "topology.json")]
         for stage in scene.preparation_stages + [STUDY.protocol]:
-            files += [stage_path(name, stage, f) for f in
-                      ("run.json", "benchmark.tsv", "thermo.csv", "log.lammps", "final.data")]
+            files += [
+                stage_path(name, stage, f)
+                for f in ("run.json", "benchmark.tsv", "thermo.csv", "log.lammps", "final.data")
+            ]
     return files
 
 
@@ -177,9 +195,10 @@ def sweep_inputs(points):
     summary and the run.json of every stage it runs (wall times, settled heights)."""
     names = {p["scene"] for p in points}
     runs = [sc for sc in SWEEPS.values() if sc.ensemble_name in names]
-    return {"summaries": [stage_path(sc.name, "compression", "summary.json") for sc in runs],
-            "runs": [stage_path(sc.name, st, "run.json") for sc in runs
-                     for st in STAGE_RUNS[sc.name]]}
+    return {
+        "summaries": [stage_path(sc.name, "compression", "summary.json") for sc in runs],
+        "runs": [stage_path(sc.name, st, "run.json") for sc in runs for st in STAGE_RUNS[sc.name]],
+    }
 
 
 def convergence_inputs(planned):
@@ -200,8 +219,10 @@ def charge_map_inputs(planned):
     def inputs(wildcards):
         points = charge_map_points(config, planned)
         if not points:
-            raise ValueError("the charge_map target needs a 'charge_map' section"
-                             + (" with planned_cells" if planned else ""))
+            raise ValueError(
+                "the charge_map target needs a 'charge_map' section"
+                + (" with planned_cells" if planned else "")
+            )
         return sweep_inputs(points)
 
     return inputs

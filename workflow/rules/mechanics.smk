@@ -4,19 +4,19 @@ rule compression:
     output:
         **stage_outputs("compression"),
     log:
-        "logs/{scene}/compression.log",
+        rule_log("{scene}", "compression"),
     benchmark:
         stage_benchmark("compression")
-    params:
-        stage="compression",
-        scene=stage_params("compression"),
-        deck_format=DECK_FORMAT,
+    conda:
+        "../../envs/pamflow.yaml"
     threads: stage_threads("compression")
     resources:
         mem_mb=stage_mem_mb("compression"),
         runtime=stage_runtime("compression"),
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        stage="compression",
+        scene=stage_params("compression"),
+        deck_format=DECK_FORMAT,
     script:
         "../../scripts/run_stage.py"
 
@@ -27,18 +27,18 @@ rule shear:
     output:
         **stage_outputs("shear"),
     log:
-        "logs/{scene}/shear.log",
+        rule_log("{scene}", "shear"),
     benchmark:
         stage_benchmark("shear")
-    params:
-        stage="shear",
-        scene=stage_params("shear"),
-        deck_format=DECK_FORMAT,
+    conda:
+        "../../envs/pamflow.yaml"
     threads: stage_threads("shear")
     resources:
         mem_mb=stage_mem_mb("shear"),
         runtime=stage_runtime("shear"),
-    conda:
-        "../../envs/pamflow.yaml"
+    params:
+        stage="shear",
+        scene=stage_params("shear"),
+        deck_format=DECK_FORMAT,
     script:
         "../../scripts/run_stage.py"
