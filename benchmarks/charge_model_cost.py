@@ -5,7 +5,9 @@ cube, 100 points per ring, 1 nC per point, 20 cm cutoff). For each model (`point
 `sites` at each Nq asked for) it builds the lattice, runs a short piece of the equilibrate
 deck (uncharged) and then times a piece of the real charge-stage deck with LAMMPS' own loop
 timer; the uncharged cost of the same lattice is printed for reference, and every model's
-speed-up against `points`. Nothing is asserted.
+speed-up against `points`. Nothing is asserted. For the charged/uncharged ratio of one
+model measured in alternating rounds, with LAMMPS' timing breakdown, see
+benchmarks/charge_step_ratio.py.
 
     python benchmarks/charge_model_cost.py [--scene fig3_J4_charged] [--nq 12 18]
                                            [--steps 200] [--threads 2]

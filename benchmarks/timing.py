@@ -49,3 +49,28 @@ def time_stage(scene: Scene, stage: str, res: Path, steps: int, threads: int = 1
     (out / "deck.lmp").write_text(short_deck(DECK_BUILDERS[stage](scene_s, inp), steps))
     run_deck(out, threads=threads, ranks=ranks, scene=scene.name, stage=stage)
     return ms_per_step((out / "log.lammps").read_text())
+
+
+SECTIONS = ("Pair", "Neigh", "Comm", "Modify", "Other")
+
+
+def breakdown(log: str) -> dict[str, float]:
+    """LAMMPS' timing breakdown of the last run in a log: ms/step of each section (average
+    over ranks), and the neighbour list builds per 100 steps."""
+    t, n = loop_times(log)[-1]
+    last = log[log.rfind("Loop time of"):]
+    out: dict[str, float] = {}
+    for line in last.splitlines():
+        head = line.split("|")
+        if len(head) > 2 and head[0].strip() in SECTIONS:
+            out[head[0].strip()] = 1e3 * float(head[2]) / n
+        if line.startswith("Neighbor list builds ="):
+            out["builds_per_100"] = 100.0 * int(line.split("=")[1]) / n
+    return out
+
+
+def time_stage_log(scene: Scene, stage: str, res: Path, steps: int, threads: int = 1,
+                   ranks: int = 1) -> tuple[float, dict[str, float]]:
+    """time_stage, and the run's LAMMPS timing breakdown (`breakdown`)."""
+    ms = time_stage(scene, stage, res, steps, threads, ranks)
+    return ms, breakdown((res / scene.name / stage / "log.lammps").read_text())
