@@ -22,10 +22,12 @@ def job_counts(stdout: str) -> dict[str, int]:
     table = stdout.split("Job stats:")[1].split("Reasons:")[0]
     return {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
 
+SNAKEFILE = REPO / "workflow" / "Snakefile"
+
 
 def test_dry_run_plans_every_point_as_ordinary_scene_jobs(tmp_path):
     proc = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-s", str(REPO / "workflow" / "Snakefile"), "--directory",
+        [sys.executable, "-m", "snakemake", "-s", str(SNAKEFILE), "--directory",
          str(tmp_path), "--configfile", str(REPO / "config" / "config.yaml"), "-n",
          "charge_map", "charge_map_planned"],
         capture_output=True, text=True, timeout=300)
@@ -55,7 +57,7 @@ def test_a_d_over_R_beyond_the_limit_stops_the_dry_run_naming_the_key(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text(yaml.safe_dump(config))
     proc = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-s", str(REPO / "workflow" / "Snakefile"), "--directory",
+        [sys.executable, "-m", "snakemake", "-s", str(SNAKEFILE), "--directory",
          str(tmp_path), "-n", "charge_map", "--configfile", str(bad)],
         capture_output=True, text=True, timeout=300)
     assert proc.returncode != 0
