@@ -15,6 +15,11 @@ x-settle-t6: &settle_t6 {timestep: 2 us, damping: 1 ms, residual_force: 0.01, ma
 # still 2e3 x above its threshold after 6e4 steps; their start shape is one draw of a packing.
 x-settle-act: &settle_act {timestep: 5 us, damping: 10 ms, residual_force: 0.01}
 
+# One LAMMPS thread per job: the demo's samples (360-1 800 points) gain nothing from a second
+# OpenMP thread, two 1-thread jobs keep both cores busy, and 1 thread makes every run
+# bit-reproducible (2 threads vary the summation order from run to run).
+threads: 1
+
 scenes:
   j4_cube:
     description: uncharged J4 (NbO) cube, compression and shear cycles
