@@ -6,6 +6,8 @@ without a charge effect, no gravity fix without gravity, no walls outside a comp
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from pamflow.lammps.deck import Deck, count, num
 from pamflow.lammps.tables import WALL_TABLE_POINTS
 from pamflow.scene import ChargeSpec, ContactSpec, Scene
@@ -183,11 +185,37 @@ def floor_block(deck: Deck, scene: Scene, top_variable: str | None = None) -> st
     return "walls"
 
 
-def rigid_block(deck: Deck, scene: Scene, damping: float, seed: int, group: str = "all") -> None:
+def type_masses(scene: Scene, site_type: int = 0, site_mass: float = 0.0) -> tuple[float, ...]:
+    """Mass (kg) of each atom type of a scene's system: type 1 the points (the lattice
+    builder gives all rings the scene's mass, so one point type), then the charge sites."""
+    point = scene.lattice.mass / scene.lattice.points
+    if not site_type:
+        return (point,)
+    if site_type != 2:
+        raise ValueError(f"charge sites of type {site_type}: expected 2 (one point type)")
+    return (point, site_mass)
+
+
+def rigid_block(deck: Deck, scene: Scene, damping: float, group: str = "all",
+                masses: Sequence[float] | None = None) -> None:
+    """Rigid rings with a pure drag of time constant TDAMP: -m v / TDAMP on every atom.
+
+    `fix viscous` with gamma = m/TDAMP per atom type (`masses`, kg per type from 1; default
+    the scene's points) sums on a ring to -M v_cm/TDAMP and a torque -I w/TDAMP, the drag
+    of `fix rigid/small ... langevin 0 0 TDAMP`, which pamflow no longer uses: in LAMMPS
+    22 Jul 2025 (Update 4) that keyword's first step adds a per-body array it has not yet
+    written to the ring forces and torques (heap leftovers: NaN on 2 of the paper T-shape's
+    192 rings, +12 N m on one of 6 rings; docs/lammps_bug/README.md). After the first step
+    the two integrate alike (the ratio of their velocities is constant to 1e-6 there)."""
+    m = tuple(masses) if masses is not None else type_masses(scene)
+    scale = "".join(f" scale {t} {num(mt / m[0])}" for t, mt in enumerate(m[1:], start=2))
     deck.add(
-        "Rigid rings, damped by a Langevin thermostat at 0 K (pure drag, time constant TDAMP)",
-        f"fix             rings {group} rigid/small molecule langevin 0 0 {num(damping)} "
-        f"{count(seed)}",
+        f"Rigid rings with a drag of time constant TDAMP = {num(damping)} s: -m v/TDAMP on "
+        "every atom\n(gamma = m/TDAMP per type), i.e. -M v_cm/TDAMP and -I w/TDAMP per ring. "
+        "Not rigid/small's\nown langevin keyword: its first step adds an uninitialised "
+        "per-body array to the\nring forces (docs/lammps_bug/README.md)",
+        f"fix             drag {group} viscous {num(m[0] / damping)}{scale}",
+        f"fix             rings {group} rigid/small molecule",
         "compute         ket all ke/rigid rings",
         "compute         ker all erotate/rigid rings",
     )

@@ -144,13 +144,13 @@ def _ke_variable(deck: Deck, n_rings: int) -> None:
     )
 
 
-def _settle_dynamics(deck: Deck, scene: Scene, inp: StageInputs, stage: str,
-                     seed: int) -> str | None:
+def _settle_dynamics(deck: Deck, scene: Scene, inp: StageInputs, stage: str) -> str | None:
     """A settle's forces and damped rigid-body motion of all rings (equilibrate and charge
     alike); returns the floor fix's name, None without a floor."""
     fx.gravity_block(deck, scene)
     wall = fx.floor_block(deck, scene)
-    fx.rigid_block(deck, scene, scene.settle.damping, seed)
+    fx.rigid_block(deck, scene, scene.settle.damping,
+                   masses=fx.type_masses(scene, inp.site_type, inp.site_mass))
     _ke_variable(deck, inp.n_rings)
     fx.timestep_block(deck, scene.timestep(stage), resume=inp.resume is not None)
     return wall
@@ -175,7 +175,7 @@ def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
         )
     )
     _common(deck, scene, inp, restart=False, coulomb=False)
-    wall = _settle_dynamics(deck, scene, inp, "equilibrate", scene.dynamics.seed)
+    wall = _settle_dynamics(deck, scene, inp, "equilibrate")
     deck.add(
         "Sample extent, for the series",
         "variable        zmax equal bound(all,zmax)",
@@ -231,7 +231,7 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
     )
     _common(deck, scene, inp, restart=True)
     _charges(deck, scene, inp)
-    wall = _settle_dynamics(deck, scene, inp, "charge", scene.dynamics.seed + 1)
+    wall = _settle_dynamics(deck, scene, inp, "charge")
     deck.add(
         "Sample extent, for the series",
         "variable        zmax equal bound(all,zmax)",
@@ -283,7 +283,8 @@ def _compression_walls(deck: Deck, scene: Scene, inp: StageInputs) -> str:
     stress on the top wall; returns the wall fix's name."""
     fx.gravity_block(deck, scene)
     wall = fx.floor_block(deck, scene, top_variable="ztop")
-    fx.rigid_block(deck, scene, scene.damping("compression"), scene.dynamics.seed + 2)
+    fx.rigid_block(deck, scene, scene.damping("compression"),
+                   masses=fx.type_masses(scene, inp.site_type, inp.site_mass))
     _ke_variable(deck, inp.n_rings)
     deck.add(
         "Stress on the top wall: compressive force / footprint at protocol start (Pa)",
@@ -598,7 +599,8 @@ def _shear_mobile(deck: Deck, scene: Scene, inp: StageInputs, axis: str) -> None
     of the sample on the top layer (the measured stress)."""
     fx.gravity_block(deck, scene, group="mobile")
     fx.floor_block(deck, scene)
-    fx.rigid_block(deck, scene, scene.dynamics.damping, scene.dynamics.seed + 3, group="mobile")
+    fx.rigid_block(deck, scene, scene.dynamics.damping, group="mobile",
+                   masses=fx.type_masses(scene, inp.site_type, inp.site_mass))
     _ke_variable(deck, inp.n_rings - len(inp.top_rings) - len(inp.bottom_rings))
     deck.add(
         "Force of the sample on the top layer (pair forces only: gravity acts on 'mobile')",
@@ -653,7 +655,8 @@ def actuation_deck(scene: Scene, inp: StageInputs) -> Deck:
     _charges(deck, scene, inp)
     fx.gravity_block(deck, scene)
     wall = fx.floor_block(deck, scene)
-    fx.rigid_block(deck, scene, scene.damping("actuation"), scene.dynamics.seed + 4)
+    fx.rigid_block(deck, scene, scene.damping("actuation"),
+                   masses=fx.type_masses(scene, inp.site_type, inp.site_mass))
     _ke_variable(deck, inp.n_rings)
     fx.timestep_block(deck, dt, resume=inp.resume is not None)
     deck.add(

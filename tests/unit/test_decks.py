@@ -63,6 +63,13 @@ def fix_styles(cmds: list[str]) -> dict[str, list[str]]:
     return {w[1]: w[2:] for w in commands(cmds, "fix")}
 
 
+def drag_time(cmds: list[str], scene) -> float:
+    """TDAMP of the deck's drag: fix drag ... viscous gamma, gamma = point mass / TDAMP."""
+    drag = fix_styles(cmds)["drag"]
+    assert drag[1] == "viscous", drag
+    return scene.lattice.mass / scene.lattice.points / float(drag[2])
+
+
 def test_every_deck_acts_on_all_the_points_of_all_the_rings():
     for config in (make_config(), make_config(**{"effects.charge": {"amount": "1 nC"}})):
         for stage, cmds in decks(config).items():
@@ -190,8 +197,11 @@ def test_rigid_rings_without_intra_ring_pairs():
     for stage, cmds in decks(make_config()).items():
         assert "exclude molecule/intra all" in " ".join(one(cmds, "neigh_modify")), stage
         rings = fix_styles(cmds)["rings"]
-        assert rings[1:6] == ["rigid/small", "molecule", "langevin", "0", "0"], stage
-        assert float(rings[6]) > 0, stage  # a drag time TDAMP
+        # no langevin keyword: its first step reads an uninitialised per-body array
+        assert rings[1:] == ["rigid/small", "molecule"], stage
+        drag = fix_styles(cmds)["drag"]  # the drag on the same atoms, -m v / TDAMP
+        assert drag[0] == rings[0] and drag[1] == "viscous", stage
+        assert drag_time(cmds, load_scenes(make_config())["tiny"]) > 0, stage
 
 
 def test_settle_loop_fails_loudly_at_the_step_cap():
@@ -257,9 +267,12 @@ def test_actuation_inserts_the_charges_itself_from_the_settled_state():
     assert one(act, "read_data") == ["read_data", "sites.data", "add", "merge", "group", "sites"]
     assert one(act, "run") == ["run", "1000"]  # 1 ms at the 1 us timestep
     assert one(act, "compute", "gyr")[1:] == ["gyr", "points", "gyration"]
-    rings = fix_styles(act)["rings"]
-    assert rings[:6] == ["all", "rigid/small", "molecule", "langevin", "0", "0"]
-    assert float(rings[6]) == pytest.approx(1e-4)  # dynamics.damping 100 us
+    assert fix_styles(act)["rings"] == ["all", "rigid/small", "molecule"]
+    assert drag_time(act, scene) == pytest.approx(1e-4)  # dynamics.damping 100 us
+    drag = fix_styles(act)["drag"]  # the sites' gamma scaled by their mass (type 2)
+    m_point = scene.lattice.mass / scene.lattice.points
+    assert drag[3:5] == ["scale", "2"]
+    assert float(drag[5]) == pytest.approx(1e-9 / m_point, rel=1e-9)  # site mass 1e-9 kg
     assert not any("zhi" in c for c in act)  # no walls but the floor
 
 
@@ -296,17 +309,15 @@ def test_continuous_compression_deck_has_no_quasistatic_commands():
     assert not any("relaxed" in c or "loop" in c or "jump" in c for c in d)
     runs = [" ".join(w) for w in commands(d, "run")]
     assert runs == ["run ${nleg} upto", "run $(2*v_nleg) upto"]  # load, then unload
-    rings = fix_styles(d)["rings"]
-    assert rings[:6] == ["all", "rigid/small", "molecule", "langevin", "0", "0"]
-    assert float(rings[6]) == pytest.approx(1e-4) and rings[7] == "12347"
+    assert fix_styles(d)["rings"] == ["all", "rigid/small", "molecule"]
+    assert drag_time(d, load_scenes(make_config())["tiny"]) == pytest.approx(1e-4)
 
 
-def test_quasistatic_damping_sets_the_langevin_drag():
+def test_quasistatic_damping_sets_the_drag():
     qs = {**QS, "damping": "1 ms"}
     scene = load_scenes(make_config(**{"protocols.compression.quasistatic": qs}))["tiny"]
     cmds = DECK_BUILDERS["compression"](scene, inputs(scene)).commands()
-    rings = fix_styles(cmds)["rings"]
-    assert rings[3] == "langevin" and float(rings[6]) == pytest.approx(1e-3)
+    assert drag_time(cmds, scene) == pytest.approx(1e-3)
 
 
 def test_quasistatic_deck_refuses_a_mid_loop_resume():
