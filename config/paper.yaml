@@ -133,14 +133,12 @@ scenes:
       points: 952
       mass: 2 g
     effects:
-      # wca, not the paper's eq1: with eq1 the first actuation step gives NaN velocities on a
-      # few rings under fix rigid/small langevin (README, "Electrostatic actuation")
-      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
+      contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
       charge: {model: sites, amount: 1 uC, per: ring, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, check_every: 25000,
-             max_steps: 50000000, dump_every: 1000000}
+    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
+             check_every: 25000, max_steps: 50000000, dump_every: 1000000}
     protocols:
       actuation: {duration: 20 ms, output_every: 100, dump_every: 500}
 

@@ -205,8 +205,8 @@ def rigid_block(deck: Deck, scene: Scene, damping: float, group: str = "all",
     of `fix rigid/small ... langevin 0 0 TDAMP`, which pamflow no longer uses: in LAMMPS
     22 Jul 2025 (Update 4) that keyword's first step adds a per-body array it has not yet
     written to the ring forces and torques (heap leftovers: NaN on 2 of the paper T-shape's
-    192 rings, +12 N m on one of 6 rings; docs/lammps_bug/README.md). After the first step
-    the two integrate alike (the ratio of their velocities is constant to 1e-6 there)."""
+    192 rings; docs/lammps_bug/README.md). From the first step on the two drags integrate
+    alike (the keyword also lacks the drag in the first half-step)."""
     m = tuple(masses) if masses is not None else type_masses(scene)
     scale = "".join(f" scale {t} {num(mt / m[0])}" for t, mt in enumerate(m[1:], start=2))
     deck.add(
