@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 from timing import short_deck  # benchmarks/timing.py
 
-from pamflow.config import load_config_file
+from pamflow.config import contact_omega, load_config_file
 from pamflow.lammps.run import lmp_executable
 from pamflow.lattice_files import build_lattice_files
 from pamflow.layout import StagePaths, stage_dir, stage_input_files
@@ -42,12 +42,18 @@ from pamflow.stages.runner import build_inputs, write_stage_files
 
 DIAGNOSTICS = """
 # diagnostics: ring force and torque after the setup, then one step
-compute         rl all rigid/local rings mol fx fy fz tqx tqy tqz
+compute         rl all rigid/local rings mol fx fy fz tqx tqy tqz inertiax inertiay inertiaz
 dump            rl all local 1 rigid.dump c_rl[*]
 dump_modify     rl format float %.17g
 variable        v2 atom vx*vx+vy*vy+vz*vz
 compute         v2max points reduce max v_v2
-thermo_style    custom step c_v2max
+# the other suspects at the start: closest point pair, largest pair and per-atom force
+compute         pf points pair/local dist force
+compute         pfext all reduce min c_pf[1] inputs local
+compute         pfmax all reduce max c_pf[2] inputs local
+variable        fa2 atom fx*fx+fy*fy+fz*fz
+compute         fa2max points reduce max v_fa2
+thermo_style    custom step c_v2max c_pfext c_pfmax c_fa2max
 thermo_modify   lost ignore format float %.17g
 thermo          1
 run             1
@@ -79,11 +85,27 @@ def lammps(workdir: Path, deck: str, perturb: int | None) -> str:
     return (workdir / "diag.log").read_text()
 
 
-def setup_forces(path: Path) -> np.ndarray:
-    """Ring id, force and torque rows of the first (setup) frame of a local dump."""
+def setup_rows(path: Path) -> np.ndarray:
+    """Rows of the first (setup) frame of the rigid/local dump, by ring id."""
     frame = path.read_text().split("ITEM: TIMESTEP")[1].strip().splitlines()[8:]
     rows = np.array([[float(x) for x in ln.split()] for ln in frame])
     return rows[np.argsort(rows[:, 0])]
+
+
+def setup_forces(path: Path) -> np.ndarray:
+    """Ring id, force and torque (the body's fcm and torque) after the setup."""
+    return setup_rows(path)[:, :7]
+
+
+def forces_inertia(path: Path) -> np.ndarray:
+    """The rings' principal moments of inertia (kg m^2) as rigid/small computed them."""
+    return setup_rows(path)[:, 7:10]
+
+
+def eq1_force(scene: Scene, r: float) -> float:
+    """Eq. 1's force 12 eps sigma^12 / r^13 at r < sigma (0 beyond)."""
+    c = scene.contact
+    return 12 * c.epsilon * c.sigma**12 / r**13 if r < c.sigma else 0.0
 
 
 def main() -> None:
@@ -123,7 +145,20 @@ def main() -> None:
             log = lammps(act, f"{name}.lmp", args.perturb)
             forces[name] = setup_forces(act / "rigid.dump")
             steps = [ln.split() for ln in log.splitlines()
-                     if ln.split()[:1] in (["0"], ["1"]) and len(ln.split()) == 2]
+                     if ln.split()[:1] in (["0"], ["1"]) and len(ln.split()) == 5]
+            if name == "none":
+                rmin, fpair, fatom = (float(x) for x in steps[0][2:])
+                inertia = forces_inertia(act / "rigid.dump")
+                sigma = scene.contact.sigma
+                omega = contact_omega(scene)
+                dt = scene.timestep("actuation")
+                closest = (f"closest point pair {rmin:.6g} m = {rmin / sigma:.4f} sigma (Eq. 1 "
+                           f"force there {eq1_force(scene, rmin):.4g} N); largest pair force "
+                           f"{fpair:.4g} N" if rmin < sigma else "no point pair within sigma")
+                print(f"  start: {closest}; per-atom force {fatom ** 0.5:.4g} N at most; ring "
+                      f"inertia {inertia.min():.4g} .. {inertia.max():.4g} kg m^2; "
+                      f"dt/TDAMP {dt / tdamp:.3g}; omega dt ring {omega['ring'] * dt:.3g}, "
+                      f"wall {omega['wall'] * dt:.3g}")
             # reduce max skips NaN: all-NaN speeds leave its start value, a negative number
             vmax[name] = [float(s[1]) ** 0.5 if float(s[1]) >= 0 else float("nan")
                           for s in steps]

@@ -60,17 +60,24 @@ def test_the_lammps_reproducer_still_reads_unwritten_memory(tmp_path):
     assert "Lost atoms" in with_keyword  # and the first step integrates it
 
 
+def t_shape_lattice(tmp_path: Path) -> Scene:
+    """The paper T-shape (config/paper.yaml) cut to one J4 cell: 6 of its rings, built."""
+    scene = load_config_file(REPO / "config" / "paper.yaml")["T_shape"]
+    scene = replace(scene, lattice=replace(scene.lattice, boxes=(((0, 0, 0), (1, 1, 1)),)))
+    build_lattice_files(scene, stage_dir(tmp_path, scene.name, "lattice"))
+    return scene
+
+
 def t_shape_rings(tmp_path: Path, settle_steps: int = 100) -> tuple[Scene, Path]:
     """The paper T-shape's rings (R 6.2 mm, d 3.7 mm, 952 points, 2 g, Eq. 1, 1 uC per ring
-    on 12 sites), one J4 cell of them (6 rings), settled `settle_steps` steps (wca)."""
-    scene = load_config_file(REPO / "config" / "paper.yaml")["T_shape"]
+    on 12 sites), one J4 cell of them (6 rings), settled `settle_steps` steps (wca); returns
+    the scene and the folder of its actuation deck (20 steps)."""
+    scene = t_shape_lattice(tmp_path)
     assert scene.contact.law == "eq1"
     act = replace(scene.protocols["actuation"], duration=20e-6, output_every=10,
                   dump_every=10)
     assert isinstance(act, ActuationSpec)
-    scene = replace(scene, lattice=replace(scene.lattice, boxes=(((0, 0, 0), (1, 1, 1)),)),
-                    protocols={"actuation": act})
-    build_lattice_files(scene, stage_dir(tmp_path, scene.name, "lattice"))
+    scene = replace(scene, protocols={"actuation": act})
     eq = write_deck(scene, "equilibrate", tmp_path, settle_steps)
     rc, log = lmp(eq, "deck.lmp", perturb=False)
     assert rc == 0 and "PAMFLOW_DONE" in log
@@ -118,29 +125,73 @@ def test_paper_t_shape_rings_start_their_actuation_with_finite_bounded_speeds(tm
     assert rc_old != 0 and "ERROR" in log_old  # stopped: NaN/huge positions or speeds
 
 
-def test_the_viscous_drag_stops_a_spinning_ring_at_the_rate_one_over_tdamp(tmp_path):
-    """A free ring spinning about a tilted axis: with dL/dt = -L/TDAMP its rotational energy
-    falls as exp(-2t/TDAMP) whatever the axis (velocity Verlet: to O(dt/TDAMP))."""
-    scene, act = t_shape_rings(tmp_path, settle_steps=1)
-    tdamp, dt, n = 1e-4, 1e-6, 100
-    m_point = scene.lattice.mass / scene.lattice.points
-    deck = "\n".join([
+def one_ring_deck(lattice_data: Path, drag: str, motion: str, n: int, dt: float) -> str:
+    """One free ring of the lattice (no contact, no gravity) moving with `motion` (a
+    velocity command), `drag` lines, and its rotational energy and x velocity after the
+    setup and after n steps."""
+    return "\n".join([
         "units si", "atom_style full", "atom_modify map array", "boundary f f f",
-        f"read_data {stage_dir(tmp_path, scene.name, 'lattice') / 'lattice.data'}",
+        f"read_data {lattice_data}",
         "group keep molecule 1", "group gone subtract all keep", "delete_atoms group gone",
         "pair_style zero 0.001", "pair_coeff * *", "comm_modify cutoff 0.03",
         "variable cx equal xcm(all,x)", "variable cy equal xcm(all,y)",
         "variable cz equal xcm(all,z)",
         "variable vx atom 500*(z-v_cz)-700*(y-v_cy)", "variable vy atom 700*(x-v_cx)-300*(z-v_cz)",
-        "variable vz atom 300*(y-v_cy)-500*(x-v_cx)", "velocity all set v_vx v_vy v_vz",
-        f"fix drag all viscous {m_point / tdamp!r}", "fix rings all rigid/small molecule",
-        "compute ker all erotate/rigid rings", f"timestep {dt!r}",
-        "thermo_style custom step c_ker", f"thermo {n}",
-        "run 0", 'print "EROT $(c_ker:%.15g)"',
-        f"run {n}", 'print "EROT $(c_ker:%.15g)"', ""])
-    (act / "spin.lmp").write_text(deck)
-    rc, log = lmp(act, "spin.lmp", perturb=False)
-    assert rc == 0, log[-2000:]
-    e = [float(ln.split()[1]) for ln in log.splitlines() if ln.startswith("EROT ")]
-    ratio = e[1] / e[0]
-    assert ratio == pytest.approx(np.exp(-2 * n * dt / tdamp), rel=2 * dt / tdamp)
+        "variable vz atom 300*(y-v_cy)-500*(x-v_cx)", motion, *drag.split("\n"),
+        "compute ker all erotate/rigid rings", "variable vcx equal vcm(all,x)",
+        f"timestep {dt!r}", "thermo_style custom step c_ker v_vcx", f"thermo {n}",
+        "run 0", 'print "STATE $(c_ker:%.15g) $(v_vcx:%.15g)"',
+        f"run {n}", 'print "STATE $(c_ker:%.15g) $(v_vcx:%.15g)"', ""])
+
+
+SPIN = "velocity all set v_vx v_vy v_vz"  # omega = (300, 500, 700) rad/s, tilted to the ring
+GLIDE = "velocity all set 1.0 0.5 0.2"  # m/s
+
+
+def ring_states(tmp_path: Path, scene: Scene, drag: str, motion: str, n: int, dt: float,
+                perturb: bool = False) -> list[list[float]]:
+    lattice = stage_dir(tmp_path, scene.name, "lattice") / "lattice.data"
+    (tmp_path / "ring.lmp").write_text(one_ring_deck(lattice, drag, motion, n, dt))
+    env_perturb = "255" if perturb else None  # 255: new memory zero-filled
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    if env_perturb:
+        env["MALLOC_PERTURB_"] = env_perturb
+    proc = subprocess.run([lmp_executable(), "-in", "ring.lmp", "-log", "ring.log", "-nocite"],
+                          cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120)
+    log = (tmp_path / "ring.log").read_text()
+    assert proc.returncode == 0, log[-2000:]
+    return [[float(x) for x in ln.split()[1:]] for ln in log.splitlines()
+            if ln.startswith("STATE ")]
+
+
+def test_the_viscous_drag_stops_a_spinning_ring_at_the_rate_one_over_tdamp(tmp_path):
+    """A free ring spinning about a tilted axis: with dL/dt = -L/TDAMP its rotational energy
+    falls as exp(-2t/TDAMP) whatever the axis (velocity Verlet: to O(dt/TDAMP))."""
+    scene = t_shape_lattice(tmp_path)
+    tdamp, dt, n = 1e-4, 1e-6, 100
+    drag = f"fix drag all viscous {scene.lattice.mass / scene.lattice.points / tdamp!r}\n" \
+           "fix rings all rigid/small molecule"
+    (e0, _), (e1, _) = ring_states(tmp_path, scene, drag, SPIN, n, dt)
+    assert e1 / e0 == pytest.approx(np.exp(-2 * n * dt / tdamp), rel=2 * dt / tdamp)
+
+
+@pytest.mark.parametrize("motion", [SPIN, GLIDE])
+def test_the_viscous_drag_integrates_like_the_keyword_after_the_first_step(tmp_path, motion):
+    """The keyword with its array zeroed (MALLOC_PERTURB_=255) against `fix viscous`: the
+    ratio of their speeds is the same after 100 and 300 steps (to 1e-6), i.e. they differ
+    only in the first half-step, where the keyword has no drag yet (a factor 1 - dt/2TDAMP
+    in speed)."""
+    scene = t_shape_lattice(tmp_path)
+    tdamp, dt = 1e-4, 1e-6
+    viscous = f"fix drag all viscous {scene.lattice.mass / scene.lattice.points / tdamp!r}\n" \
+              "fix rings all rigid/small molecule"
+    keyword = f"fix rings all rigid/small molecule langevin 0 0 {tdamp!r} 12349"
+    col = 0 if motion == SPIN else 1  # rotational energy, or the x velocity
+    ratios = []
+    for n in (100, 300):
+        v = ring_states(tmp_path, scene, viscous, motion, n, dt)[1][col]
+        k = ring_states(tmp_path, scene, keyword, motion, n, dt, perturb=True)[1][col]
+        ratios.append(v / k)
+    power = 2 if motion == SPIN else 1  # energy ~ speed^2
+    assert ratios[0] == pytest.approx((1 - dt / (2 * tdamp)) ** power, rel=1e-4)
+    assert ratios[1] == pytest.approx(ratios[0], rel=1e-6)
