@@ -5,7 +5,7 @@ its effect blocks: system, contact, gravity, walls, rigid rings with Langevin dr
 compares what LAMMPS does with a value computed here from the physics, not from pamflow's
 output nor from another pamflow module:
 
-- a rigid ring falling under gravity with `langevin 0 0 TDAMP` reaches g*TDAMP, along
+- a rigid ring falling under its drag (-m v / TDAMP per point) reaches g*TDAMP, along
   v(t) = g TDAMP (1 - exp(-t/TDAMP));
 - rings pushed by a constant force F drift at F*TDAMP/m (the drag is m v / TDAMP);
 - the wall force at distance r < sigma_wall is -dU/dr of Eq. 1, 12 eps sigma^12 / r^13,
@@ -60,12 +60,15 @@ def printed(log: str, key: str) -> list[float]:
             if ln.startswith(key + " ")]
 
 
-def rigid_deck(scene, n_points: int, tdamp: float) -> Deck:
+def rigid_deck(scene, n_points: int, tdamp: float, ring_masses) -> Deck:
+    """Rings of `ring_masses` (kg; rings_data gives each distinct point mass a type, in
+    increasing order) with pamflow's rigid block and drag."""
     deck = Deck(["physics oracle: rigid rings of pamflow's data file"])
     fx.system_block(deck, "rings.data", False, n_points)
     fx.contact_block(deck, scene, ring_extent(scene), coulomb=False)
     fx.gravity_block(deck, scene)
-    fx.rigid_block(deck, scene, tdamp, 12345)
+    types = np.unique(np.asarray(ring_masses, float) / scene.lattice.points)
+    fx.rigid_block(deck, scene, tdamp, masses=[float(m) for m in types])
     fx.timestep_block(deck, DT)
     return deck
 
@@ -78,7 +81,7 @@ def test_a_falling_ring_reaches_the_terminal_speed_g_tdamp(tmp_path, tdamp):
     rings_data(tmp_path / "rings.data", scene, [[0, 0, 0.02]], [[0.3, 0.2, 1.0]], [m])
     write_wall_table(tmp_path / fx.WALL_TABLE, scene.contact.law, scene.contact.wall_epsilon,
                      scene.contact.wall_sigma)
-    deck = rigid_deck(scene, scene.lattice.points, tdamp)
+    deck = rigid_deck(scene, scene.lattice.points, tdamp, [m])
     fx.floor_block(deck, scene)
     n_tau = int(round(tdamp / DT))  # steps per TDAMP
     deck.add("Centre-of-mass velocity after 1, 2 and 30 TDAMP",
@@ -106,7 +109,7 @@ def test_rings_pushed_by_a_constant_force_drift_at_f_tdamp_over_m(tmp_path):
     force = np.array([2e-3, -1e-3, 5e-4])  # N on each ring, spread evenly over its points
     rings_data(tmp_path / "rings.data", scene, [[0, 0, 0.01], [0, 0.03, 0.01]],
                [[0, 0, 1], [1, 0, 1]], masses)
-    deck = rigid_deck(scene, 2 * npts, tdamp)
+    deck = rigid_deck(scene, 2 * npts, tdamp, masses)
     f = force / npts
     deck.add("A constant force on every point; 30 TDAMP to the steady drift",
              f"fix             push all addforce {num(f[0])} {num(f[1])} {num(f[2])}",
