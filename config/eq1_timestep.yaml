@@ -6,7 +6,9 @@
 # weight), and sample at the same simulated times (every 100 us, dumps every 2 ms). One run
 # per dt: the runs are deterministic (one LAMMPS thread), so this is a numerics question,
 # not a statistical one.
-#   snakemake --cores 2 --configfile config/eq1_timestep.yaml --directory DIR
+#   snakemake --cores 1 --configfile config/eq1_timestep.yaml --directory DIR
+#   python benchmarks/eq1_timestep_table.py DIR > docs/tables/eq1_timestep.csv
+# Results: README "Accuracy and cost", "Timestep with Eq. 1".
 x-scene: &scene
   paper: figure3
   lattice: {topology: J4, cells: [2, 2, 2], R: 2.68 mm, d: 0.80 mm, points: 100, mass: 10 g}
