@@ -18,8 +18,9 @@ from pamflow.stages.resume import ResumeFrom
 # The decks' format: a stage rule's param, so a change of what the decks simulate reruns the
 # stages (Snakemake sees a rule's script, not the package behind it). Bump it when a deck
 # change alters a stage's results or what its restart holds. 2: every settle reserves the
-# sites' atom type, so charged twins of either model share the uncharged settle.
-DECK_FORMAT = 2
+# sites' atom type, so charged twins of either model share the uncharged settle. 3: ring drag
+# by fix viscous instead of rigid/small's langevin keyword (docs/lammps_bug/).
+DECK_FORMAT = 3
 
 
 @dataclass(frozen=True)
