@@ -10,13 +10,15 @@ points is the silent failure this catches.
 
 Frame times. The DCD header written by LAMMPS holds the first step (``istart``), the steps
 between frames (``nsavc``) and the timestep (``delta``, float32, in LAMMPS units: s here).
-MDAnalysis reads ``delta`` as AKMA time and reports ``ts.time`` in ps; converting that back
-from ps to AKMA recovers ``(istart + frame * nsavc) * delta`` in seconds exactly (up to the
-float32 ``delta``). Every analysis here stores ``results.frames`` (trajectory frame
-indices), ``results.steps`` (LAMMPS steps) and ``results.times`` (s) computed this way.
-That assumes one timestep and no ``reset_timestep`` inside the file, true of the protocol
-stages; callers who know better can map ``results.frames`` themselves. For non-DCD readers
-``ts.time`` is taken as MDAnalysis ps and converted to s, and steps are -1.
+MDAnalysis would read ``delta`` as AKMA time and report ``ts.time`` in ps; ``load_universe``
+hands the reader the frame interval in seconds instead, so ``ts.time`` and ``ts.dt`` are in
+the simulation's units (s; MDAnalysis still calls them ps). Every analysis here stores
+``results.frames`` (trajectory frame indices), ``results.steps`` (LAMMPS steps,
+``istart + frame * nsavc``) and ``results.times`` (s, ``step * delta``, up to the float32
+``delta``) from the header, whatever ``dt`` the Universe was opened with. That assumes one
+timestep and no ``reset_timestep`` inside the file, true of the protocol stages; callers who
+know better can map ``results.frames`` themselves. For non-DCD readers ``ts.time`` is taken
+as MDAnalysis ps and converted to s, and steps are -1.
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ import numpy as np
 import pandas as pd
 from MDAnalysis.analysis.base import AnalysisBase
 from MDAnalysis.coordinates.DCD import DCDReader
+from MDAnalysis.lib.formats.libdcd import DCDFile
 
 from pamflow.geometry.linking import linking_matrix_check
 from pamflow.geometry.poses import edges_from_rings_csv, ring_poses
@@ -48,13 +51,18 @@ LINK_POLYGON = 32  # centreline polygon vertices: sagitta 0.5 % of Rm, far below
 
 
 def load_universe(lattice_data: str | Path, dcd: str | Path) -> mda.Universe:
-    """Universe of a stage trajectory on the lattice topology (residues = rings, units m)."""
+    """Universe of a stage trajectory on the lattice topology (residues = rings, units m,
+    ``ts.time`` in s: the frame interval comes from the DCD header, not MDAnalysis' ps)."""
+    with DCDFile(str(dcd)) as f:
+        header = f.header
+    dt_s = float(header["delta"]) * int(header["nsavc"])
     with warnings.catch_warnings():
         # MDAnalysis 2.x notice that DCD timesteps are copies; nothing here keeps a ts
         warnings.filterwarnings(
             "ignore", message="DCDReader currently makes", category=DeprecationWarning
         )
-        return mda.Universe(str(lattice_data), str(dcd), format="DCD", atom_style=ATOM_STYLE)
+        return mda.Universe(str(lattice_data), str(dcd), format="DCD", atom_style=ATOM_STYLE,
+                            dt=dt_s)
 
 
 def _points_per_ring(universe: mda.Universe) -> int:
@@ -69,11 +77,11 @@ def _points_per_ring(universe: mda.Universe) -> int:
 
 
 def _step_and_time(trajectory, ts) -> tuple[int, float]:
-    """LAMMPS step and time (s) of a frame; see the module docstring for why this works."""
+    """LAMMPS step and time (s) of a frame, from the DCD header (module docstring)."""
     if isinstance(trajectory, DCDReader):
-        time_s = float(mda.units.convert(ts.time, "ps", "AKMA"))
-        step = int(round(ts.time / ts.dt * trajectory.skip_timestep)) if ts.dt else -1
-        return step, time_s
+        header = trajectory._file.header
+        step = int(header["istart"]) + int(ts.frame) * int(header["nsavc"])
+        return step, step * float(header["delta"])
     return -1, float(ts.time) * 1e-12
 
 

@@ -117,3 +117,25 @@ def test_building_the_dag_loads_neither_mdanalysis_nor_matplotlib():
     out = subprocess.run([sys.executable, "-c", code], cwd=PACKAGE.parent, capture_output=True,
                          text=True, check=True)
     assert json.loads(out.stdout) == []
+
+
+def test_the_package_root_reexports_the_analysis_layer_lazily():
+    """`pamflow.open_stage` is the one name the root takes from a layer above it, by design
+    (one call for notebooks). It goes through `importlib` on first attribute access (PEP 562),
+    which the walker above does not see, so it is pinned here: only declared names, each
+    from the analysis layer, and `import pamflow` alone loads neither MDAnalysis nor
+    matplotlib."""
+    import pamflow
+
+    analysis = [name for name, _ in LAYERS].index("analysis")
+    assert pamflow._LAZY == {"open_stage": "pamflow.analysis.stage"}
+    assert all(layer_of(m) == analysis for m in pamflow._LAZY.values())
+    code = ("import json, sys\nimport pamflow\n"
+            f"light = [m for m in {HEAVY!r} if m in sys.modules]\n"
+            "pamflow.open_stage\n"
+            "print(json.dumps([light, 'MDAnalysis' in sys.modules]))\n")
+    out = subprocess.run([sys.executable, "-c", code], cwd=PACKAGE.parent, capture_output=True,
+                         text=True, check=True)
+    assert json.loads(out.stdout) == [[], True]
+    with pytest.raises(AttributeError, match="no attribute 'nope'"):
+        pamflow.nope  # noqa: B018

@@ -182,3 +182,32 @@ def test_sample_shape_measures_the_points(universe, frames):
     for col in ("frame", "time_s", "height_m", "footprint_m2", "com_z_m", "gyration_l1_m2"):
         assert col in table.columns
     assert len(table) == 3
+
+
+def test_universe_times_are_in_seconds(universe):
+    """ts.time is the simulation's time (s), not MDAnalysis' ps of a misread AKMA delta."""
+    times = [ts.time for ts in universe.trajectory]
+    np.testing.assert_allclose(times, [0.0, DT * EVERY, 2 * DT * EVERY], rtol=1e-6)
+    assert universe.trajectory.dt == pytest.approx(DT * EVERY, rel=1e-6)
+
+
+def test_open_stage_gives_rings_trajectory_and_tables(run_dir, lattice):
+    import pamflow
+
+    stage = run_dir / "stage"
+    (stage / "run.json").write_text(json.dumps({"stage": "compression", "steps": 2 * EVERY}))
+    pd.DataFrame({"step": [0, EVERY], "time_s": [0.0, DT * EVERY]}).to_csv(
+        stage / "thermo.csv", index=False)
+    st = pamflow.open_stage(stage)
+    u = st.universe
+    assert len(u.residues) == lattice.n_rings
+    assert {len(r.atoms) for r in u.residues} == {NP}
+    assert len(u.trajectory) == 3 and u.trajectory[2].time == pytest.approx(2 * DT * EVERY)
+    assert set(st.tables) == {"thermo", "rings"}
+    assert st["thermo"]["step"].tolist() == [0, EVERY]
+    assert len(st["rings"]) == lattice.n_rings
+    assert st.run["steps"] == 2 * EVERY and st.summary is None
+    with pytest.raises(KeyError, match="has no table 'shape'"):
+        st["shape"]
+    with pytest.raises(FileNotFoundError, match="not a finished stage folder"):
+        pamflow.open_stage(run_dir / "lattice")
