@@ -12,6 +12,7 @@ import numpy as np
 import pandas as pd
 
 from pamflow.analysis.ensemble import ensemble_curve, stiffening_table, summary_table
+from pamflow.geometry.torus import centreline_radius
 from pamflow.plots.curves import plot_ensemble, plot_grid
 from pamflow.plots.snapshots import plot_snapshots
 from pamflow.scene import Scene
@@ -75,7 +76,8 @@ def protocol_figure(curves: Sequence[str | Path], summaries: Sequence[str | Path
 
 def snapshots_figure(scene: Scene, protocol: str, traj: Path, thermo_csv: Path,
                      lattice_data: Path, out: Path) -> None:
-    """Side views at zero strain (first frame) and at the frame nearest the maximum strain."""
+    """The rings in 3D at zero strain (first frame) and at the frame nearest the maximum
+    strain, coloured there by how far each ring moved."""
     from pamflow.analysis.structure import load_universe
 
     thermo = pd.read_csv(thermo_csv)
@@ -92,7 +94,8 @@ def snapshots_figure(scene: Scene, protocol: str, traj: Path, thermo_csv: Path,
         titles.append(f"step {steps[i]}, strain {row['strain']:.3f}")
         walls.append(float(row["top_wall_z_m"]) if "top_wall_z_m" in row else None)
     plot_snapshots(frames, titles, scene.lattice.points, out,
-                   f"{scene.name} {protocol}: zero and maximum strain (side view)", walls)
+                   f"{scene.name} {protocol}: zero and maximum strain", walls,
+                   Rm=centreline_radius(scene.lattice.R, scene.lattice.d), d=scene.lattice.d)
 
 
 def _by_scene(curves: Sequence[str | Path], summaries: Sequence[str | Path]
@@ -172,4 +175,5 @@ def actuation_figures(scene: Scene, results: Path, plot: Path, movie: Path,
         u.trajectory[int(i)]
         frames.append(u.atoms.positions.astype(float).copy())
         stamps.append(int(i) * spec.dump_every * dt)
-    write_movie(frames, stamps, scene.lattice.points, movie, f"{scene.name}: actuation")
+    write_movie(frames, stamps, scene.lattice.points, movie, f"{scene.name}: actuation",
+                Rm=centreline_radius(scene.lattice.R, scene.lattice.d), d=scene.lattice.d)

@@ -1,4 +1,5 @@
-"""Actuation figures: shape measures against time, and a movie of the shape change."""
+"""Actuation figures: shape measures against time, and a movie of the shape change (rings as
+3D tubes from their poses, `pamflow.plots.rings3d`)."""
 
 from __future__ import annotations
 
@@ -12,6 +13,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
+from matplotlib.cm import ScalarMappable  # noqa: E402
+from matplotlib.colors import Normalize  # noqa: E402
+
+from pamflow.plots.rings3d import VIEW, bounds, displacement_colours, draw_rings  # noqa: E402
+from pamflow.plots.snapshots import frame_poses  # noqa: E402
 
 # Metric column -> legend label; one fixed colour per metric across the three panels.
 LABELS = {
@@ -92,9 +98,10 @@ def plot_metrics(metrics: pd.DataFrame, times: pd.DataFrame, path: Path, title: 
 
 
 def write_movie(frames: Sequence[np.ndarray], times_s: Sequence[float], points_per_ring: int,
-                path: Path, title: str, fps: int = 10) -> None:
-    """Animated GIF of the shape change: x-z side view and x-y top view of every point
-    (metres in, mm on the axes), coloured by ring, on axes fixed over all frames."""
+                path: Path, title: str, fps: int = 10, *, Rm: float, d: float) -> None:
+    """Animated GIF of the shape change: the rings as tubes (centreline radius Rm, thickness
+    d, m) in an oblique 3D view and seen from above, coloured by each ring's displacement
+    since the first frame on one scale for the whole movie, on axes fixed over all frames."""
     if len(frames) == 0:
         raise ValueError("write_movie needs at least one frame")
     if len(frames) != len(times_s):
@@ -111,37 +118,34 @@ def write_movie(frames: Sequence[np.ndarray], times_s: Sequence[float], points_p
                 f"frame {k} has shape {p.shape}; every frame must be the same (n_points, 3) "
                 f"array with n_points > 0 (frame 0 has {pts[0].shape})"
             )
-    allpts = np.concatenate(pts) * 1e3
-    if not np.isfinite(allpts).all():
+    if not all(np.isfinite(p).all() for p in pts):
         raise ValueError("frames contain non-finite coordinates")
-    lo, hi = allpts.min(axis=0), allpts.max(axis=0)
-    lo[2] = min(lo[2], 0.0)  # keep the floor in view
-    pad = 0.05 * max(float((hi - lo).max()), 1e-9)
-    ring = (np.arange(n) // points_per_ring) % 20
+    poses = frame_poses(pts, points_per_ring)
+    lo, hi = bounds([c for c, _ in poses], Rm)
+    disp = [np.linalg.norm(c - poses[0][0], axis=1) for c, _ in poses]
+    vmax = max(float(np.max(x)) for x in disp) or 1e-9
 
-    fig, (side, top) = plt.subplots(1, 2, figsize=(8, 4), dpi=80)
-    first = pts[0] * 1e3
-    side_dots = side.scatter(first[:, 0], first[:, 2], c=ring, cmap="tab20", s=3, lw=0)
-    top_dots = top.scatter(first[:, 0], first[:, 1], c=ring, cmap="tab20", s=3, lw=0)
-    side.axhline(0.0, color="k", lw=1.2)
-    for ax, (i, j), (xl, yl) in ((side, (0, 2), ("x", "z")), (top, (0, 1), ("x", "y"))):
-        ax.set_xlim(lo[i] - pad, hi[i] + pad)
-        ax.set_ylim(lo[j] - pad, hi[j] + pad)
-        ax.set_aspect("equal")
-        ax.set_xlabel(f"{xl} (mm)")
-        ax.set_ylabel(f"{yl} (mm)")
-    side.set_title("side (x-z)", fontsize=9)
-    top.set_title("top (x-y)", fontsize=9)
+    fig = plt.figure(figsize=(8, 4), dpi=80)
+    artists = []
+    for k, (view, label) in enumerate(((VIEW, "oblique"), ((90.0, -90.0), "from above"))):
+        ax = fig.add_axes((k * 0.44, 0.0, 0.44, 0.9), projection="3d", computed_zorder=False)
+        artists.append(draw_rings(ax, *poses[0], Rm, d, displacement_colours(disp[0], vmax),
+                                  lo, hi))
+        ax.view_init(*view)
+        ax.set_title(label, fontsize=9, y=0.96)
+    cax = fig.add_axes((0.9, 0.2, 0.02, 0.55))
+    bar = fig.colorbar(ScalarMappable(Normalize(0.0, vmax * 1e3), "viridis"), cax=cax)
+    bar.set_label("displacement (mm)", fontsize=7)
+    bar.ax.tick_params(labelsize=7)
     fig.suptitle(title, fontsize=10)
     clock = fig.text(0.02, 0.02, "", fontsize=9)
-    fig.tight_layout()
 
     def draw(k: int) -> tuple:
-        p = pts[k] * 1e3
-        side_dots.set_offsets(p[:, [0, 2]])
-        top_dots.set_offsets(p[:, [0, 1]])
+        colours = displacement_colours(disp[k], vmax)
+        for artist in artists:
+            artist.update(*poses[k], colours)
         clock.set_text(f"t = {float(times_s[k]) * 1e3:.3g} ms")
-        return side_dots, top_dots, clock
+        return (*[a.collection for a in artists], clock)
 
     anim = FuncAnimation(fig, draw, frames=len(pts), init_func=lambda: draw(0), blit=False)
     anim.save(str(path), writer=PillowWriter(fps=fps))

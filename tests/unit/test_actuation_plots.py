@@ -13,6 +13,7 @@ from pamflow.analysis.actuation import actuation_times
 from pamflow.plots.actuation import plot_metrics, write_movie
 
 POINTS_PER_RING = 16
+TUBE = {"Rm": 2e-3, "d": 0.5e-3}  # the rings of ring(): centreline radius, thickness
 
 
 def ring(centre: tuple[float, float, float], radius: float = 2e-3) -> np.ndarray:
@@ -56,7 +57,7 @@ def test_plot_metrics_writes_png(tmp_path) -> None:
 
 def test_write_movie_gif_has_one_frame_per_input(tmp_path) -> None:
     path = tmp_path / "actuation.gif"
-    write_movie(frames(3), [0.0, 1e-3, 2e-3], POINTS_PER_RING, path, "tiny: actuation")
+    write_movie(frames(3), [0.0, 1e-3, 2e-3], POINTS_PER_RING, path, "tiny: actuation", **TUBE)
     assert path.stat().st_size > 0
     with Image.open(path) as img:
         assert img.format == "GIF"
@@ -67,17 +68,17 @@ def test_write_movie_gif_has_one_frame_per_input(tmp_path) -> None:
 def test_write_movie_refuses_bad_input(tmp_path) -> None:
     path = tmp_path / "bad.gif"
     with pytest.raises(ValueError, match="at least one frame"):
-        write_movie([], [], POINTS_PER_RING, path, "x")
+        write_movie([], [], POINTS_PER_RING, path, "x", **TUBE)
     with pytest.raises(ValueError, match="3 frames but 2 times"):
-        write_movie(frames(3), [0.0, 1e-3], POINTS_PER_RING, path, "x")
+        write_movie(frames(3), [0.0, 1e-3], POINTS_PER_RING, path, "x", **TUBE)
     uneven = frames(2)
     uneven[1] = uneven[1][:-1]
     with pytest.raises(ValueError, match="frame 1"):
-        write_movie(uneven, [0.0, 1e-3], POINTS_PER_RING, path, "x")
+        write_movie(uneven, [0.0, 1e-3], POINTS_PER_RING, path, "x", **TUBE)
     with pytest.raises(ValueError, match="frame 0"):
-        write_movie([np.zeros((4, 2))], [0.0], POINTS_PER_RING, path, "x")
+        write_movie([np.zeros((4, 2))], [0.0], POINTS_PER_RING, path, "x", **TUBE)
     bad = frames(1)
     bad[0][0, 0] = math.nan
     with pytest.raises(ValueError, match="non-finite"):
-        write_movie(bad, [0.0], POINTS_PER_RING, path, "x")
+        write_movie(bad, [0.0], POINTS_PER_RING, path, "x", **TUBE)
     assert not path.exists()

@@ -70,13 +70,8 @@ def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
     return subprocess.run(cmd, capture_output=True, text=True, timeout=900)
 
 
-@pytest.fixture(scope="module")
-def workflow_run(tmp_path_factory):
-    wd = tmp_path_factory.mktemp("wf")
-    (wd / "tiny.yaml").write_text(TINY)
-    proc = snakemake(wd, "--configfile", str(wd / "tiny.yaml"))
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    return wd
+# workflow_run (tests/workflow/conftest.py): one run of TINY, shared with the report and
+# notebook tests
 
 
 def test_every_stage_folder_and_log(workflow_run):
