@@ -111,40 +111,63 @@ def _by_scene(curves: Sequence[str | Path], summaries: Sequence[str | Path]
             groups.items()}
 
 
+Insets = Mapping[str, tuple[Scene, Path, Path]]  # first replica -> (scene, traj, lattice data)
+
+
+def inset_pose(insets: Insets | None, rows: pd.DataFrame, label: str) -> dict | None:
+    """The rings of an ensemble's first replica at the first frame of its trajectory (the
+    sample before loading), for a composite panel's inset; None without insets."""
+    if not insets:
+        return None
+    from pamflow.analysis.structure import load_universe
+    from pamflow.geometry.poses import ring_poses
+
+    scene, traj, data = insets[str(rows["run"].iloc[0])]
+    u = load_universe(data, traj)
+    centres, normals = ring_poses(u.atoms.positions.astype(float), scene.lattice.points)
+    return {"label": label, "centres": centres, "normals": normals,
+            "Rm": centreline_radius(scene.lattice.R, scene.lattice.d), "d": scene.lattice.d}
+
+
 def figure2(selection: Mapping[str, str], curves: Sequence[str | Path],
-            summaries: Sequence[str | Path], out: Path) -> None:
+            summaries: Sequence[str | Path], out: Path, insets: Insets | None = None) -> None:
     """Compression (top row) and shear (bottom row) per topology, like the paper's Fig. 2,
-    each the mean over its replicas with the 16-84 % band."""
+    each the mean over its replicas with the 16-84 % band, and an inset of the sample."""
     groups = _by_scene(curves, summaries)
     panels = []
     for protocol in ("compression", "shear"):
         for topology, scene in selection.items():
             runs, band, fit, stats = _ensemble(*groups[f"{scene}/{protocol}"], protocol)
+            rows = groups[f"{scene}/{protocol}"][1]
             panels.append({"title": f"{topology} {protocol} ({scene}, n = {len(runs)})",
-                           "protocol": protocol, "ensembles": [(topology, runs, band, fit)]})
+                           "protocol": protocol, "ensembles": [(topology, runs, band, fit)],
+                           "insets": [p for p in [inset_pose(insets, rows, topology)] if p]})
     plot_grid(panels, out, "Uncharged loading-unloading cycles (cf. paper Fig. 2)",
               ncols=len(selection))
 
 
 def figure3(selection: Mapping[str, Mapping[str, str]], curves: Sequence[str | Path],
-            summaries: Sequence[str | Path], out: Path) -> None:
+            summaries: Sequence[str | Path], out: Path, insets: Insets | None = None) -> None:
     """Uncharged vs charged compression with the mean elastic-regime fits and the moduli
-    with 95 % CI, like the paper's Fig. 3; the stiffening ratio with its CI in the title."""
+    with 95 % CI, like the paper's Fig. 3; the stiffening ratio with its CI in the title;
+    insets of both samples before loading."""
     groups = _by_scene(curves, summaries)
     panels = []
     for topology, pair in selection.items():
-        ensembles, rows = [], []
+        ensembles, rows, poses = [], [], []
         for role in ("uncharged", "charged"):
             runs, band, fit, _ = _ensemble(*groups[f"{pair[role]}/compression"], "compression")
             ensembles.append((role, runs, band, fit))
             rows.append(groups[f"{pair[role]}/compression"][1])
+            poses.append(inset_pose(insets, rows[-1], role))
         ratio = stiffening_table(pd.concat(rows), {topology: pair}).iloc[0]
         verdict = ("resolved" if ratio["resolved"] else "NOT resolved")
         panels.append({"title": f"{topology}: {pair['uncharged']} vs {pair['charged']}\n"
                                 f"stiffening {ratio['stiffening_ratio']:.3g} "
                                 f"[{ratio['ratio_ci_low']:.3g}, {ratio['ratio_ci_high']:.3g}] "
                                 f"({verdict}; paper {ratio['paper_ratio']:.2g})",
-                       "protocol": "compression", "ensembles": ensembles})
+                       "protocol": "compression", "ensembles": ensembles,
+                       "insets": [p for p in poses if p]})
     plot_grid(panels, out, "Compression, uncharged vs charged (cf. paper Fig. 3)",
               ncols=len(selection))
 

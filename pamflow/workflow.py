@@ -161,8 +161,11 @@ def figure_job(smk: Any) -> None:
         out = Path(smk.output[0])
         out.parent.mkdir(parents=True, exist_ok=True)
         if kind in ("figure2", "figure3"):
+            insets = {Path(traj).parent.parent.name: (
+                scene_named(smk.config, Path(traj).parent.parent.name), Path(traj), Path(data))
+                for traj, data in zip(smk.input.trajs, smk.input.datas, strict=True)}
             getattr(figures, kind)(smk.params.selection, smk.input.curves,
-                                   smk.input.summaries, out)
+                                   smk.input.summaries, out, insets)
         elif kind == "protocol":
             figures.protocol_figure(smk.input.curves, smk.input.summaries,
                                     smk.wildcards.protocol, out)

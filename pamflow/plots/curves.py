@@ -55,18 +55,34 @@ def plot_ensemble(runs: Sequence[pd.DataFrame], band: pd.DataFrame, protocol: st
     plt.close(fig)
 
 
-def _finish(ax: plt.Axes, protocol: str, unit: str, title: str) -> None:
+def _finish(ax: plt.Axes, protocol: str, unit: str, title: str, loc: str = "best") -> None:
     xl, yl = PROTOCOL_LABEL[protocol]
     ax.set_xlabel(f"{xl} (–)")
     ax.set_ylabel(f"{yl} ({unit})")
     ax.set_title(title, fontsize=9)
     ax.axhline(0, color="0.8", lw=0.8)
-    ax.legend(fontsize=6.5, frameon=False)
+    ax.legend(fontsize=6.5, frameon=False, loc=loc)
+
+
+def draw_inset(ax: plt.Axes, inset: Mapping, k: int) -> None:
+    """The k-th inset of a panel (top, right of the legend, side by side, where a loading
+    cycle leaves the axes empty): the sample's rings as 3D tubes, one colour per ring,
+    labelled like its curves."""
+    from pamflow.plots.rings3d import draw_rings, ring_colours
+
+    box = ax.inset_axes((0.33 + 0.27 * k, 0.5, 0.27, 0.5), projection="3d",
+                        computed_zorder=False)
+    c = inset["centres"]
+    draw_rings(box, c, inset["normals"], inset["Rm"], inset["d"], ring_colours(len(c)))
+    box.set_axis_off()
+    box.patch.set_alpha(0.0)  # the curves stay visible behind the sample
+    box.text2D(0.5, 0.12, inset["label"], transform=box.transAxes, ha="center", fontsize=7)
 
 
 def plot_grid(panels: Sequence[Mapping], path: Path, suptitle: str, ncols: int = 2) -> None:
     """Composite like the paper's figures: each panel = {title, protocol, ensembles: [(label,
-    replica curves, band)]}; every ensemble of a panel shares the panel's stress unit."""
+    replica curves, band)], insets: [draw_inset's dicts]}; every ensemble of a panel shares
+    the panel's stress unit."""
     nrows = int(np.ceil(len(panels) / ncols))
     fig, axes = plt.subplots(nrows, ncols, figsize=(5.0 * ncols, 3.8 * nrows), dpi=110,
                              squeeze=False)
@@ -77,7 +93,10 @@ def plot_grid(panels: Sequence[Mapping], path: Path, suptitle: str, ncols: int =
         scale, unit = _stress_scale(allstress)
         for (label, runs, band, fit), colour in zip(panel["ensembles"], colours, strict=False):
             draw_ensemble(ax, runs, band, label, colour, scale, fit)
-        _finish(ax, panel["protocol"], unit, panel["title"])
+        _finish(ax, panel["protocol"], unit, panel["title"],
+                "upper left" if panel.get("insets") else "best")
+        for k, inset in enumerate(panel.get("insets", [])):
+            draw_inset(ax, inset, k)
     for ax in list(axes.flat)[len(panels):]:
         ax.set_visible(False)
     fig.suptitle(suptitle, fontsize=11)

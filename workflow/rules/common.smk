@@ -124,14 +124,17 @@ def first_replica_files(wildcards):
 
 def composite_inputs(wildcards):
     """The stress-strain tables and summaries (of every replica) a composite figure (figure2,
-    figure3) is drawn from."""
+    figure3) is drawn from, and each selected scene's first trajectory for its inset."""
     selection = config["figures"][wildcards.figure]
     names = [n for ref in selection.values()
              for n in (ref.values() if isinstance(ref, dict) else [ref])]
     protocols = ("compression", "shear") if wildcards.figure == "figure2" else ("compression",)
     runs = [(sc.name, p) for n in names for p in protocols for sc in ENSEMBLES[n]]
+    firsts = [ENSEMBLES[n][0].name for n in names]  # their insets: the sample before loading
     return {"curves": [stage_path(r, p, "stress_strain.csv") for r, p in runs],
-            "summaries": [stage_path(r, p, "summary.json") for r, p in runs]}
+            "summaries": [stage_path(r, p, "summary.json") for r, p in runs],
+            "trajs": [stage_path(r, "compression", "traj.dcd") for r in firsts],
+            "datas": [stage_path(r, "lattice", LATTICE_FILES["data"]) for r in firsts]}
 
 
 def get_final_output():
