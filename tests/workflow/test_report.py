@@ -17,6 +17,7 @@ import re
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from tests.workflow.test_snakemake import snakemake
@@ -143,7 +144,7 @@ def test_every_figure_and_table_of_the_report_loads_in_chromium(report, workflow
 
     with Image.open(shot) as img:
         assert img.size == (1400, 900)
-        assert len(set(img.convert("L").resize((70, 45)).getdata())) > 20  # not blank
+        assert len(np.unique(np.asarray(img.convert("L").resize((70, 45))))) > 20  # not blank
     if os.environ.get("PAMFLOW_REPORT_SCREENSHOT"):  # refresh docs/report.png on purpose
         shutil.copy(shot, os.environ["PAMFLOW_REPORT_SCREENSHOT"])
 
