@@ -132,6 +132,9 @@ def write_movie(frames: Sequence[np.ndarray], times_s: Sequence[float], points_p
         artists.append(draw_rings(ax, *poses[0], Rm, d, displacement_colours(disp[0], vmax),
                                   lo, hi))
         ax.view_init(*view)
+        if view[0] == 90.0:  # seen from above: z is the depth, its axis only clutters
+            ax.set_zticks([])
+            ax.set_zlabel("")
         ax.set_title(label, fontsize=9, y=0.96)
     cax = fig.add_axes((0.9, 0.2, 0.02, 0.55))
     bar = fig.colorbar(ScalarMappable(Normalize(0.0, vmax * 1e3), "viridis"), cax=cax)
