@@ -61,9 +61,12 @@ def test_timestep_past_the_stability_limit_is_refused_by_the_config():
 
 def test_timestep_past_the_stability_limit_trips_the_speed_monitor(settled):
     """The runtime monitor, for what the config check cannot foresee: the scene is built at
-    12 us (accepted) and its timestep raised to 20 us behind the check's back."""
+    12 us (accepted) and its timestep raised to 20 us behind the check's back. The top wall
+    meets the sample within a few steps and the integration blows up at once (step 2), so
+    the monitors check, and the checkpoints are written, every step here."""
     scene = past_the_config_check(load_scenes(make_config(
-        **TWO_CELLS, **{"dynamics.damping": "10 ms", "health.checkpoint_every": 20}))["tiny"],
+        **TWO_CELLS, **{"dynamics.damping": "10 ms", "health.checkpoint_every": 1,
+                        "protocols.compression.output_every": 1}))["tiny"],
         "compression", 20e-6)
     with pytest.raises(StageError) as err:
         run_stage(scene, "compression", settled, threads=1)
@@ -141,7 +144,11 @@ def test_shear_to_failure_finds_the_limit_then_cycles_below_it(tmp_path):
                                       "protocols.shear.strain": 0.6,
                                       "protocols.shear.to_failure": True})
     probe = infos["shear"]["shear_to_failure"]
-    assert probe["failed"] and probe["tripped"]["monitor"] in ("min_distance", "max_speed")
+    # the probe fails by a monitor trip, or, when a ring is launched between two checks, by
+    # LAMMPS losing it; either way the last good strain bounds the cycle
+    assert probe["failed"]
+    assert (probe["tripped"] or {}).get("monitor") in ("min_distance", "max_speed") \
+        or "Lost atoms" in probe["cause"], probe
     smax = probe["max_sustainable_strain"]
     assert 0 < smax < 0.6
     assert probe["cycle_strain"] == pytest.approx(0.9 * smax)

@@ -21,7 +21,9 @@ pytestmark = pytest.mark.lammps
 @pytest.fixture(scope="module")
 def uncharged(tmp_path_factory):
     results = tmp_path_factory.mktemp("results")
-    scene, infos = run_chain(results, make_config(**{"lattice.cells": [1, 1, 2]}))
+    # a frame every 1000 steps: at least 3 per cycle whatever the settled height
+    scene, infos = run_chain(results, make_config(**{"lattice.cells": [1, 1, 2],
+                                                     "protocols.compression.dump_every": 1000}))
     return results, scene, infos
 
 

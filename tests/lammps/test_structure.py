@@ -16,7 +16,9 @@ pytestmark = pytest.mark.lammps
 @pytest.fixture(scope="module")
 def chain(tmp_path_factory):
     results = tmp_path_factory.mktemp("results")
-    cfg = make_config(**{"lattice.cells": [1, 1, 2], "protocols.shear": None})
+    # a frame every 1000 steps: at least 3 per cycle whatever the settled height
+    cfg = make_config(**{"lattice.cells": [1, 1, 2], "protocols.shear": None,
+                         "protocols.compression.dump_every": 1000})
     scene, infos = run_chain(results, cfg)
     return results / "tiny", scene, infos
 
