@@ -72,10 +72,12 @@ def test_tables_plots_and_shared_runs(study_run):
     assert ((com > 0.0008) & (com < table["settle_height_m"] + 0.0009)).all()
     presets = pd.read_csv(out / "presets.csv")
     assert list(presets["preset"]) == ["fine", "same"]
-    # twice the timestep, half the steps. The speed-up is a ratio of measured wall times and
-    # this tiny scene is start-up dominated, so only its arithmetic is pinned, not its size
-    # (a "> 1" check failed once on a loaded CI machine: 0.79).
-    assert presets["protocol_steps"].iloc[0] == 2 * presets["protocol_steps"].iloc[1]
+    # twice the timestep, half the steps, up to each of the 2 legs rounding up to whole output
+    # intervals (output_every 20). The speed-up is a ratio of measured wall times and this
+    # tiny scene is start-up dominated, so only its arithmetic is pinned, not its size (a
+    # "> 1" check failed once on a loaded CI machine: 0.79).
+    n_fine, n_same = presets["protocol_steps"]
+    assert n_fine != n_same and abs(n_fine - 2 * n_same) <= 2 * 20
     fine, same = presets["protocol_wall_s"]
     assert presets["speedup_protocol"].iloc[1] == pytest.approx(fine / same)
     assert list(presets["compared_with"]) == ["fine", "fine"]  # both against the first preset
