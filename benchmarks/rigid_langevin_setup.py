@@ -35,10 +35,9 @@ from timing import short_deck  # benchmarks/timing.py
 from pamflow.config import contact_omega, load_config_file
 from pamflow.lammps.run import lmp_executable
 from pamflow.lattice_files import build_lattice_files
-from pamflow.layout import StagePaths, stage_dir, stage_input_files
+from pamflow.layout import stage_dir
 from pamflow.scene import Scene
-from pamflow.stages.decks import DECK_BUILDERS
-from pamflow.stages.runner import build_inputs, write_stage_files
+from pamflow.stages.runner import prepare_stage
 
 DIAGNOSTICS = """
 # diagnostics: ring force and torque after the setup, then one step
@@ -62,13 +61,7 @@ run             1
 
 def stage_deck(scene: Scene, stage: str, res: Path, steps: int | None) -> Path:
     """Write `stage`'s deck for `scene` under res (cut to `steps` steps, or up to its run)."""
-    view = scene.stage_view(stage).for_stage(stage)
-    files = StagePaths.of(stage_dir(res, scene.name, stage),
-                          stage_input_files(res, scene.name, scene.previous_stage(stage)))
-    files.out.mkdir(parents=True, exist_ok=True)
-    inp = build_inputs(view, stage, files)
-    write_stage_files(view, stage, files, inp)
-    deck = DECK_BUILDERS[stage](view, inp)
+    deck, files = prepare_stage(scene, stage, res)
     text = short_deck(deck, steps if steps is not None else 0)
     if steps is None:  # everything up to the run: set-up only
         text = text[: text.index("\nrun 0")]

@@ -6,10 +6,8 @@ from pathlib import Path
 
 from pamflow.lammps.deck import Block, Deck
 from pamflow.lammps.run import loop_times, run_deck
-from pamflow.layout import StagePaths, stage_dir, stage_input_files
 from pamflow.scene import Scene
-from pamflow.stages.decks import DECK_BUILDERS
-from pamflow.stages.runner import build_inputs, write_stage_files
+from pamflow.stages.runner import prepare_stage
 
 
 def _runs(block: Block) -> bool:
@@ -39,14 +37,9 @@ def time_stage(scene: Scene, stage: str, res: Path, steps: int, threads: int = 1
                ranks: int = 1) -> float:
     """ms/step of `steps` steps of the scene's real `stage` deck, run in res/<scene>/<stage>
     from the files earlier stages left there (the lattice must exist)."""
-    scene_s = scene.stage_view(stage).for_stage(stage)  # settle.contact_law in preparation
-    files = StagePaths.of(stage_dir(res, scene.name, stage),
-                          stage_input_files(res, scene.name, scene.previous_stage(stage)))
+    deck, files = prepare_stage(scene, stage, res)
     out = files.out
-    out.mkdir(parents=True, exist_ok=True)
-    inp = build_inputs(scene_s, stage, files)
-    write_stage_files(scene_s, stage, files, inp)
-    (out / "deck.lmp").write_text(short_deck(DECK_BUILDERS[stage](scene_s, inp), steps))
+    (out / "deck.lmp").write_text(short_deck(deck, steps))
     run_deck(out, threads=threads, ranks=ranks, scene=scene.name, stage=stage)
     return ms_per_step((out / "log.lammps").read_text())
 

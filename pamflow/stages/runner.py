@@ -21,6 +21,7 @@ from pamflow import __version__
 from pamflow.errors import FailureKind, StageError
 from pamflow.geometry.torus import centreline_radius
 from pamflow.lammps.data_file import read_data_atoms
+from pamflow.lammps.deck import Deck
 from pamflow.lammps.effects import WALL_TABLE, eq1_hint
 from pamflow.lammps.run import RunResult, lammps_version, run_deck, tripped
 from pamflow.lammps.sites import SITES_DATA, site_mass, site_type, write_sites_data
@@ -210,6 +211,23 @@ def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
                      FailureKind.NO_CHECKPOINT)
 
 
+def stage_paths(scene: Scene, stage: str, results: Path) -> StagePaths:
+    """A stage's folder and its inputs in the standard layout under `results`."""
+    return StagePaths.of(stage_dir(results, scene.name, stage),
+                         stage_input_files(results, scene.name, scene.previous_stage(stage)))
+
+
+def prepare_stage(scene: Scene, stage: str, results: Path) -> tuple[Deck, StagePaths]:
+    """The stage's real deck (from its view, as a run builds it) with its folder and the
+    files the deck reads written, not run: for benchmarks and tests that cut or edit it."""
+    view = scene.stage_view(stage).for_stage(stage)
+    files = stage_paths(scene, stage, results)
+    files.out.mkdir(parents=True, exist_ok=True)
+    inputs = build_inputs(view, stage, files)
+    write_stage_files(view, stage, files, inputs)
+    return DECK_BUILDERS[stage](view, inputs), files
+
+
 def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1,
               ranks: int = 1) -> dict:
     """Run one stage of a scene in the standard layout under `results` (pamflow.layout);
@@ -217,9 +235,8 @@ def run_stage(scene: Scene, stage: str, results: Path, threads: int = 1,
     if stage not in scene.stages:
         raise StageError(scene.name, stage, f"not a stage of this scene ({scene.stages})",
                          FailureKind.SETUP)
-    files = StagePaths.of(stage_dir(results, scene.name, stage),
-                          stage_input_files(results, scene.name, scene.previous_stage(stage)))
-    return run_stage_at(scene.stage_view(stage), stage, files, threads, ranks)
+    return run_stage_at(scene.stage_view(stage), stage, stage_paths(scene, stage, results),
+                        threads, ranks)
 
 
 def run_stage_at(scene: Scene, stage: str, files: StagePaths, threads: int = 1,

@@ -23,10 +23,9 @@ from pamflow.config import load_config_file
 from pamflow.lammps.deck import Block, Deck
 from pamflow.lammps.run import lmp_executable
 from pamflow.lattice_files import build_lattice_files
-from pamflow.layout import StagePaths, stage_dir, stage_input_files
+from pamflow.layout import stage_dir
 from pamflow.scene import ActuationSpec, Scene
-from pamflow.stages.decks import DECK_BUILDERS
-from pamflow.stages.runner import build_inputs, write_stage_files
+from pamflow.stages.runner import prepare_stage
 
 pytestmark = pytest.mark.lammps
 
@@ -87,13 +86,7 @@ def t_shape_rings(tmp_path: Path, settle_steps: int = 100) -> tuple[Scene, Path]
 def write_deck(scene: Scene, stage: str, results: Path, steps: int | None = None) -> Path:
     """The stage's real deck in its folder; with `steps`, its runs cut to one run of that many
     steps (a settle loop would run to its threshold)."""
-    view = scene.stage_view(stage).for_stage(stage)
-    files = StagePaths.of(stage_dir(results, scene.name, stage),
-                          stage_input_files(results, scene.name, scene.previous_stage(stage)))
-    files.out.mkdir(parents=True, exist_ok=True)
-    inp = build_inputs(view, stage, files)
-    write_stage_files(view, stage, files, inp)
-    deck = DECK_BUILDERS[stage](view, inp)
+    deck, files = prepare_stage(scene, stage, results)
     if steps is not None:
         runs = [i for i, b in enumerate(deck.blocks) if any(
             ln.split()[:1] == ["run"] or ' "run ' in ln for ln in b.lines if ln.strip())]
