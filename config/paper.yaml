@@ -12,6 +12,14 @@
 # below 1 % of its weight: the paper's TDAMP 10 us state at 25x fewer steps (README "Rest
 # state"; 1 % keeps the modulus within 1 % of 0.2 %, docs/tables/settle_tolerance.csv).
 
+# Charge (Fig. 3): the paper's 1 nC on every point, carried by 12 (J4) / 18 (T6) sites per ring
+# (model sites): force and torque within 0.5 % of every point charged, and the all-pairs
+# Coulomb sum over 1.9e6 site pairs instead of 1.3e8 point pairs (README "Charge models"). The
+# timestep stays the paper's 1 us: with Eq. 1 the `balanced` 2 us moves the peak stress by tens
+# of % (README "Timestep with Eq. 1"). One thread per LAMMPS job: scenes run side by side on
+# the 2 cores and reruns are bit-identical.
+threads: 1
+
 analysis: {fit_strain_max: 0.02}
 
 scenes:
@@ -49,7 +57,7 @@ scenes:
       compression: {strain: 0.1, rate: 2 cm/s, timestep: 1 us, output_every: 200, dump_every: 5000}
       shear: {strain: 0.3, rate: 1 cm/s, output_every: 1000, dump_every: 20000}
 
-  fig3_J4:
+  fig3_J4: &fig3_J4
     description: Fig. 3 J4, 162 rings x 100 points, uncharged
     paper: figure3
     lattice: {topology: J4, cells: [3, 3, 3], R: 2.68 mm, d: 0.80 mm, points: 100, mass: 10 g}
@@ -63,20 +71,20 @@ scenes:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
   fig3_J4_charged:
-    description: Fig. 3 J4, 162 rings x 100 points, 1 nC on every point
+    description: Fig. 3 J4, 162 rings x 100 points, 1 nC per point (100 nC per ring on 12 sites)
     paper: figure3
     lattice: {topology: J4, cells: [3, 3, 3], R: 2.68 mm, d: 0.80 mm, points: 100, mass: 10 g}
     effects:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
-      charge: {model: points, amount: 1 nC, per: point, cutoff: 20 cm}
+      charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
     settle: {timestep: 5 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
              check_every: 10000, max_steps: 20000000, dump_every: 1000000}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
-  fig3_T6:
+  fig3_T6: &fig3_T6
     description: Fig. 3 T6, 195 rings x 95 points (paper 198), uncharged
     paper: figure3
     lattice:
@@ -96,7 +104,7 @@ scenes:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
   fig3_T6_charged:
-    description: Fig. 3 T6, 195 rings x 95 points, 1 nC on every point
+    description: Fig. 3 T6, 195 rings x 95 points, 1 nC per point (95 nC per ring on 18 sites)
     paper: figure3
     lattice:
       topology: T6
@@ -108,12 +116,39 @@ scenes:
     effects:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
-      charge: {model: points, amount: 1 nC, per: point, cutoff: 20 cm}
+      charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
     settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
              check_every: 25000, max_steps: 50000000, dump_every: 1000000}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
+
+  # The quasi-static limit of the same samples (share their settles): 10 strain steps per leg,
+  # each relaxed at TDAMP 100 us to 1e-9 J per ring (the study's J4 setting: at 1e-10 J a
+  # J4 increment kept creeping past 1e6 steps). What survives here is geometry, not drag.
+  fig3_J4_qs:
+    <<: *fig3_J4
+    description: Fig. 3 J4, 162 rings x 100 points, uncharged, quasi-static compression
+    protocols:
+      compression:
+        strain: 0.1
+        rate: 1 cm/s
+        output_every: 200
+        dump_every: 10000
+        quasistatic: {increments: 10, ke_per_ring: 1e-9 J, check_every: 1000,
+                      max_steps: 3000000, damping: 100 us}
+
+  fig3_T6_qs:
+    <<: *fig3_T6
+    description: Fig. 3 T6, 195 rings x 95 points, uncharged, quasi-static compression
+    protocols:
+      compression:
+        strain: 0.1
+        rate: 1 cm/s
+        output_every: 200
+        dump_every: 10000
+        quasistatic: {increments: 10, ke_per_ring: 1e-9 J, check_every: 1000,
+                      max_steps: 3000000, damping: 100 us}
 
   # Electrostatic actuation (the paper's supplementary videos). The paper does not say whether
   # its charge is per ring or per structure; these files use per ring, the reading that gives

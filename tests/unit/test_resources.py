@@ -55,8 +55,9 @@ def test_runtime_covers_the_measured_cost_with_margin(paper):
 
 
 def test_coulomb_cost_depends_on_the_charge_model(paper):
-    points = paper["fig3_J4_charged"]
-    sites = replace(points, charge=replace(points.charge, model="sites", n_sites=12))
+    charged = paper["fig3_J4_charged"]
+    points = replace(charged, charge=replace(charged.charge, model="points"))
+    sites = replace(charged, charge=replace(charged.charge, model="sites", n_sites=12))
     size = r.SceneSize.of(points)
     assert r.coulomb_pairs(points, size, "equilibrate") == 0  # charges come on later
     assert r.coulomb_pairs(points, size, "compression") == 16200 * 16199 / 2
