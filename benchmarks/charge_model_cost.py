@@ -30,7 +30,7 @@ REPO = Path(__file__).resolve().parent.parent
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__)
-    p.add_argument("--scene", default="fig3_J4_charged")
+    p.add_argument("--scene", default="fig3_J4_charged_r1")
     p.add_argument("--nq", nargs="*", type=int, help="sites per ring (default: auto)")
     p.add_argument("--steps", type=int, default=200, help="timed steps of the sites models")
     p.add_argument("--points-steps", type=int, default=10, help="timed steps of `points`")

@@ -48,7 +48,7 @@ def _prepare(uncharged: Scene, charged: Scene, res: Path, steps: int, threads: i
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__)
-    p.add_argument("--scene", default="fig3_J4_charged")
+    p.add_argument("--scene", default="fig3_J4_charged_r1")
     p.add_argument("--nq", type=int, help="sites per ring (default: auto)")
     p.add_argument("--steps", type=int, default=300, help="timed steps of each deck")
     p.add_argument("--prep", type=int, default=200, help="steps of each preparation stage")

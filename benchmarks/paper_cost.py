@@ -6,7 +6,7 @@ point), time them with LAMMPS' own loop timer, and multiply by the protocol's st
 (2 legs x strain x height / (rate x dt); an actuation: duration / dt). Prints a table; nothing
 is asserted.
 
-    python benchmarks/paper_cost.py [--steps 200] [--threads 2] [--scenes fig3_J4 ...]
+    python benchmarks/paper_cost.py [--steps 200] [--threads 2] [--scenes fig3_J4_r1 ...]
 """
 
 from __future__ import annotations

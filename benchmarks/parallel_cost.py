@@ -1,7 +1,7 @@
 """ms per step of MPI ranks x OpenMP threads mixes on one paper lattice, uncharged and charged.
 
 For each mix (default 1x1, 1x2, 2x1 on the 2-core machine) it builds the lattice of
-`--scene` (default fig3_J4: the 162-ring J4 cube, 100 points per ring), times a piece of its
+`--scene` (default fig3_J4_r1: the 162-ring J4 cube, 100 points per ring), times a piece of its
 equilibrate deck (contacts, gravity, floor, rigid rings) and then, from that restart, a piece
 of the charge deck of the same lattice charged as `--charged-scene` with the `sites` model
 (default fig3_J4_charged, 12 sites per ring), with LAMMPS' own loop timer. Each mix is
@@ -30,8 +30,8 @@ REPO = Path(__file__).resolve().parent.parent
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__)
-    p.add_argument("--scene", default="fig3_J4")
-    p.add_argument("--charged-scene", default="fig3_J4_charged")
+    p.add_argument("--scene", default="fig3_J4_r1")
+    p.add_argument("--charged-scene", default="fig3_J4_charged_r1")
     p.add_argument("--mixes", nargs="*", default=["1x1", "1x2", "2x1"],
                    help="RANKSxTHREADS")
     p.add_argument("--steps", type=int, default=2000, help="timed uncharged steps")

@@ -30,8 +30,7 @@ from timing import ms_per_step, short_deck  # benchmarks/timing.py
 from pamflow.config import load_config_file
 from pamflow.lammps.run import run_deck
 from pamflow.lattice_files import build_lattice_files
-from pamflow.stages.decks import DECK_BUILDERS
-from pamflow.stages.runner import build_inputs, write_stage_files
+from pamflow.stages.runner import prepare_stage
 
 REPO = Path(__file__).resolve().parent.parent
 FIX = re.compile(r"^fix\s+series all ave/time 1 (\d+) (\d+) (.*) file (\S+)$", re.M)
@@ -53,12 +52,9 @@ def variant(text: str, how: str) -> str:
 
 
 def time_variant(scene, stage: str, res: Path, steps: int, how: str, threads: int) -> float:
-    scene_s = scene.for_stage(stage)
-    out = res / scene.name / stage
-    out.mkdir(parents=True, exist_ok=True)
-    inp = build_inputs(scene_s, stage, res)
-    write_stage_files(scene_s, stage, res, inp)
-    text = short_deck(DECK_BUILDERS[stage](scene_s, inp).render(), steps)
+    deck, files = prepare_stage(scene, stage, res)
+    out = files.out
+    text = short_deck(deck.render(), steps)
     (out / "deck.lmp").write_text(variant(text, how))
     cpu0 = _child_cpu()
     run_deck(out, threads=threads, scene=scene.name, stage=stage)

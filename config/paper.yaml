@@ -60,6 +60,7 @@ scenes:
   fig3_J4: &fig3_J4
     description: Fig. 3 J4, 162 rings x 100 points, uncharged
     paper: figure3
+    replicas: 3  # independent realisations (README "Replicas and uncertainty"): mean and 95 % CI
     lattice: {topology: J4, cells: [3, 3, 3], R: 2.68 mm, d: 0.80 mm, points: 100, mass: 10 g}
     effects:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
@@ -73,6 +74,7 @@ scenes:
   fig3_J4_charged:
     description: Fig. 3 J4, 162 rings x 100 points, 1 nC per point (100 nC per ring on 12 sites)
     paper: figure3
+    replicas: 3  # independent realisations (README "Replicas and uncertainty"): mean and 95 % CI
     lattice: {topology: J4, cells: [3, 3, 3], R: 2.68 mm, d: 0.80 mm, points: 100, mass: 10 g}
     effects:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
@@ -87,6 +89,7 @@ scenes:
   fig3_T6: &fig3_T6
     description: Fig. 3 T6, 195 rings x 95 points (paper 198), uncharged
     paper: figure3
+    replicas: 3  # independent realisations (README "Replicas and uncertainty"): mean and 95 % CI
     lattice:
       topology: T6
       trim: {lo: [0 mm, 0 mm, 0 mm], hi: [17.0 mm, 17.0 mm, 19.85 mm]}
@@ -106,6 +109,7 @@ scenes:
   fig3_T6_charged:
     description: Fig. 3 T6, 195 rings x 95 points, 1 nC per point (95 nC per ring on 18 sites)
     paper: figure3
+    replicas: 3  # independent realisations (README "Replicas and uncertainty"): mean and 95 % CI
     lattice:
       topology: T6
       trim: {lo: [0 mm, 0 mm, 0 mm], hi: [17.0 mm, 17.0 mm, 19.85 mm]}

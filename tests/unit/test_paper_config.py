@@ -14,8 +14,8 @@ from pamflow.geometry import lattice_from_spec
 PAPER = Path(__file__).resolve().parents[2] / "config" / "paper.yaml"
 # The paper's counts; T6 Fig. 3 reports 198 rings, the 3a x 3a x 3.5a trim of the net gives 195
 # (the nearest trims give 124 or 195; the 3 rings' difference is stated in config/paper.yaml).
-EXPECTED_RINGS = {"fig2_J4": 384, "fig2_T6": 543, "fig3_J4": 162, "fig3_J4_charged": 162,
-                  "fig3_T6": 195, "fig3_T6_charged": 195, "T_shape": 192, "ladder": 540}
+EXPECTED_RINGS = {"fig2_J4": 384, "fig2_T6": 543, "fig3_J4_r1": 162, "fig3_J4_charged_r1": 162,
+                  "fig3_T6_r1": 195, "fig3_T6_charged_r1": 195, "T_shape": 192, "ladder": 540}
 
 
 @pytest.fixture(scope="module")
@@ -28,7 +28,7 @@ def test_paper_scene_ring_count(scenes, name):
     assert len(lattice_from_spec(scenes[name].lattice).centres) == EXPECTED_RINGS[name]
 
 
-@pytest.mark.parametrize("name", ["fig2_T6", "fig3_T6"])
+@pytest.mark.parametrize("name", ["fig2_T6", "fig3_T6_r1"])
 def test_paper_trims_are_not_on_a_lattice_plane(scenes, name):
     """A trim bound on a plane of ring centres makes the count hinge on rounding."""
     spec = scenes[name].lattice

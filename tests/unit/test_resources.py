@@ -23,7 +23,7 @@ def paper():
 
 
 def test_scene_size_counts_rings_and_points(paper):
-    size = r.SceneSize.of(paper["fig3_J4"])
+    size = r.SceneSize.of(paper["fig3_J4_r1"])
     assert (size.rings, size.points) == (162, 16200)
     assert r.SceneSize.of(paper["fig2_J4"]).points == 384 * 952
     # 3 J4 cells high: more than 2 cells of ring centres, less than 4 cell edges
@@ -31,7 +31,7 @@ def test_scene_size_counts_rings_and_points(paper):
 
 
 def test_compression_steps_follow_strain_height_rate_and_timestep(paper):
-    scene = paper["fig3_J4"]
+    scene = paper["fig3_J4_r1"]
     size = r.SceneSize.of(scene)
     steps = r.stage_steps(scene, size, "compression")
     spec = scene.protocols["compression"]
@@ -40,14 +40,14 @@ def test_compression_steps_follow_strain_height_rate_and_timestep(paper):
 
 
 def test_settle_and_charge_steps_are_their_caps(paper):
-    scene = paper["fig3_J4_charged"]
+    scene = paper["fig3_J4_charged_r1"]
     size = r.SceneSize.of(scene)
     assert r.stage_steps(scene, size, "equilibrate") == scene.settle.max_steps
     assert r.stage_steps(scene, size, "charge") == scene.charging.max_steps
 
 
 def test_runtime_covers_the_measured_cost_with_margin(paper):
-    scene = paper["fig3_J4"]
+    scene = paper["fig3_J4_r1"]
     size = r.SceneSize.of(scene)
     steps = r.stage_steps(scene, size, "compression")
     measured_1core_s = steps * 1.3e-3  # benchmarks/parallel_cost.py: 1.2-1.5 ms/step, 1x1
@@ -55,7 +55,7 @@ def test_runtime_covers_the_measured_cost_with_margin(paper):
 
 
 def test_coulomb_cost_depends_on_the_charge_model(paper):
-    charged = paper["fig3_J4_charged"]
+    charged = paper["fig3_J4_charged_r1"]
     points = replace(charged, charge=replace(charged.charge, model="points"))
     sites = replace(charged, charge=replace(charged.charge, model="sites", n_sites=12))
     size = r.SceneSize.of(points)
@@ -64,7 +64,7 @@ def test_coulomb_cost_depends_on_the_charge_model(paper):
     assert r.coulomb_pairs(sites, size, "compression") == 1944 * 1943 / 2
     assert r.runtime_min(points, "compression") > 20 * r.runtime_min(sites, "compression")
     assert r.mem_mb(points, "compression") > r.mem_mb(sites, "compression")
-    assert r.runtime_min(sites, "compression") > r.runtime_min(paper["fig3_J4"], "compression")
+    assert r.runtime_min(sites, "compression") > r.runtime_min(paper["fig3_J4_r1"], "compression")
 
 
 def test_tiny_scenes_ask_little():
@@ -77,7 +77,7 @@ def test_tiny_scenes_ask_little():
 
 
 def test_layout_one_core_is_serial_and_never_oversubscribes(paper):
-    for name in ("fig3_J4", "fig3_J4_charged"):
+    for name in ("fig3_J4_r1", "fig3_J4_charged_r1"):
         scene = paper[name]
         for stage in scene.stages:
             assert r.lammps_layout(1, scene, stage) == (1, 1)
@@ -85,7 +85,7 @@ def test_layout_one_core_is_serial_and_never_oversubscribes(paper):
                 ranks, threads = r.lammps_layout(cores, scene, stage)
                 assert ranks * threads == cores
     with pytest.raises(ValueError):
-        r.lammps_layout(0, paper["fig3_J4"], "compression")
+        r.lammps_layout(0, paper["fig3_J4_r1"], "compression")
 
 
 def test_lammps_command_line():
@@ -101,7 +101,7 @@ def test_lammps_command_line():
 
 
 def test_layout_follows_the_measurement(paper):
-    cube, charged = paper["fig3_J4"], paper["fig3_J4_charged"]
+    cube, charged = paper["fig3_J4_r1"], paper["fig3_J4_charged_r1"]
     assert r.lammps_layout(2, cube, "compression") == (1, 2)  # OpenMP: a tie, kept
     assert r.lammps_layout(2, charged, "compression") == (2, 1)  # MPI: 18 % faster
     assert r.lammps_layout(2, charged, "equilibrate") == (1, 2)  # charges not on yet
