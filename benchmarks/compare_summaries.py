@@ -2,7 +2,7 @@
 ensemble with n >= 3 in both and each quantity, do the 95 % CIs overlap, and does each mean lie
 inside the other run's CI?
 
-    python benchmarks/compare_summaries.py docs/demo/summary.csv docs/demo_run2/summary.csv
+    python benchmarks/compare_summaries.py docs/demo_run1/summary.csv docs/demo/summary.csv
 """
 
 from __future__ import annotations
