@@ -20,6 +20,7 @@ from pathlib import Path
 from pamflow.analysis.protocol import analyse_protocol
 from pamflow.config import load_config_file
 from pamflow.errors import StageError
+from pamflow.layout import ProtocolFiles
 from pamflow.stages.runner import run_stage
 
 REPO = Path(__file__).resolve().parent.parent
@@ -49,7 +50,8 @@ def main() -> None:
                 t0 = time.perf_counter()
                 try:
                     info = run_stage(scene, "compression", res, threads=1)
-                    row = analyse_protocol(scene, "compression", res)["row"]
+                    row = analyse_protocol(scene, "compression", ProtocolFiles.in_layout(
+                        res, name, "compression"))["row"]
                     outcome, steps, modulus = "completed", info["steps"], row["modulus_MPa"]
                 except StageError as err:
                     cause = err.cause

@@ -13,6 +13,7 @@ import pandas as pd
 
 from pamflow.analysis.ensemble import ensemble_curve, stiffening_table, summary_table
 from pamflow.geometry.torus import centreline_radius
+from pamflow.layout import ActuationFiles
 from pamflow.plots.curves import plot_ensemble, plot_grid
 from pamflow.plots.snapshots import plot_snapshots
 from pamflow.scene import Scene
@@ -172,24 +173,22 @@ def figure3(selection: Mapping[str, Mapping[str, str]], curves: Sequence[str | P
               ncols=len(selection))
 
 
-def actuation_figures(scene: Scene, results: Path, plot: Path, movie: Path,
+def actuation_figures(scene: Scene, files: ActuationFiles, plot: Path, movie: Path,
                       max_frames: int = 60) -> None:
     """The shape metrics against time (PNG) and the motion (GIF, at most `max_frames`
-    evenly spaced trajectory frames)."""
+    evenly spaced trajectory frames), from the actuation analysis' outputs in `files`."""
     from pamflow.analysis.structure import load_universe
     from pamflow.plots.actuation import plot_metrics, write_movie
 
-    stage = Path(results) / scene.name / "actuation"
-    metrics = pd.read_csv(stage / "metrics.csv")
-    times = pd.read_csv(stage / "actuation_times.csv")
-    summary = json.loads((stage / "summary.json").read_text())
+    metrics = pd.read_csv(files.metrics)
+    times = pd.read_csv(files.times)
+    summary = json.loads(files.summary.read_text())
     bound = "" if summary["all_settled"] else " (shape still changing: a lower bound)"
     title = (f"{scene.name}: actuation time {summary['actuation_time_s'] * 1e3:.3g} ms{bound}\n"
              f"({summary['headline_metric']}, {summary['fraction']:.0%} of its final change)")
     plot_metrics(metrics, times, plot, title)
     spec = scene.protocols["actuation"]
-    u = load_universe(Path(results) / scene.name / "lattice" / "lattice.data",
-                      stage / "traj.dcd")
+    u = load_universe(files.data, files.traj)
     n = len(u.trajectory)
     picks = np.unique(np.linspace(0, n - 1, min(n, max_frames)).round().astype(int))
     frames, stamps = [], []

@@ -79,3 +79,63 @@ class StagePaths:
         return cls(out=Path(out), data=Path(files["data"]), rings=Path(files["rings"]),
                    restart=Path(files["restart"]) if files.get("restart") else None,
                    state=Path(files["state"]) if files.get("state") else None)
+
+
+def _paths(cls, files: dict[str, str | Path]):  # type: ignore[no-untyped-def]
+    return cls(**{k: Path(v) for k, v in files.items() if k in cls.__dataclass_fields__})
+
+
+@dataclass(frozen=True)
+class ProtocolFiles:
+    """What the analysis of one compression or shear stage reads and writes (the analyse
+    rule's input and output; a job takes them from snakemake.input / snakemake.output)."""
+
+    thermo: Path  # the stage's series
+    run: Path  # its run.json
+    traj: Path  # its trajectory
+    data: Path  # the lattice's data file (the trajectory's topology)
+    rings: Path  # the lattice's ring table (the catenation check's edges)
+    curve: Path  # written: stress_strain.csv
+    shape: Path  # written: shape.csv (sample shape and contacts per frame)
+    summary: Path  # written: summary.json
+
+    @classmethod
+    def of(cls, files: dict[str, str | Path]) -> ProtocolFiles:
+        return _paths(cls, files)
+
+    @classmethod
+    def in_layout(cls, results: str | Path, scene: str, protocol: str) -> ProtocolFiles:
+        """The files under `results` in the standard layout (for tests and benchmarks)."""
+        stage = stage_dir(results, scene, protocol)
+        lattice = stage_dir(results, scene, "lattice")
+        return cls(thermo=stage / STAGE_FILES["thermo"], run=stage / STAGE_FILES["run"],
+                   traj=stage / STAGE_FILES["traj"], data=lattice / LATTICE_FILES["data"],
+                   rings=lattice / LATTICE_FILES["rings"], curve=stage / "stress_strain.csv",
+                   shape=stage / "shape.csv", summary=stage / "summary.json")
+
+
+@dataclass(frozen=True)
+class ActuationFiles:
+    """What the analysis of an actuation stage reads and writes (rule analyse_actuation)."""
+
+    thermo: Path
+    run: Path
+    traj: Path
+    data: Path
+    rings: Path
+    metrics: Path  # written: shape metrics against time
+    times: Path  # written: actuation times per metric
+    summary: Path  # written: summary.json
+
+    @classmethod
+    def of(cls, files: dict[str, str | Path]) -> ActuationFiles:
+        return _paths(cls, files)
+
+    @classmethod
+    def in_layout(cls, results: str | Path, scene: str) -> ActuationFiles:
+        stage = stage_dir(results, scene, "actuation")
+        lattice = stage_dir(results, scene, "lattice")
+        return cls(thermo=stage / STAGE_FILES["thermo"], run=stage / STAGE_FILES["run"],
+                   traj=stage / STAGE_FILES["traj"], data=lattice / LATTICE_FILES["data"],
+                   rings=lattice / LATTICE_FILES["rings"], metrics=stage / "metrics.csv",
+                   times=stage / "actuation_times.csv", summary=stage / "summary.json")

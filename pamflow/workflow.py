@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from pamflow.errors import PamflowError
+from pamflow.layout import ActuationFiles, ProtocolFiles
 from pamflow.scene import scene_from_params
 from pamflow.study import scene_named
 
@@ -109,9 +110,9 @@ def analysis_job(smk: Any) -> None:
 
     def job(scene, smk):  # type: ignore[no-untyped-def]
         protocol = smk.wildcards.protocol
-        results = Path(smk.output.summary).parent.parent.parent
+        files = ProtocolFiles.of(dict(smk.input.items()) | dict(smk.output.items()))
         a = smk.params.analysis
-        out = analyse_protocol(scene, protocol, results, strain_max=a["fit_strain_max"],
+        out = analyse_protocol(scene, protocol, files, strain_max=a["fit_strain_max"],
                                onset_fraction=a["onset_fraction"],
                                catenation_every=a["catenation_every"])
         row = out["row"]
@@ -127,8 +128,8 @@ def actuation_analysis_job(smk: Any) -> None:
     from pamflow.analysis.actuation import analyse_actuation
 
     def job(scene, smk):  # type: ignore[no-untyped-def]
-        results = Path(smk.output.summary).parent.parent.parent
-        out = analyse_actuation(scene, results,
+        files = ActuationFiles.of(dict(smk.input.items()) | dict(smk.output.items()))
+        out = analyse_actuation(scene, files,
                                 catenation_every=smk.params.analysis["catenation_every"])
         log.info("scene %s: actuation time %.4g s (%s, %+.3g relative change%s), paper %.4g s, "
                  "catenation %s", scene.name, out["actuation_time_s"], out["headline_metric"],
@@ -144,9 +145,9 @@ def actuation_figures_job(smk: Any) -> None:
     from pamflow.figures import actuation_figures
 
     def job(scene, smk):  # type: ignore[no-untyped-def]
-        results = Path(smk.input.summary).parent.parent.parent
         Path(smk.output.plot).parent.mkdir(parents=True, exist_ok=True)
-        actuation_figures(scene, results, Path(smk.output.plot), Path(smk.output.movie))
+        actuation_figures(scene, ActuationFiles.of(dict(smk.input.items())),
+                          Path(smk.output.plot), Path(smk.output.movie))
         log.info("wrote %s and %s", smk.output.plot, smk.output.movie)
 
     _run(smk, job)

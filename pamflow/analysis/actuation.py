@@ -14,12 +14,12 @@ from __future__ import annotations
 
 import json
 import math
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from pamflow.analysis.curves import AnalysisError
+from pamflow.layout import ActuationFiles
 from pamflow.scene import Scene
 
 __all__ = [
@@ -246,22 +246,22 @@ def all_settled(times: pd.DataFrame) -> bool:
     return bool(times["settled"].astype(bool).to_numpy()[np.isfinite(t)].all())
 
 
-def analyse_actuation(scene: Scene, results: Path, catenation_every: int = 1) -> dict:
+def analyse_actuation(scene: Scene, files: ActuationFiles, catenation_every: int = 1) -> dict:
     """The actuation stage's metrics.csv, actuation_times.csv and summary.json (with the
-    headline actuation time, the catenation check of every frame and the paper's value)."""
+    headline actuation time, the catenation check of every frame and the paper's value),
+    from and to the files it is handed."""
     from pamflow.analysis.structure import catenation_summary
     from pamflow.analysis.tables import paper_actuation_time
 
-    stage = Path(results) / scene.name / "actuation"
     spec = scene.protocols["actuation"]
-    metrics = shape_metrics(pd.read_csv(stage / "thermo.csv"))
-    metrics.to_csv(stage / "metrics.csv", index=False)
+    metrics = shape_metrics(pd.read_csv(files.thermo))
+    metrics.to_csv(files.metrics, index=False)
     times = actuation_times(metrics, fraction=spec.fraction)
-    times.to_csv(stage / "actuation_times.csv", index=False)
+    times.to_csv(files.times, index=False)
     top = headline(times)
-    catenation = catenation_summary(Path(results) / scene.name / "lattice", stage,
-                                    scene.lattice.R, scene.lattice.d, step=catenation_every)
-    run = json.loads((stage / "run.json").read_text())
+    catenation = catenation_summary(files.data, files.traj, files.rings, scene.lattice.R,
+                                    scene.lattice.d, step=catenation_every)
+    run = json.loads(files.run.read_text())
     summary = {
         "scene": scene.name,
         "actuation_time_s": float(top["t_actuation_s"]),
@@ -277,5 +277,5 @@ def analyse_actuation(scene: Scene, results: Path, catenation_every: int = 1) ->
         "catenation_intact": bool(catenation["intact"]),
         "catenation": catenation,
     }
-    (stage / "summary.json").write_text(json.dumps(summary, indent=2, default=float) + "\n")
+    files.summary.write_text(json.dumps(summary, indent=2, default=float) + "\n")
     return summary

@@ -288,19 +288,18 @@ class Catenation(_RingAnalysis):
 
 
 def catenation_summary(
-    lattice_dir: str | Path, stage_dir: str | Path, R: float, d: float, step: int = 1
+    data: str | Path, traj: str | Path, rings: str | Path, R: float, d: float, step: int = 1
 ) -> dict:
     """Did a stage keep its catenation? Checks every ``step``-th frame of its trajectory.
 
-    Reads ``lattice.data`` and ``rings.csv`` from ``lattice_dir`` and ``traj.dcd`` from
-    ``stage_dir``; rings of inner radius ``R`` and thickness ``d`` (m). Returns JSON-ready
+    Reads the lattice's ``data`` file and ring table ``rings`` and the stage's ``traj``
+    (DCD); rings of inner radius ``R`` and thickness ``d`` (m). Returns JSON-ready
     ``frames_checked``, ``intact`` (all checked frames), ``first_broken_frame`` (frame index
     or None), ``min_edges_ok``, ``edges_total``, ``max_nonedges_linked``,
     ``max_int_deviation`` and ``broken_edges`` (0-based pairs at the first broken frame).
     """
-    lattice_dir, stage_dir = Path(lattice_dir), Path(stage_dir)
-    u = load_universe(lattice_dir / "lattice.data", stage_dir / "traj.dcd")
-    edges = edges_from_rings_csv(lattice_dir / "rings.csv")
+    u = load_universe(Path(data), Path(traj))
+    edges = edges_from_rings_csv(Path(rings))
     cat = Catenation(u, edges, centreline_radius(R, d)).run(step=int(step))
     r = cat.results
     first = r.first_broken_frame

@@ -26,6 +26,7 @@ import pytest
 from pamflow.analysis.protocol import analyse_protocol
 from pamflow.config import load_scenes
 from pamflow.lattice_files import build_lattice_files
+from pamflow.layout import ProtocolFiles
 from pamflow.stages.runner import run_stage
 from tests.conftest import make_config
 
@@ -102,8 +103,10 @@ def test_resumed_run_gives_the_same_results(twin_runs):
     start = twin_runs[4]["resumed_from_step"]
     before = a["step"] < start
     pd.testing.assert_frame_equal(a[before], b[before])  # the first part is kept as it was
-    sa = analyse_protocol(scene, "compression", straight)
-    sb = analyse_protocol(scene, "compression", killed)
+    sa = analyse_protocol(scene, "compression",
+                          ProtocolFiles.in_layout(straight, scene.name, "compression"))
+    sb = analyse_protocol(scene, "compression",
+                          ProtocolFiles.in_layout(killed, scene.name, "compression"))
     assert sa["fit"]["n_points"] > 0 and start < a.loc[a["strain"] > 0.02, "step"].min()
     for key in ("modulus_MPa", "peak_stress_MPa", "hysteresis_kJ_m3", "max_strain"):
         assert sb["row"][key] == pytest.approx(sa["row"][key], rel=1e-3), key

@@ -31,7 +31,8 @@ def compression(chain):
 
 def test_catenation_intact_through_compression(chain):
     root, scene, _ = chain
-    s = catenation_summary(root / "lattice", root / "compression", scene.lattice.R, scene.lattice.d)
+    s = catenation_summary(root / "lattice" / "lattice.data", root / "compression" / "traj.dcd",
+                           root / "lattice" / "rings.csv", scene.lattice.R, scene.lattice.d)
     assert s["frames_checked"] > 2
     assert s["intact"] is True and s["first_broken_frame"] is None, s
     assert s["edges_total"] == 14 and s["min_edges_ok"] == 14
@@ -40,7 +41,8 @@ def test_catenation_intact_through_compression(chain):
 
 def test_catenation_intact_through_equilibration(chain):
     root, scene, _ = chain
-    s = catenation_summary(root / "lattice", root / "equilibrate", scene.lattice.R, scene.lattice.d)
+    s = catenation_summary(root / "lattice" / "lattice.data", root / "equilibrate" / "traj.dcd",
+                           root / "lattice" / "rings.csv", scene.lattice.R, scene.lattice.d)
     assert s["intact"] is True, s
 
 

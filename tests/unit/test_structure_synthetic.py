@@ -156,7 +156,8 @@ def test_catenation_step_subsamples_frames(universe, lattice):
 
 
 def test_catenation_summary(run_dir):
-    s = catenation_summary(run_dir / "lattice", run_dir / "stage", R, D)
+    s = catenation_summary(run_dir / "lattice" / "lattice.data", run_dir / "stage" / "traj.dcd",
+                           run_dir / "lattice" / "rings.csv", R, D)
     assert s["frames_checked"] == 3 and s["intact"] is False and s["first_broken_frame"] == 2
     assert s["edges_total"] == 14 and s["min_edges_ok"] < 14
     assert s["broken_edges"] and all(MOVED in pair for pair in s["broken_edges"])
