@@ -27,23 +27,17 @@ import tempfile
 from dataclasses import replace
 from pathlib import Path
 
-from timing import SECTIONS, time_stage, time_stage_log  # benchmarks/timing.py
+from timing import (  # benchmarks/timing.py
+    SECTIONS,
+    prepare_charged_twins,
+    time_stage,
+    time_stage_log,
+)
 
 from pamflow.config import AUTO_SITES, load_config_file
-from pamflow.lattice_files import build_lattice_files
-from pamflow.scene import Scene
 
 REPO = Path(__file__).resolve().parent.parent
 PAIRS = {"relax": ("equilibrate", "charge"), "compression": ("compression", "compression")}
-
-
-def _prepare(uncharged: Scene, charged: Scene, res: Path, steps: int, threads: int,
-             ranks: int) -> None:
-    """Lattices and the preparation states the timed stages start from."""
-    for scene in (uncharged, charged):
-        build_lattice_files(scene, res / scene.name / "lattice")
-        time_stage(scene, "equilibrate", res, steps, threads, ranks)
-    time_stage(charged, "charge", res, steps, threads, ranks)
 
 
 def main() -> None:
@@ -68,7 +62,7 @@ def main() -> None:
     parts: dict[str, list[dict[str, float]]] = {k: [] for k in args.pairs}
     with tempfile.TemporaryDirectory() as tmp:
         res = Path(args.workdir or tmp)
-        _prepare(uncharged, charged, res, args.prep, args.threads, args.ranks)
+        prepare_charged_twins(uncharged, charged, res, args.prep, args.threads, args.ranks)
         for k in range(args.repeat):
             for name in args.pairs:
                 stage_u, stage_c = PAIRS[name]

@@ -67,3 +67,15 @@ def time_stage_log(scene: Scene, stage: str, res: Path, steps: int, threads: int
     """time_stage, and the run's LAMMPS timing breakdown (`breakdown`)."""
     ms = time_stage(scene, stage, res, steps, threads, ranks)
     return ms, breakdown((res / scene.name / stage / "log.lammps").read_text())
+
+
+def prepare_charged_twins(uncharged: Scene, charged: Scene, res: Path, steps: int,
+                          threads: int = 1, ranks: int = 1) -> None:
+    """Lattices and short preparation states (`steps` of each settle, and of the charged
+    scene's charge relax) that timed compression decks of both twins start from."""
+    from pamflow.lattice_files import build_lattice_files
+
+    for scene in (uncharged, charged):
+        build_lattice_files(scene, res / scene.name / "lattice")
+        time_stage(scene, "equilibrate", res, steps, threads, ranks)
+    time_stage(charged, "charge", res, steps, threads, ranks)
