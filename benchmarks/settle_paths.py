@@ -11,6 +11,7 @@ damping that settled, or --reference) and writes the figure. Nothing is asserted
     snakemake --cores 2 --keep-going --configfile config/settle_paths.yaml
     python benchmarks/settle_paths.py [--config config/settle_paths.yaml]
                                       [--out docs/figures/settle_paths.png] [--reference NAME]
+                                      [--title TEXT]
 """
 
 from __future__ import annotations
@@ -60,6 +61,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", default="config/settle_paths.yaml")
     ap.add_argument("--out", default="docs/figures/settle_paths.png")
+    ap.add_argument("--title", default="Overdamped settles follow one path",
+                    help="title of the height panel")
     ap.add_argument("--reference", help="scene compared against (default: the lightest "
                                         "damping that settled)")
     args = ap.parse_args()
@@ -90,13 +93,13 @@ def main() -> None:
         s = r["series"]
         scene = scenes[r["scene"]]
         t = s["time_s"].to_numpy() * r["tdamp_s"] / TAU_REF
-        label = f"TDAMP {r['tdamp_s'] * 1e6:g} us ({r['steps']:.3g} steps"
+        label = f"{r['scene']}: TDAMP {r['tdamp_s'] * 1e6:g} us ({r['steps']:.3g} steps"
         label += ")" if r["settled"] else ", not settled)"
         ax_h.plot(t[1:], 1e3 * (s["zmax_m"] - s["zmin_m"]).to_numpy()[1:], label=label, **style)
         ax_f.plot(t[1:], residual_fraction(s["ke_per_ring_J"].to_numpy()[1:],
                                            scene.lattice.mass, g, r["tdamp_s"]), **style)
     ax_h.set(xscale="log", xlabel="t x TDAMP / 100 us (s)", ylabel="sample height (mm)",
-             title="Overdamped settles follow one path")
+             title=args.title)
     ax_f.set(xscale="log", yscale="log", xlabel="t x TDAMP / 100 us (s)",
              ylabel="residual force / weight  (sqrt(2 KE/m) / g TDAMP)",
              title="Rest criterion of settle.residual_force")
