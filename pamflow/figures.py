@@ -13,7 +13,6 @@ import pandas as pd
 
 from pamflow.analysis.ensemble import ensemble_curve, stiffening_table, summary_table
 from pamflow.geometry.torus import centreline_radius
-from pamflow.layout import ActuationFiles
 from pamflow.plots.curves import plot_ensemble, plot_grid
 from pamflow.plots.snapshots import plot_snapshots
 from pamflow.scene import Scene
@@ -173,22 +172,23 @@ def figure3(selection: Mapping[str, Mapping[str, str]], curves: Sequence[str | P
               ncols=len(selection))
 
 
-def actuation_figures(scene: Scene, files: ActuationFiles, plot: Path, movie: Path,
-                      max_frames: int = 60) -> None:
+def actuation_figures(scene: Scene, *, metrics: Path, times: Path, summary: Path, traj: Path,
+                      data: Path, plot: Path, movie: Path, max_frames: int = 60) -> None:
     """The shape metrics against time (PNG) and the motion (GIF, at most `max_frames`
-    evenly spaced trajectory frames), from the actuation analysis' outputs in `files`."""
+    evenly spaced trajectory frames), from the actuation analysis' tables and the stage's
+    trajectory (`traj`, topology `data`)."""
     from pamflow.analysis.structure import load_universe
     from pamflow.plots.actuation import plot_metrics, write_movie
 
-    metrics = pd.read_csv(files.metrics)
-    times = pd.read_csv(files.times)
-    summary = json.loads(files.summary.read_text())
-    bound = "" if summary["all_settled"] else " (shape still changing: a lower bound)"
-    title = (f"{scene.name}: actuation time {summary['actuation_time_s'] * 1e3:.3g} ms{bound}\n"
-             f"({summary['headline_metric']}, {summary['fraction']:.0%} of its final change)")
-    plot_metrics(metrics, times, plot, title)
+    shape = pd.read_csv(metrics)
+    onsets = pd.read_csv(times)
+    info = json.loads(Path(summary).read_text())
+    bound = "" if info["all_settled"] else " (shape still changing: a lower bound)"
+    title = (f"{scene.name}: actuation time {info['actuation_time_s'] * 1e3:.3g} ms{bound}\n"
+             f"({info['headline_metric']}, {info['fraction']:.0%} of its final change)")
+    plot_metrics(shape, onsets, plot, title)
     spec = scene.protocols["actuation"]
-    u = load_universe(files.data, files.traj)
+    u = load_universe(Path(data), Path(traj))
     n = len(u.trajectory)
     picks = np.unique(np.linspace(0, n - 1, min(n, max_frames)).round().astype(int))
     frames, stamps = [], []

@@ -146,8 +146,8 @@ def actuation_figures_job(smk: Any) -> None:
 
     def job(scene, smk):  # type: ignore[no-untyped-def]
         Path(smk.output.plot).parent.mkdir(parents=True, exist_ok=True)
-        actuation_figures(scene, ActuationFiles.of(dict(smk.input.items())),
-                          Path(smk.output.plot), Path(smk.output.movie))
+        actuation_figures(scene, **{k: Path(v) for k, v in smk.input.items()},
+                          plot=Path(smk.output.plot), movie=Path(smk.output.movie))
         log.info("wrote %s and %s", smk.output.plot, smk.output.movie)
 
     _run(smk, job)
