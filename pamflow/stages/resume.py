@@ -123,9 +123,13 @@ def _first_logged_step(log: Path) -> int | None:
 
 
 def _frames(path: Path) -> tuple[dict, list[tuple[int, np.ndarray, np.ndarray]]]:
-    """Header and complete frames (step, xyz, box) of a DCD; a torn last frame is dropped."""
+    """Header and complete frames (step, xyz, box) of a DCD; a torn last frame is dropped.
+    An empty file (LAMMPS writes the header with the first frame, so a resumed run that ended
+    before its first dump step left 0 bytes) has no header and no frames."""
     from MDAnalysis.lib.formats.libdcd import DCDFile  # only when splicing: MDAnalysis is heavy
 
+    if path.stat().st_size == 0:
+        return {}, []
     frames = []
     with DCDFile(str(path)) as f:
         header = dict(f.header)
@@ -144,6 +148,9 @@ def _splice_dcd(part: Path, resumed: Path, first_step: int) -> None:
     rheader, new = _frames(resumed)
     header = header or rheader
     frames = [f for f in old if f[0] < first_step] + [f for f in new if f[0] >= first_step]
+    if not frames:  # neither run reached a dump step: no trajectory, as in a straight run
+        part.unlink(missing_ok=True)
+        return
     from MDAnalysis.lib.formats.libdcd import DCDFile
 
     tmp = part.with_suffix(".tmp")

@@ -1,0 +1,56 @@
+"""Splicing a resumed run's trajectory onto the interrupted run's (pamflow.stages.resume)."""
+
+from __future__ import annotations
+
+import numpy as np
+from MDAnalysis.lib.formats.libdcd import DCDFile
+
+from pamflow.stages.resume import PART_TRAJ, RESUME_SERIES, RESUME_TRAJ, SERIES, splice
+
+
+def write_dcd(path, steps, natoms=3):
+    """Frames at `steps` (dump every steps[1]-steps[0]), atom k of frame s at (s, k, 0)."""
+    with DCDFile(str(path), "w") as f:
+        f.write_header(remarks="test", natoms=natoms, istart=steps[0],
+                       nsavc=steps[1] - steps[0], delta=1.0, is_periodic=False)
+        for s in steps:
+            xyz = np.array([[s, k, 0.0] for k in range(natoms)], dtype=np.float32)
+            f.write(xyz=xyz, box=np.zeros(6))
+
+
+def frames(path):
+    with DCDFile(str(path)) as f:
+        return [int(fr.xyz[0, 0]) for fr in f]
+
+
+def series(path, steps):
+    path.write_text("# header\n" + "".join(f"{s} {s * 0.5}\n" for s in steps))
+
+
+def test_a_resumed_run_that_wrote_no_frame_keeps_the_frames_before_the_checkpoint(tmp_path):
+    # interrupted at step 500 with frames at 0..400; the resumed run starts at the
+    # checkpoint (step 300) and ends at 380, before its first dump step: LAMMPS leaves an
+    # empty DCD (this crashed the splice of a 4.8e6-step paper settle)
+    write_dcd(tmp_path / PART_TRAJ, [0, 100, 200, 300, 400])
+    (tmp_path / RESUME_TRAJ).write_bytes(b"")
+    series(tmp_path / SERIES, [10 * k for k in range(1, 51)])
+    series(tmp_path / RESUME_SERIES, [310, 320, 330, 340, 350, 360, 370, 380])
+    (tmp_path / "log.lammps").write_text("Step Time\n300 0.0\n")
+    assert splice(tmp_path) == 300
+    # frames past the checkpoint came from the interrupted run and are not kept; the one at
+    # the checkpoint's step is its state
+    assert frames(tmp_path / PART_TRAJ) == [0, 100, 200, 300]
+    assert not (tmp_path / RESUME_TRAJ).exists()
+    rows = [int(ln.split()[0]) for ln in (tmp_path / SERIES).read_text().splitlines()
+            if not ln.startswith("#")]
+    assert rows == [10 * k for k in range(1, 31)] + [310, 320, 330, 340, 350, 360, 370, 380]
+
+
+def test_frames_of_the_resumed_run_replace_those_past_the_checkpoint(tmp_path):
+    write_dcd(tmp_path / PART_TRAJ, [0, 100, 200, 300, 400])
+    write_dcd(tmp_path / RESUME_TRAJ, [300, 400, 500, 600])
+    series(tmp_path / SERIES, [100, 200, 300, 400])
+    series(tmp_path / RESUME_SERIES, [400, 500, 600])
+    (tmp_path / "log.lammps").write_text("Step Time\n300 0.0\n")
+    assert splice(tmp_path) == 300
+    assert frames(tmp_path / PART_TRAJ) == [0, 100, 200, 300, 400, 500, 600]
