@@ -19,6 +19,10 @@ time: the RMS difference of the surface points' positions, beside the RMS distan
 in every1 (the motion the difference is a part of). The run is chaotic, so differences grow
 with time from any perturbation; compare every<N> with dt/2, not with 0. Nothing is asserted.
 
+The every<N> positions are not an integration error to judge: LAMMPS' rigid-body fixes
+integrate a wrong force under rRESPA, (F_outer - F_inner) / (2N) (docs/lammps_bug/README.md,
+tests/lammps/test_rigid_respa.py), which is why the difference falls with N. The costs stand.
+
     python benchmarks/coulomb_respa.py [--scene fig3_J4_charged_r1] [--every 4 10]
                                        [--steps 3000] [--prep 200] [--threads 1] [--workdir D]
 """
