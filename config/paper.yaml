@@ -83,6 +83,9 @@ scenes:
     dynamics: {timestep: 1 us, damping: 10 us}
     settle: {timestep: 5 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
              check_every: 10000, max_steps: 20000000, dump_every: 1000000}
+    # the charged relax (a push of ~48 ring weights per neighbour: G in README "d/R x charge
+    # map") may rearrange the sample; allow it 10 s simulated (2e6 steps of 5 us)
+    charging: {max_steps: 2000000}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
@@ -124,6 +127,7 @@ scenes:
     dynamics: {timestep: 1 us, damping: 10 us}
     settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
              check_every: 25000, max_steps: 50000000, dump_every: 1000000}
+    charging: {max_steps: 5000000}  # up to 10 s simulated at the settle's 2 us
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
