@@ -131,12 +131,28 @@ scenes:
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
-  # The quasi-static limit of the same samples (share their settles): 10 strain steps per leg,
-  # each relaxed at TDAMP 100 us to 1e-9 J per ring (the study's J4 setting: at 1e-10 J a
-  # J4 increment kept creeping past 1e6 steps). What survives here is geometry, not drag.
+  # What the paper-protocol stress is made of, on the same samples (they share the settles,
+  # which use wca anyway). Eq. 1's force jumps by 12 eps/sigma = 107 N at r = sigma, so at a
+  # finite timestep resting contacts chatter: in fig3_J4_r1's compression the rings carry
+  # ~1e-4 J of KE each (0.15 m/s, 15x the wall speed) and a quasi-static hold never relaxes
+  # (1.3e-4 J per ring against 1e-9 J after 1e5 steps). So the decomposition uses wca, the
+  # contact with the same eps and sigma and a force that goes to zero at sigma:
+  #   _wca: the paper protocol with wca contacts (rings and walls): Eq. 1's chatter vs wca;
+  #   _qs:  wca, 10 strain steps per leg, each relaxed at TDAMP 100 us to 1e-9 J per ring
+  #         (the study's J4 setting): no drag, no rate, only geometry and contacts.
+  fig3_J4_wca:
+    <<: *fig3_J4
+    description: Fig. 3 J4, 162 rings x 100 points, uncharged, wca contacts, paper protocol
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
+      gravity: {g: 9.81 m/s^2}
+
   fig3_J4_qs:
     <<: *fig3_J4
-    description: Fig. 3 J4, 162 rings x 100 points, uncharged, quasi-static compression
+    description: Fig. 3 J4, 162 rings x 100 points, uncharged, wca contacts, quasi-static
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
+      gravity: {g: 9.81 m/s^2}
     protocols:
       compression:
         strain: 0.1
@@ -146,9 +162,19 @@ scenes:
         quasistatic: {increments: 10, ke_per_ring: 1e-9 J, check_every: 1000,
                       max_steps: 3000000, damping: 100 us}
 
+  fig3_T6_wca:
+    <<: *fig3_T6
+    description: Fig. 3 T6, 195 rings x 95 points, uncharged, wca contacts, paper protocol
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
+      gravity: {g: 9.81 m/s^2}
+
   fig3_T6_qs:
     <<: *fig3_T6
-    description: Fig. 3 T6, 195 rings x 95 points, uncharged, quasi-static compression
+    description: Fig. 3 T6, 195 rings x 95 points, uncharged, wca contacts, quasi-static
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
+      gravity: {g: 9.81 m/s^2}
     protocols:
       compression:
         strain: 0.1

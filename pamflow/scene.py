@@ -36,10 +36,10 @@ class LatticeSpec:
 
 @dataclass(frozen=True)
 class ContactSpec:
-    law: str  # "wca" (force-continuous) or "eq1" (the paper's)
-    epsilon: float  # J
+    law: str | None  # "wca" (force-continuous) or "eq1" (the paper's); None in a lattice view
+    epsilon: float | None  # J (None in a lattice view)
     sigma: float  # m
-    wall_epsilon: float  # J
+    wall_epsilon: float | None  # J (None in a lattice view)
     wall_sigma: float  # m
 
 
@@ -235,9 +235,10 @@ class Scene:
         leaving a dependency out of the params. A settle reads no charge (every settle
         reserves the atom type of charge sites, charged or not), so an uncharged scene and
         its charged twins, `points` or `sites`, settle alike (`shared_settles`)."""
-        if stage == "lattice":
-            return replace(self, gravity=None, charge=None, dynamics=None, settle=None,
-                           charging=None, protocols={}, health=None, paper=None,
+        if stage == "lattice":  # the builder reads the contact's sigma and wall_sigma only
+            contact = replace(self.contact, law=None, epsilon=None, wall_epsilon=None)
+            return replace(self, contact=contact, gravity=None, charge=None, dynamics=None,
+                           settle=None, charging=None, protocols={}, health=None, paper=None,
                            description="")
         view = replace(self.for_stage(stage), description="")
         if stage == "equilibrate":

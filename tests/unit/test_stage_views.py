@@ -62,6 +62,21 @@ def test_wall_sigma_is_a_lattice_input():
     assert scene_params(a.stage_view("lattice")) != scene_params(b.stage_view("lattice"))
 
 
+def test_the_contact_law_and_strength_are_no_lattice_input():
+    """The builder places rings by the contact's sigma and the wall's sigma only, so an Eq. 1
+    scene and its wca twin build one lattice and, both settling with wca, share a settle."""
+    from pamflow.scene import shared_settles
+
+    eq1 = tiny(**{"effects.contact.law": "eq1", "settle.contact_law": "wca"})
+    wca = tiny(**{"effects.contact.law": "wca", "settle.contact_law": "wca"})
+    stronger = tiny(**{"effects.contact.wall_epsilon": "2 J"})
+    lattice = {repr(scene_params(s.stage_view("lattice"))) for s in (eq1, wca, stronger)}
+    assert len(lattice) == 1
+    assert shared_settles({"eq1": eq1, "wca": wca}) == {"eq1": "eq1", "wca": "eq1"}
+    assert scene_params(eq1.stage_view("compression")) != \
+        scene_params(wca.stage_view("compression"))
+
+
 def test_the_charge_is_no_settle_input_but_a_charge_stage_input():
     """Every settle reserves the sites' atom type, so neither the model nor the amount
     changes a settle: uncharged, points- and sites-charged scenes settle alike."""
@@ -89,7 +104,7 @@ def test_a_deck_reading_a_part_the_view_leaves_out_fails():
     scene = tiny()
     lattice_view = scene.stage_view("lattice")
     assert lattice_view.settle is None and lattice_view.dynamics is None
-    with pytest.raises(AttributeError):
+    with pytest.raises((AttributeError, TypeError)):  # None has no fields, formats as no number
         DECK_BUILDERS["equilibrate"](lattice_view, inputs(scene, "equilibrate"))
     settle_view = scene.stage_view("equilibrate")
     with pytest.raises(KeyError):
