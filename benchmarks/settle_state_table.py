@@ -15,6 +15,7 @@ import re
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from pamflow.config import load_config_file
 from pamflow.layout import rule_log, stage_dir
@@ -34,7 +35,11 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|---|")
     for name in args.scenes:
         scene = scenes[name]
-        s = read_series(stage_dir(args.results, name, "equilibrate") / "series.txt")
+        out = stage_dir(args.results, name, "equilibrate")
+        s = read_series(out / "series.txt")
+        if (out / "series.resume.txt").exists():  # a resumed run, not yet spliced on
+            r = read_series(out / "series.resume.txt")
+            s = pd.concat([s[s["step"] < r["step"].iloc[0]], r], ignore_index=True)
         last, first = s.iloc[-1], s.iloc[0]
         rings = int(re.search(r"(\d+) rings", scene.description).group(1))
         m, g, tdamp = scene.lattice.mass, scene.gravity.g, scene.settle.damping

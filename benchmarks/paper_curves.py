@@ -1,0 +1,82 @@
+"""Stress-strain curves of single runs of the paper's scenes, beside the paper's modulus.
+
+Plots each named run's compression curve (stress_strain.csv of rule analyse; a quasi-static
+run's relaxed states as markers) and, dashed, the line of slope E_paper from the origin, with
+the fitted modulus in the legend; a quasi-static run still going, its relaxed states so far
+(benchmarks/paper_runs_table.py fits those). Nothing is asserted; n = 1 per curve.
+
+    python benchmarks/paper_curves.py --config config/paper.yaml fig3_J4_r1 fig3_J4_qs_r1 \
+        --title "Fig. 3 J4, 162 rings" --out docs/figures/paper_fig3_J4.png
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from paper_runs_table import partial_quasistatic  # noqa: E402
+
+from pamflow.config import load_config_file  # noqa: E402
+from pamflow.layout import stage_dir  # noqa: E402
+from pamflow.stages.series import read_series  # noqa: E402
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--config", default="config/paper.yaml")
+    ap.add_argument("--results", default="results")
+    ap.add_argument("--title", default="")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("runs", nargs="+")
+    args = ap.parse_args()
+    scenes = load_config_file(Path(args.config))
+    fig, (ax, zoom) = plt.subplots(1, 2, figsize=(11, 4.4))
+    paper = None
+    for i, run in enumerate(args.runs):
+        out = stage_dir(args.results, run, "compression")
+        qs = scenes[run].protocols["compression"].quasistatic is not None
+        if (out / "summary.json").exists():
+            curve = pd.read_csv(out / "stress_strain.csv")
+            row = json.loads((out / "summary.json").read_text())["row"]
+            paper = row["paper_modulus_MPa"]
+            label = (f"{run}: {'quasi-static' if qs else 'paper protocol'}, "
+                     f"E = {row['modulus_MPa']:.3g} MPa")
+        else:  # a quasi-static stage still running: its relaxed states so far
+            row = partial_quasistatic(args.results, run)
+            series = read_series(out / "series.txt")
+            curve = series[(series["relaxed"] == 1) | (series.index == 0)].assign(
+                branch=lambda t: ["loading" if leg > 0 else "unloading" for leg in t["leg"]])
+            label = f"{run}: quasi-static so far, E = {row['modulus_MPa']:.2g} MPa"
+        for branch, style in (("loading", "-"), ("unloading", ":")):
+            part = curve[curve["branch"] == branch]
+            for a in (ax, zoom):
+                a.plot(part["strain"], part["stress_Pa"] / 1e6, ("o" if qs else "") + style,
+                       color=f"C{i}", ms=4, lw=1,
+                       label=label if branch == "loading" else None)
+    if paper is not None and np.isfinite(paper):
+        e = np.linspace(0, 0.1, 2)
+        for a in (ax, zoom):
+            a.plot(e, paper * e, "k--", lw=1, label=f"slope of the paper's E = {paper:g} MPa")
+    for a in (ax, zoom):
+        a.set_xlabel("strain (solid: loading, dotted: unloading)")
+        a.set_ylabel("stress on the top wall (MPa)")
+        a.grid(alpha=0.3)
+    ax.set_title(args.title or ", ".join(args.runs))
+    ax.legend(fontsize=8)
+    zoom.set_xlim(0, 0.025)
+    zoom.set_ylim(-0.05, 0.8)
+    zoom.set_title("the modulus fit range (strain <= 0.02)")
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=110)
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,109 @@
+"""The paper's scenes as run: one row per (replica, protocol) with its results and costs.
+
+Reads, under a results root in the standard layout, each named run's compression summary
+(summary.json, written by rule analyse) and the run.json of every stage it went through
+(steps, simulated time, wall time of the last LAMMPS run of that stage: a stage resumed from a
+checkpoint records only its last part, so its total is in the rule log). A quasi-static run
+still going (no summary yet) gets a row from the relaxed increments it has logged so far: the
+same fit (pamflow.analysis.curves.fit_modulus, to 2 %) on those states, marked partial; the
+loading states up to 2 % are the same in the whole cycle. Writes a CSV and
+prints a markdown table beside the paper's value (pamflow/data/paper_values.yaml via the
+scene's `paper` figure). Nothing is asserted; n = 1 per row.
+
+    python benchmarks/paper_runs_table.py --config config/paper.yaml \
+        fig3_J4_r1 fig3_J4_qs_r1 [--out docs/tables/paper_runs.csv]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import pandas as pd
+
+from pamflow.analysis.curves import fit_modulus
+from pamflow.config import load_config_file
+from pamflow.layout import stage_dir
+from pamflow.stages.series import read_series
+
+
+def stage_costs(results: str, run: str, stages: list[str]) -> dict[str, float]:
+    """Steps, simulated time (s) and wall time (s) of each stage's last LAMMPS run."""
+    out: dict[str, float] = {}
+    for stage in stages:
+        path = stage_dir(results, run, stage) / "run.json"
+        if not path.exists():  # a shared settle lives under the uncharged twin's name
+            continue
+        info = json.loads(path.read_text())
+        out[f"{stage}_steps"] = info["steps"]
+        out[f"{stage}_simulated_s"] = info["simulated_time_s"]
+        out[f"{stage}_wall_s"] = info["wall_time_s"]
+        if stage == "equilibrate":
+            out["settled_height_mm"] = 1e3 * info["height_m"]
+    return out
+
+
+def partial_quasistatic(results: str, run: str) -> dict:
+    """The modulus from the relaxed states a running quasi-static stage has logged."""
+    series = read_series(stage_dir(results, run, "compression") / "series.txt")
+    relaxed = series[(series["relaxed"] == 1) | (series.index == 0)]  # the start row too
+    curve = relaxed.assign(branch=["loading" if leg > 0 else "unloading"
+                                   for leg in relaxed["leg"]])
+    fit = fit_modulus(curve[["strain", "stress_Pa", "branch", "time_s"]])
+    return {"run": run, "modulus_MPa": fit.modulus_Pa / 1e6,
+            "modulus_stderr_MPa": fit.stderr_Pa / 1e6, "modulus_r2": fit.r2,
+            "peak_stress_MPa": float("nan"), "hysteresis_kJ_m3": float("nan"),
+            "contacts_per_ring": float("nan"), "paper_modulus_MPa": float("nan"),
+            "partial": f"{len(relaxed) - 1} relaxed increments to strain "
+                       f"{relaxed['strain'].max():.3g}",
+            "compression_steps": int(series["step"].iloc[-1]),
+            "ke_per_ring_median_J": float(series["ke_per_ring_J"].median()),
+            "compression_wall_s": float("nan")}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--config", default="config/paper.yaml")
+    ap.add_argument("--results", default="results")
+    ap.add_argument("--out", help="write the table as CSV here")
+    ap.add_argument("runs", nargs="+")
+    args = ap.parse_args()
+    scenes = load_config_file(Path(args.config))
+    rows = []
+    for run in args.runs:
+        scene = scenes[run]
+        summary = stage_dir(args.results, run, "compression") / "summary.json"
+        spec = scene.protocols["compression"]
+        if not summary.exists() and spec.quasistatic is not None:
+            row = partial_quasistatic(args.results, run)
+            row["protocol_detail"] = f"quasi-static, partial: {row['partial']}"
+            rows.append(row)
+            continue
+        row = json.loads(summary.read_text())["row"]
+        row["protocol_detail"] = ("quasi-static" if spec.quasistatic is not None else
+                                  f"{spec.rate * 100:g} cm/s, TDAMP "
+                                  f"{scene.damping('compression') * 1e6:g} us")
+        row |= stage_costs(args.results, run, scene.stages)
+        thermo = pd.read_csv(stage_dir(args.results, run, "compression") / "thermo.csv")
+        row["ke_per_ring_median_J"] = float(thermo["ke_per_ring_J"].median())
+        rows.append(row)
+    table = pd.DataFrame(rows)
+    if args.out:
+        table.to_csv(args.out, index=False)
+    print("| run | loading | modulus (MPa, fit to 2 %) | R² | peak stress (MPa) | "
+          "hysteresis (kJ/m³) | ⟨Z⟩ | KE per ring, median (J) | paper modulus (MPa) | "
+          "compression steps, wall |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(f"| `{r['run']}` | {r['protocol_detail']} | {r['modulus_MPa']:.1f} ± "
+              f"{r['modulus_stderr_MPa']:.1f} | {r['modulus_r2']:.2f} | "
+              f"{r['peak_stress_MPa']:.2f} | {r['hysteresis_kJ_m3']:.0f} | "
+              f"{r['contacts_per_ring']:.2f} | {r['ke_per_ring_median_J']:.2g} | "
+              f"{r['paper_modulus_MPa']:g} | "
+              f"{r['compression_steps']:.3g}, {r['compression_wall_s'] / 60:.0f} min |"
+              .replace("nan", "—"))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,112 @@
+"""Which rings keep a settle from ending: the kinetic energy per ring in its newest checkpoint.
+
+A settle ends when the *mean* kinetic energy per ring stays below ½ m (f g TDAMP)² (README
+"Rest state"). In a large sample a few rings can hold the mean up. This reads the newest
+checkpoint of a running or stopped settle (`checkpoint.a/b.restart` of its equilibrate
+stage), writes its atoms with LAMMPS (`write_dump`), and prints: the mean KE per ring over
+the threshold, the share of the KE the most energetic rings carry, what the mean would be
+without them, and per ring its KE over the threshold, the residual force its drift speed
+means (|v| / (g TDAMP), in ring weights), its centre, its height in the sample and its
+number of links in the net. Nothing is asserted; n = 1 (one checkpoint of one replica).
+
+    python benchmarks/settle_tail_rings.py --config config/paper.yaml fig3_J4_r1 [--top 10]
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from pamflow.config import load_config_file
+from pamflow.lammps.run import lammps_command
+from pamflow.layout import stage_dir
+from pamflow.stages.health import CHECKPOINTS, last_checkpoint
+
+DUMP_COLUMNS = ["id", "mol", "type", "mass", "x", "y", "z", "vx", "vy", "vz"]
+
+
+def checkpoint_atoms(restart: Path) -> tuple[int, pd.DataFrame]:
+    """The step of a restart file and its atoms (ids, molecule, mass, position, velocity),
+    via LAMMPS."""
+    with tempfile.TemporaryDirectory() as tmp:
+        deck = Path(tmp) / "dump.lmp"
+        deck.write_text(
+            "units           si\n"
+            f"read_restart    {restart.resolve()}\n"
+            f"write_dump      all custom atoms.dump {' '.join(DUMP_COLUMNS)} modify sort id\n"
+        )
+        subprocess.run(lammps_command(deck.name) + ["-log", "none", "-screen", "none"],
+                       cwd=tmp, check=True)
+        lines = (Path(tmp) / "atoms.dump").read_text().splitlines()
+    step = int(lines[lines.index("ITEM: TIMESTEP") + 1])
+    start = lines.index(next(ln for ln in lines if ln.startswith("ITEM: ATOMS"))) + 1
+    return step, pd.DataFrame(np.loadtxt(lines[start:]), columns=DUMP_COLUMNS)
+
+
+def ring_table(atoms: pd.DataFrame, g: float, tdamp: float, links: pd.Series) -> pd.DataFrame:
+    """Per ring: mass, KE (translation + rotation, from the atoms), centre and drift force."""
+    atoms = atoms.assign(ke=0.5 * atoms["mass"] * (atoms[["vx", "vy", "vz"]] ** 2).sum(axis=1))
+    for c in ("x", "y", "z", "vx", "vy", "vz"):
+        atoms[c + "m"] = atoms[c] * atoms["mass"]
+    per = atoms.groupby(atoms["mol"].astype(int)).sum(numeric_only=True)
+    out = pd.DataFrame({"mass_kg": per["mass"], "ke_J": per["ke"]})
+    for c in ("x", "y", "z"):
+        out[c + "_mm"] = 1e3 * per[c + "m"] / per["mass"]
+    speed = np.sqrt(sum((per[f"v{c}m"] / per["mass"]) ** 2 for c in "xyz"))
+    out["drift_force_per_weight"] = speed / (g * tdamp)
+    out["links"] = links.reindex(out.index).to_numpy()
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--config", default="config/paper.yaml")
+    ap.add_argument("--results", default="results")
+    ap.add_argument("--top", type=int, default=10)
+    ap.add_argument("scene")
+    args = ap.parse_args()
+    scene = load_config_file(Path(args.config))[args.scene]
+    out = stage_dir(args.results, args.scene, "equilibrate")
+    newest = last_checkpoint(out)
+    if newest is None:
+        raise SystemExit(f"no checkpoint in {out}: the settle has not written one yet")
+    restart = out / newest
+    m, g, tdamp = scene.lattice.mass, scene.gravity.g, scene.settle.damping
+    f = scene.settle.residual_force
+    threshold = 0.5 * m * (f * g * tdamp) ** 2
+    rings_csv = pd.read_csv(stage_dir(args.results, args.scene, "lattice") / "rings.csv",
+                            index_col="ring")
+    links = rings_csv["neighbours"].astype(str).str.split().str.len()
+    try:
+        step, atoms = checkpoint_atoms(restart)
+    except subprocess.CalledProcessError:  # caught mid-write by the running settle
+        restart = next(out / n for n in CHECKPOINTS if n != newest)
+        step, atoms = checkpoint_atoms(restart)
+    rings = ring_table(atoms, g, tdamp, links)
+    pts = rings["ke_J"].sort_values(ascending=False)
+    zlo, zhi = rings["z_mm"].min(), rings["z_mm"].max()
+    print(f"{args.scene}: checkpoint {restart.name} at step {step}, {len(rings)} rings, threshold "
+          f"{threshold:.3g} J (f = {f:g}, TDAMP {tdamp * 1e6:g} us)")
+    print(f"mean KE per ring {pts.mean():.3g} J = {pts.mean() / threshold:.2f} x threshold; "
+          f"{(pts > threshold).sum()} rings above it")
+    for k in (1, 4, 10):
+        share = pts.iloc[:k].sum() / pts.sum()
+        rest = pts.iloc[k:].mean() / threshold
+        print(f"  top {k:2d} rings carry {100 * share:5.1f} % of the KE; "
+              f"the other {len(pts) - k} average {rest:.2f} x threshold")
+    print(f"{'ring':>5} {'KE/thr':>8} {'force/weight':>12} {'links':>5} "
+          f"{'centre x, y, z (mm)':>24} {'height in sample':>16}")
+    for ring in pts.index[: args.top]:
+        r = rings.loc[ring]
+        print(f"{ring:5d} {r['ke_J'] / threshold:8.1f} {r['drift_force_per_weight']:12.3f} "
+              f"{int(r['links']):5d} {r['x_mm']:8.2f}{r['y_mm']:8.2f}{r['z_mm']:8.2f} "
+              f"{(r['z_mm'] - zlo) / (zhi - zlo):16.2f}")
+
+
+if __name__ == "__main__":
+    main()
