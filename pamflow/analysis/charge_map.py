@@ -84,7 +84,9 @@ def charge_map_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
             "settled_height_mm": height["mean"], "settled_height_ci_low": height["ci_low"],
             "settled_height_ci_high": height["ci_high"],
             "resolved": bool(s["modulus_MPa_resolved"]),
-            "note": "uncharged reference (resolved: its modulus CI excludes 0)"
+            "note": ("uncharged reference: its modulus CI excludes 0 (resolved)"
+                     if s["modulus_MPa_resolved"] else
+                     "uncharged reference: its modulus CI includes 0 (not resolved)")
             + ("" if np.isfinite(s["modulus_MPa_ci_low"]) else
                f"; too few replicas for a CI (n={int(s['modulus_MPa_n'])}; need 3)"),
             "wall_s_per_replica": float(wall.get(name, np.nan)),

@@ -215,6 +215,17 @@ def test_table_ratio_height_and_verdict_against_direct_numbers():
     assert table.loc["c", "wall_s_per_replica"] == pytest.approx(16.0)
 
 
+def test_the_uncharged_note_says_whether_its_modulus_is_resolved():
+    moduli, points, runs = _table_inputs()
+    assert "excludes 0 (resolved)" in charge_map_table(moduli, points, runs).set_index(
+        "scene").loc["u", "note"]
+    noisy = moduli.assign(modulus_MPa=np.where(moduli["scene"] == "u",
+                                               [-3.0, 3.0, -2.0, 2.5] + [0] * 4,
+                                               moduli["modulus_MPa"]))
+    row = charge_map_table(noisy, points, runs).set_index("scene").loc["u"]
+    assert not row["resolved"] and "includes 0 (not resolved)" in row["note"]
+
+
 def test_two_replicas_give_no_ci_and_no_verdict():
     moduli, points, runs = _table_inputs(n_charged=2)
     row = charge_map_table(moduli, points, runs).set_index("scene").loc["c"]
