@@ -21,11 +21,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from paper_runs_table import partial_quasistatic  # noqa: E402
+from paper_runs_table import partial_quasistatic, relaxed_curve  # noqa: E402
 
 from pamflow.config import load_config_file  # noqa: E402
 from pamflow.layout import stage_dir  # noqa: E402
-from pamflow.stages.series import read_series  # noqa: E402
 
 
 def main() -> None:
@@ -50,9 +49,7 @@ def main() -> None:
                      f"E = {row['modulus_MPa']:.3g} MPa")
         else:  # a quasi-static stage still running: its relaxed states so far
             row = partial_quasistatic(args.results, run)
-            series = read_series(out / "series.txt")
-            curve = series[(series["relaxed"] == 1) | (series.index == 0)].assign(
-                branch=lambda t: ["loading" if leg > 0 else "unloading" for leg in t["leg"]])
+            _, curve = relaxed_curve(args.results, run)
             label = f"{run}: quasi-static so far, E = {row['modulus_MPa']:.2g} MPa"
         for branch, style in (("loading", "-"), ("unloading", ":")):
             part = curve[curve["branch"] == branch]

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from pamflow.analysis.curves import fit_modulus
+from pamflow.analysis.curves import _relaxed_rows, fit_modulus
 from pamflow.config import load_config_file
 from pamflow.layout import stage_dir
 from pamflow.stages.series import read_series
@@ -44,19 +44,25 @@ def stage_costs(results: str, run: str, stages: list[str]) -> dict[str, float]:
     return out
 
 
+def relaxed_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """A running quasi-static stage's series and its start and relaxed states so far, as a
+    curve (the rows the analysis keeps: pamflow.analysis.curves)."""
+    series = read_series(stage_dir(results, run, "compression") / "series.txt")
+    relaxed = _relaxed_rows(series)
+    return series, relaxed.assign(branch=["loading" if leg > 0 else "unloading"
+                                          for leg in relaxed["leg"]])
+
+
 def partial_quasistatic(results: str, run: str) -> dict:
     """The modulus from the relaxed states a running quasi-static stage has logged."""
-    series = read_series(stage_dir(results, run, "compression") / "series.txt")
-    relaxed = series[(series["relaxed"] == 1) | (series.index == 0)]  # the start row too
-    curve = relaxed.assign(branch=["loading" if leg > 0 else "unloading"
-                                   for leg in relaxed["leg"]])
+    series, curve = relaxed_curve(results, run)
     fit = fit_modulus(curve[["strain", "stress_Pa", "branch", "time_s"]])
     return {"run": run, "modulus_MPa": fit.modulus_Pa / 1e6,
             "modulus_stderr_MPa": fit.stderr_Pa / 1e6, "modulus_r2": fit.r2,
             "peak_stress_MPa": float("nan"), "hysteresis_kJ_m3": float("nan"),
             "contacts_per_ring": float("nan"), "paper_modulus_MPa": float("nan"),
-            "partial": f"{len(relaxed) - 1} relaxed increments to strain "
-                       f"{relaxed['strain'].max():.3g}",
+            "partial": f"{len(curve) - 1} relaxed increments to strain "
+                       f"{curve['strain'].max():.3g}",
             "compression_steps": int(series["step"].iloc[-1]),
             "ke_per_ring_median_J": float(series["ke_per_ring_J"].median()),
             "compression_wall_s": float("nan")}
