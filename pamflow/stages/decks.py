@@ -13,7 +13,7 @@ from pamflow.lammps import effects as fx
 from pamflow.lammps.deck import Deck, count, num
 from pamflow.lammps.run import FAIL_MARK  # the mark the runner reads the failure by
 from pamflow.scene import ActuationSpec, CompressionSpec, QuasistaticSpec, Scene, ShearSpec
-from pamflow.stages.resume import ResumeFrom
+from pamflow.stages.resume import QS_LEGS, ResumeFrom, qs_restart_name
 
 # The decks' format: a stage rule's param, so a change of what the decks simulate reruns the
 # stages (Snakemake sees a rule's script, not the package behind it). Bump it when a deck
@@ -385,6 +385,7 @@ def _qs_leg_comment(spec: CompressionSpec, qs: QuasistaticSpec, loading: bool) -
     max_steps, out_every = count(qs.max_steps), count(spec.output_every)
     thr = num(qs.ke_per_ring)
     what = "Loading" if loading else "Unloading"
+    name = QS_LEGS[0] if loading else QS_LEGS[1]
     return (
         f"{what}: {n} increments of strain {spec.strain / n:.10g} "
         + ("down" if loading else "back up") + ". Each increment:\n"
@@ -398,18 +399,23 @@ def _qs_leg_comment(spec: CompressionSpec, qs: QuasistaticSpec, loading: bool) -
         "step output interval;\n     that interval's series row (its mean) is the relaxed "
         "state\n"
         "     (v_relaxed = 1 if KE per ring stayed below the threshold on every step of it; "
-        "if not, relax again)"
+        "if not, relax again),\n"
+        f"  4. keep the relaxed state in {qs_restart_name(name, '<k>')} (written, then renamed: "
+        "never torn),\n     so that a run killed later continues after it; the previous "
+        "increment's file goes"
     )
 
 
 def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: bool,
-            relaxed: int) -> None:
-    """One leg of a quasi-static compression: `increments` x (move, hold, relax, sample).
+            relaxed: int, first: int = 1) -> None:
+    """One leg of a quasi-static compression: `increments` x (move, hold, relax, sample,
+    keep), from increment `first` on (a resumed run: after the last one kept).
 
     LAMMPS loops: the increment loop `k<leg>` holds the relaxation loop `chunk`, which either
     jumps out when calm or runs out (then FAIL_MARK and exit code 3)."""
-    name = "load" if loading else "unload"
+    name = QS_LEGS[0] if loading else QS_LEGS[1]
     k = f"k{name}"
+    kept = qs_restart_name(name, f"${{{k}}}")
     n, every, calm = int(count(qs.increments)), count(qs.check_every), count(qs.calm_checks)
     max_steps, out_every = count(qs.max_steps), count(spec.output_every)
     thr = num(qs.ke_per_ring)
@@ -425,7 +431,7 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
     deck.add(
         _qs_leg_comment(spec, qs, loading),
         f"variable        leg equal {1 if loading else -1}",
-        f"variable        {k} loop {n}",
+        f"variable        {k} loop {first} {n}" if first > 1 else f"variable        {k} loop {n}",
         f"label           qs_{name}_step",
         f"variable        zstart equal $({start})",
         f"variable        ztarget equal $({target})",
@@ -455,25 +461,44 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
         f'"jump SELF qs_{name}_relax"',
         f'print           "PAMFLOW_RELAXED {name} increment ${{{k}}} step $(step) '
         'strain $(v_strain) stress $(v_stress) ke_ring ${ke_ring}"',
+        "write_restart   qs.partial.restart",
+        f"shell           mv qs.partial.restart {kept}",
+        'if "${qskept} > 0" then "shell rm ${qsprev}"',
+        f"variable        qsprev string {kept}",
+        "variable        qskept equal 1",
         "variable        chunk delete",
         f"next            {k}",
         f"jump            SELF qs_{name}_step",
     )
 
 
-def _qs_wall(deck: Deck, spec: CompressionSpec, wall_sigma: float, n: int) -> None:
-    """The top wall's start, increment dz and steps per move; it starts held at ztop0."""
+def _qs_wall(deck: Deck, spec: CompressionSpec, wall_sigma: float, n: int,
+             resume: ResumeFrom | None) -> None:
+    """The top wall's start, increment dz and steps per move; it starts held at ztop0, or
+    (resumed) where the last relaxed increment left it, with the first attempt's values."""
+    if resume is None:
+        ztop0 = f"$(v_zmax0+{num(wall_sigma)})"
+        dz = f"$({spec.strain / n:.10g}*v_h0)"
+        # steps per move, rounded up to whole output intervals (the wall stops at its target)
+        nmove = (f"$(ceil(v_dz/(v_rate*dt)/{count(spec.output_every)})*"
+                 f"{count(spec.output_every)})")
+        held, where = "v_ztop0", ""
+    else:
+        m, (leg, k) = resume.measured, resume.increment or ("", 0)
+        ztop0, dz, nmove = repr(m["ztop0"]), repr(m["dz"]), count(m["steps_per_move"])
+        held = f"$(v_ztop0-{k if leg == QS_LEGS[0] else n - k}*v_dz)"
+        where = (f"\nResumed after {leg}ing increment {k} of {n}: the wall is held where "
+                 "it left it, start values as the interrupted run measured them "
+                 "(protocol.json)")
     deck.add(
         "Top wall: starts one wall sigma above the highest point (no first-step kick), moves\n"
         f"down in {n} increments of dz = strain*h0/{n} and back up the same way; the bottom "
-        "wall stays at z = 0",
+        "wall stays at z = 0" + where,
         f"variable        rate equal {num(spec.rate)}",
-        f"variable        ztop0 equal $(v_zmax0+{num(wall_sigma)})",
-        f"variable        dz equal $({spec.strain / n:.10g}*v_h0)",
-        # steps per move, rounded up to whole output intervals (the wall stops at its target)
-        f"variable        nmove equal $(ceil(v_dz/(v_rate*dt)/{count(spec.output_every)})*"
-        f"{count(spec.output_every)})",
-        "variable        ztop equal v_ztop0",
+        f"variable        ztop0 equal {ztop0}",
+        f"variable        dz equal {dz}",
+        f"variable        nmove equal {nmove}",
+        f"variable        ztop equal {held}",
         "variable        disp equal v_ztop0-v_ztop",
         "variable        strain equal v_disp/v_h0",
     )
@@ -484,13 +509,14 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
 
     With a strong Langevin drag (small TDAMP) the stress of a continuous cycle is partly
     drag on the moving rings; in a relaxed state the rings are at rest and the wall force is
-    the structure's alone. No mid-loop resume: the runner starts an interrupted quasi-static
-    stage from scratch."""
+    the structure's alone. Resumed (inp.resume with its increment), the deck reads the last
+    relaxed increment's state and runs the increments after it."""
     spec = scene.protocols["compression"]
     assert isinstance(spec, CompressionSpec) and spec.quasistatic is not None
-    if inp.resume is not None:
-        raise ValueError("a quasi-static compression cannot resume from a checkpoint (its "
-                         "increment loops do not restart mid-way); run the stage from scratch")
+    r = inp.resume
+    if r is not None and r.increment is None:
+        raise ValueError("a quasi-static compression resumes only from a relaxed increment's "
+                         "state (qs.<leg>.<k>.restart), not from a periodic checkpoint")
     qs = spec.quasistatic
     dt = scene.timestep("compression")
     n = int(count(qs.increments))
@@ -500,15 +526,19 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         f"per leg, each moved at {num(spec.rate)} m/s and relaxed to KE per ring < "
         f"{num(qs.ke_per_ring)} J; stress sampled in the relaxed states (v_relaxed = 1).",
     )
-    _protocol_measure(deck)
-    _qs_wall(deck, spec, scene.contact.wall_sigma, n)
+    _protocol_measure(deck, r)
+    _qs_wall(deck, spec, scene.contact.wall_sigma, n, r)
     wall = _compression_walls(deck, scene, inp)
     deck.add(
         "Relaxed states: while the wall moves, or the rings still move, the wall force holds\n"
         "drag and inertia; only the sample taken after an increment relaxed is the structure's\n"
-        "quasi-static stress. v_relaxed = 1 marks that row (the analysis keeps only those)",
+        "quasi-static stress. v_relaxed = 1 marks that row (the analysis keeps only those).\n"
+        "qsprev: the last relaxed increment's state file, if qskept = 1 (removed once the "
+        "next is kept)",
         "variable        sample equal 0",
         f"variable        relaxed equal v_sample*(v_ke_ring<{num(qs.ke_per_ring)})",
+        f"variable        qsprev string {r.checkpoint if r else 'none'}",
+        f"variable        qskept equal {1 if r else 0}",
     )
     series, traj = _outputs(inp)
     names = ["v_t", "v_leg", "v_ztop", "v_strain", "v_fwall", "v_stress", f"f_{wall}[1]",
@@ -516,21 +546,26 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     fx.series_block(deck, spec.output_every, names, series)
     fx.health_block(deck, scene, spec.output_every, dt)
     fx.trajectory_block(deck, spec.dump_every, traj)
-    deck.add(
-        "Protocol geometry, for the analysis",
-        'print           """{"h0": ${h0}, "area0": ${area0}, "zmin0": ${zmin0}, '
-        '"zmax0": ${zmax0}, "ztop0": ${ztop0}, "quasistatic": true, '
-        f'"increments": {n}, "dz": ${{dz}}, "steps_per_move": ${{nmove}}, '
-        '"timestep": $(dt)}""" file protocol.json',
-    )
-    deck.add(
-        "Start state: the wall held at ztop0 for one output interval; its series row "
-        "(strain 0, the mean\nover those steps) is the curve's first point",
-        f"run             {spec.output_every} post no",
-    )
     relaxed = names.index("v_relaxed") + 1  # f_series[k]: the row just written
-    _qs_leg(deck, spec, qs, loading=True, relaxed=relaxed)
-    _qs_leg(deck, spec, qs, loading=False, relaxed=relaxed)
+    if r is None:
+        deck.add(
+            "Protocol geometry, for the analysis (and for resuming)",
+            'print           """{"h0": ${h0}, "area0": ${area0}, "zmin0": ${zmin0}, '
+            '"zmax0": ${zmax0}, "ztop0": ${ztop0}, "quasistatic": true, '
+            f'"increments": {n}, "dz": ${{dz}}, "steps_per_move": ${{nmove}}, '
+            '"timestep": $(dt)}""" file protocol.json',
+        )
+        deck.add(
+            "Start state: the wall held at ztop0 for one output interval; its series row "
+            "(strain 0, the mean\nover those steps) is the curve's first point",
+            f"run             {spec.output_every} post no",
+        )
+    leg, done = r.increment if r and r.increment else (QS_LEGS[0], 0)
+    if leg == QS_LEGS[0] and done < n:
+        _qs_leg(deck, spec, qs, loading=True, relaxed=relaxed, first=done + 1)
+    unload_first = done + 1 if leg == QS_LEGS[1] else 1
+    if unload_first <= n:
+        _qs_leg(deck, spec, qs, loading=False, relaxed=relaxed, first=unload_first)
     fx.finish_block(deck)
     return deck
 

@@ -11,14 +11,18 @@ these are spliced onto the first part at the resume step.
 
 Resumable: the settles (equilibrate, charge: the settle loop continues at the checkpoint's
 step, see `pamflow.stages.decks._settle_loop`), the continuous loading cycles (compression,
-shear) and the actuation (its run continues up to its last step). Not resumable: a
-quasi-static compression (restarts from scratch).
+shear) and the actuation (its run continues up to its last step). A quasi-static
+compression resumes at its last relaxed increment: after each one the deck writes that state
+to `qs.<leg>.<k>.restart` (written under a temporary name, then renamed, so a kill never
+leaves a torn one), and the resumed deck continues its increment loops after it; a kill
+costs at most the increment that was running.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import re
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,14 +39,30 @@ RESUME_SERIES = "series.resume.txt"
 RESUMABLE = ("equilibrate", "charge", "compression", "shear", "actuation")
 # no protocol.json: nothing measured at the start that a resumed deck must keep
 UNMEASURED = ("equilibrate", "charge", "actuation")
+QS_LEGS = ("load", "unload")  # the legs of a quasi-static compression, in order
+QS_RESTART = re.compile(r"qs\.(load|unload)\.(\d+)\.restart")  # a relaxed increment's end
 
 
 @dataclass(frozen=True)
 class ResumeFrom:
-    """Where a resumed deck starts: a checkpoint file and the protocol's start values."""
+    """Where a resumed deck starts: a checkpoint file and the protocol's start values; for
+    a quasi-static compression also the relaxed increment the checkpoint ends (leg, k)."""
 
     checkpoint: str
     measured: dict
+    increment: tuple[str, int] | None = None
+
+
+def qs_restart_name(leg: str, k: int | str) -> str:
+    """The file a quasi-static compression keeps its k-th relaxed increment of a leg in."""
+    return f"qs.{leg}.{k}.restart"
+
+
+def last_relaxed_increment(out: Path) -> tuple[str, int] | None:
+    """The latest relaxed increment (leg, k) whose state a quasi-static run kept, or None."""
+    found = [(m.group(1), int(m.group(2))) for p in out.glob("qs.*.restart")
+             if (m := QS_RESTART.fullmatch(p.name))]
+    return max(found, key=lambda lk: (QS_LEGS.index(lk[0]), lk[1])) if found else None
 
 
 def fingerprint(deck_text: str, source: Path) -> str:
@@ -54,8 +74,11 @@ def fingerprint(deck_text: str, source: Path) -> str:
     return h.hexdigest()
 
 
-def resume_point(out: Path, stage: str, fp: str) -> ResumeFrom | None:
-    """The checkpoint to continue from, or None (start fresh)."""
+def resume_point(out: Path, stage: str, fp: str,
+                 quasistatic: bool = False) -> ResumeFrom | None:
+    """The checkpoint to continue from, or None (start fresh). A quasi-static compression
+    continues from its last relaxed increment only (its periodic checkpoints are mid-way
+    through an increment, where its loops cannot pick up)."""
     if stage not in RESUMABLE:
         return None
     try:
@@ -64,21 +87,35 @@ def resume_point(out: Path, stage: str, fp: str) -> ResumeFrom | None:
                     json.loads((out / "protocol.json").read_text()))
     except (OSError, ValueError, KeyError):
         return None
-    ckpt = last_checkpoint(out)
+    increment = last_relaxed_increment(out) if quasistatic else None
+    if quasistatic:
+        ckpt = qs_restart_name(*increment) if increment else None
+    else:
+        ckpt = last_checkpoint(out)
     if saved != fp or ckpt is None or not (out / SERIES).exists():
         return None
-    return ResumeFrom(checkpoint=ckpt, measured=measured)
+    return ResumeFrom(checkpoint=ckpt, measured=measured, increment=increment)
 
 
 def older_checkpoint(out: Path, tried: str) -> str | None:
-    """The other checkpoint, if the newer one cannot be read (killed while writing it)."""
+    """The other checkpoint, if the newer one cannot be read (killed while writing it); a
+    relaxed-increment restart has no other (it is renamed into place only once written)."""
+    if tried not in CHECKPOINTS:
+        return None
     other = [n for n in CHECKPOINTS if n != tried and (out / n).exists()]
     return other[0] if other else None
 
 
+def _leftover_restarts(out: Path) -> list[Path]:
+    """Restart files of an attempt that are no result: checkpoints, relaxed increments."""
+    return [out / n for n in CHECKPOINTS] + sorted(out.glob("qs.*.restart"))
+
+
 def start_fresh(out: Path, fp: str) -> None:
     """Remove a previous attempt's leftovers and record what this attempt will compute."""
-    for name in (*CHECKPOINTS, PART_TRAJ, RESUME_TRAJ, SERIES, RESUME_SERIES, "protocol.json"):
+    for path in _leftover_restarts(out):
+        path.unlink(missing_ok=True)
+    for name in (PART_TRAJ, RESUME_TRAJ, SERIES, RESUME_SERIES, "protocol.json"):
         (out / name).unlink(missing_ok=True)
     (out / FINGERPRINT).write_text(json.dumps({"fingerprint": fp}) + "\n")
 
@@ -168,5 +205,6 @@ def finish(out: Path) -> None:
     """A completed stage: the trajectory takes its final name, the checkpoints go."""
     if (out / PART_TRAJ).exists():
         shutil.move(out / PART_TRAJ, out / "traj.dcd")
-    for name in (*CHECKPOINTS, FINGERPRINT):
-        (out / name).unlink(missing_ok=True)
+    for path in _leftover_restarts(out):
+        path.unlink(missing_ok=True)
+    (out / FINGERPRINT).unlink(missing_ok=True)

@@ -193,7 +193,7 @@ def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
     for attempt in (point.checkpoint, resume.older_checkpoint(out, point.checkpoint)):
         if attempt is None:
             break
-        here = resume.ResumeFrom(checkpoint=attempt, measured=point.measured)
+        here = replace(point, checkpoint=attempt)
         text = DECK_BUILDERS[stage](scene, replace(inputs, resume=here)).render()
         (out / "deck.resume.lmp").write_text(text)
         (out / resume.RESUME_SERIES).unlink(missing_ok=True)
@@ -306,17 +306,10 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
 
 
 def _resume_point(scene: Scene, stage: str, out: Path, fp: str) -> resume.ResumeFrom | None:
-    """The checkpoint to continue from, or None; a quasi-static compression always starts
-    fresh (its increment loops cannot restart mid-way: the deck would redo the whole cycle
-    from the checkpoint's state with the start geometry of the first attempt)."""
-    point = resume.resume_point(out, stage, fp)
-    spec = scene.protocols.get(stage)
-    if point is not None and getattr(spec, "quasistatic", None) is not None:
-        log.warning("scene %s, stage %s: quasi-static compression interrupted at %s; "
-                    "restarting from scratch (no mid-loop resume)", scene.name, stage,
-                    point.checkpoint)
-        return None
-    return point
+    """The checkpoint to continue from, or None; a quasi-static compression continues after
+    its last relaxed increment (none kept yet: from scratch)."""
+    quasistatic = getattr(scene.protocols.get(stage), "quasistatic", None) is not None
+    return resume.resume_point(out, stage, fp, quasistatic=quasistatic)
 
 
 def _launch(scene: Scene, stage: str, inputs: StageInputs, out: Path, fp: str, threads: int,

@@ -66,8 +66,9 @@ def test_increment_that_does_not_relax_fails_the_stage(tmp_path):
     assert not (tmp_path / "tiny" / "compression" / "run.json").exists()
 
 
-def test_interrupted_quasistatic_stage_restarts_from_scratch(qs_run):
-    """Leftovers of a killed attempt (same deck, a checkpoint) are not resumed mid-loop."""
+def test_a_periodic_checkpoint_alone_is_no_resume_point(qs_run):
+    """Killed before an increment relaxed: the periodic checkpoint is mid-increment, where the
+    increment loops cannot pick up, so the stage starts from scratch."""
     import shutil
 
     from pamflow.stages import resume
@@ -77,10 +78,80 @@ def test_interrupted_quasistatic_stage_restarts_from_scratch(qs_run):
     fp = resume.fingerprint((out / "deck.lmp").read_text(), out / "../equilibrate/final.restart")
     (out / resume.FINGERPRINT).write_text(json.dumps({"fingerprint": fp}) + "\n")
     shutil.copy(out / "final.restart", out / "checkpoint.a.restart")  # a mid-cycle checkpoint
-    assert resume.resume_point(out, "compression", fp) is not None  # would resume, if allowed
+    assert resume.resume_point(out, "compression", fp) is not None  # a loading cycle would
+    assert resume.resume_point(out, "compression", fp, quasistatic=True) is None
     info = run_stage(scene, "compression", results, threads=1)
     assert info["resumed_from_step"] is None
     assert not (out / "deck.resume.lmp").exists()
     again = pd.read_csv(out / "thermo.csv")
     assert again["step"].iloc[-1] == thermo["step"].iloc[-1]  # the whole cycle, from step 0
     assert infos["compression"]["steps"] == info["steps"]
+    assert not list(out.glob("qs.*.restart")) and not list(out.glob("checkpoint.*"))
+
+
+CHILD = """
+import sys
+sys.path.insert(0, {repo!r})
+from pamflow.config import load_scenes
+from pamflow.stages.runner import run_stage
+from tests.lammps.test_quasistatic import qs_config
+run_stage(load_scenes(qs_config())["tiny"], "compression", {results!r}, threads=1)
+"""
+
+
+@pytest.fixture(scope="module")
+def killed_qs(qs_run, tmp_path_factory):
+    """The qs_run's compression again from the same settle, SIGKILLed (runner and LAMMPS,
+    like a lost node) once the second loading increment has relaxed, then run again."""
+    import os
+    import shutil
+    import signal
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    results = qs_run[0]
+    killed = tmp_path_factory.mktemp("killed")
+    for stage in ("lattice", "equilibrate"):
+        shutil.copytree(results / "tiny" / stage, killed / "tiny" / stage)
+    repo = Path(__file__).resolve().parents[2]
+    code = CHILD.format(repo=str(repo), results=str(killed))
+    child = subprocess.Popen([sys.executable, "-c", code], start_new_session=True,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    out = killed / "tiny" / "compression"
+    deadline = time.time() + 300
+    while (not (out / "qs.load.2.restart").exists() and child.poll() is None
+           and time.time() < deadline):
+        time.sleep(0.01)
+    assert child.poll() is None, "the stage ended before it could be killed"
+    os.killpg(child.pid, signal.SIGKILL)
+    child.wait()
+    kept = sorted(p.name for p in out.glob("qs.*.restart"))
+    info = run_stage(qs_run[1], "compression", killed, threads=1)
+    return out, kept, info
+
+
+def test_killed_quasistatic_stage_resumes_after_its_last_relaxed_increment(qs_run, killed_qs):
+    _, _, infos, thermo = qs_run
+    out, kept, info = killed_qs
+    assert kept == ["qs.load.2.restart"]  # the previous increment's file went when it came
+    relaxed = thermo[thermo["relaxed"] == 1]
+    second = int(relaxed[relaxed["leg"] == 1]["step"].iloc[1])  # end of loading increment 2
+    assert info["resumed_from_step"] == second
+    assert info["steps"] == infos["compression"]["steps"]
+    assert not list(out.glob("qs.*.restart")) and not (out / "checkpoint.json").exists()
+    assert (out / "deck.resume.lmp").exists()
+
+
+def test_resumed_quasistatic_stage_gives_the_same_series(qs_run, killed_qs):
+    """Bit for bit: a straight run also sets its rigid bodies up anew at every `run` of its
+    increment loops, and the restart holds the state in full precision, so reading the kept
+    increment's state and running the next increment is the same computation (a continuous
+    cycle resumed mid-run is not: tests/lammps/test_resume.py)."""
+    _, _, _, thermo = qs_run
+    out, _, info = killed_qs
+    again = pd.read_csv(out / "thermo.csv")
+    assert info["resumed_from_step"] < again["step"].iloc[-1]
+    assert (again["relaxed"] == 1).sum() == 2 * INCREMENTS
+    pd.testing.assert_frame_equal(thermo, again, check_exact=True)

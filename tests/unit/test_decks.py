@@ -329,10 +329,44 @@ def test_quasistatic_damping_sets_the_drag():
     assert drag_time(cmds, scene) == pytest.approx(1e-3)
 
 
-def test_quasistatic_deck_refuses_a_mid_loop_resume():
+def test_quasistatic_deck_resumes_only_after_a_relaxed_increment():
     from pamflow.stages.resume import ResumeFrom
 
     scene = load_scenes(make_config(**{"protocols.compression.quasistatic": QS}))["tiny"]
-    resume = ResumeFrom("checkpoint.a.restart", {"h0": 0.01})
-    with pytest.raises(ValueError, match="cannot resume"):
-        DECK_BUILDERS["compression"](scene, inputs(scene, resume=resume))
+    build = DECK_BUILDERS["compression"]
+    with pytest.raises(ValueError, match="relaxed increment"):  # a periodic checkpoint
+        build(scene, inputs(scene, resume=ResumeFrom("checkpoint.a.restart", {"h0": 0.01})))
+    measured = {"h0": 0.01, "zmin0": 0.0, "zmax0": 0.01, "area0": 1e-4, "ztop0": 0.0109,
+                "dz": 2.5e-5, "steps_per_move": 500}
+
+    def resumed(leg: str, k: int) -> list[str]:
+        r = ResumeFrom(f"qs.{leg}.{k}.restart", measured, (leg, k))
+        return lines(build(scene, inputs(scene, resume=r)).commands())
+
+    cmds = resumed("load", 2)  # the rest of the loading leg, then the whole unloading leg
+    assert "read_restart qs.load.2.restart" in cmds
+    assert "variable kload loop 3 4" in cmds and "variable kunload loop 4" in cmds
+    assert "variable ztop equal $(v_ztop0-2*v_dz)" in cmds  # held after 2 increments down
+    assert "variable nmove equal 500" in cmds and "variable ztop0 equal 0.0109" in cmds
+    assert not any("protocol.json" in c for c in cmds)  # the first attempt's is kept
+    assert "variable qsprev string qs.load.2.restart" in cmds  # removed once the next is kept
+    assert fix_styles(build(scene, inputs(scene, resume=ResumeFrom(
+        "qs.load.2.restart", measured, ("load", 2)))).commands())["series"][-1] \
+        == "series.resume.txt"
+    cmds = resumed("load", 4)  # loading done: unloading only, from the peak
+    assert not any(c.startswith("variable kload") for c in cmds)
+    assert "variable kunload loop 4" in cmds and "variable ztop equal $(v_ztop0-4*v_dz)" in cmds
+    cmds = resumed("unload", 3)
+    assert "variable kunload loop 4 4" in cmds and "variable ztop equal $(v_ztop0-1*v_dz)" in cmds
+    cmds = resumed("unload", 4)  # killed before the final state was written: only that
+    assert not any("loop" in c and c.startswith("variable k") for c in cmds)
+    assert "write_restart final.restart" in cmds
+
+
+def test_quasistatic_deck_keeps_each_relaxed_increment_under_a_new_name():
+    scene = load_scenes(make_config(**{"protocols.compression.quasistatic": QS}))["tiny"]
+    cmds = lines(DECK_BUILDERS["compression"](scene, inputs(scene)).commands())
+    for leg in ("load", "unload"):
+        i = cmds.index(f"shell mv qs.partial.restart qs.{leg}.${{k{leg}}}.restart")
+        assert cmds[i - 1] == "write_restart qs.partial.restart"  # renamed once written
+        assert cmds[i + 1] == 'if "${qskept} > 0" then "shell rm ${qsprev}"'
