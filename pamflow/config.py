@@ -38,6 +38,7 @@ from pamflow.scene import (
     Scene,
     SettleSpec,
     ShearSpec,
+    SoftFloorSpec,
 )
 from pamflow.units import to_si
 
@@ -381,10 +382,43 @@ def _settle(s: Mapping[str, Any], sp: str, mass: float, gravity: GravitySpec | N
         min_steps=s["min_steps"],
         max_steps=s["max_steps"],
         dump_every=s["dump_every"],
+        soft_floor=_soft_floor(s["soft_floor"], f"{sp}.soft_floor") if "soft_floor" in s else None,
     )
     if settle.max_steps <= settle.min_steps:
         raise ConfigError(f"{sp}.max_steps", "must exceed settle.min_steps")
     return settle
+
+
+def _soft_floor(f: Mapping[str, Any], fp: str) -> SoftFloorSpec:
+    return SoftFloorSpec(wall_epsilon=_qpos(f, "wall_epsilon", "energy", fp),
+                         timestep=_qpos(f, "timestep", "time", fp))
+
+
+def _check_soft_floor(scene: Scene, p: str) -> None:
+    """A soft floor must be softer than the floor, under a floor, and its timestep stable
+    for the soft floor, the ring contacts and the settle's drag."""
+    soft = scene.settle.soft_floor
+    if soft is None:
+        return
+    fp = f"{p}.settle.soft_floor"
+    if scene.gravity is None:
+        raise ConfigError(fp, "a settle without gravity has no floor to soften")
+    if soft.wall_epsilon >= scene.contact.wall_epsilon:
+        raise ConfigError(f"{fp}.wall_epsilon", f"{soft.wall_epsilon:.3g} J is not softer than "
+                          "the floor (effects.contact.wall_epsilon "
+                          f"{scene.contact.wall_epsilon:.3g} J)")
+    dt, damping = soft.timestep, scene.settle.damping
+    if damping < MIN_DAMPING_OVER_TIMESTEP * dt * (1 - 1e-9):
+        raise ConfigError(f"{fp}.timestep", f"{dt:.3g} s is more than 1/"
+                          f"{MIN_DAMPING_OVER_TIMESTEP:g} of the settle damping {damping:.3g} s: "
+                          "the Langevin term is unstable there")
+    soft_scene = replace(scene, contact=replace(scene.contact, wall_epsilon=soft.wall_epsilon))
+    for what, w in contact_omega(soft_scene).items():
+        if w * dt >= VERLET_LIMIT:
+            raise ConfigError(
+                f"{fp}.timestep", f"{dt:.3g} s is past the stability limit of the "
+                f"{'soft floor' if what == 'wall' else 'ring contact'}: omega*dt = {w * dt:.2f} "
+                f">= {VERLET_LIMIT:g}; use dt < {VERLET_LIMIT / w:.3g} s")
 
 
 def _protocol(proto: str, spec: Mapping[str, Any], pp: str, charged: bool) -> Protocol:
@@ -442,6 +476,7 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
         description=raw.get("description", ""),
     )
     _check_timesteps(scene, p)
+    _check_soft_floor(scene, p)
     return scene
 
 

@@ -73,6 +73,15 @@ class Dynamics:
 
 
 @dataclass(frozen=True)
+class SoftFloorSpec:
+    """A settle's first part: the floor wall softened to `wall_epsilon`, at a timestep
+    only the soft floor allows; the settle then finishes at the true floor and timestep."""
+
+    wall_epsilon: float  # J
+    timestep: float  # s
+
+
+@dataclass(frozen=True)
 class SettleSpec:
     damping: float  # Langevin TDAMP while settling, s
     timestep: float | None  # None: dynamics.timestep
@@ -85,6 +94,7 @@ class SettleSpec:
     contact_law: str | None = None  # None: the scene's contact law
     # the fraction of a ring's weight ke_per_ring was derived from (None: ke_per_ring given)
     residual_force: float | None = None
+    soft_floor: SoftFloorSpec | None = None  # equilibrate: settle on a soft floor first
 
 
 @dataclass(frozen=True)

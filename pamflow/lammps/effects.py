@@ -13,6 +13,7 @@ from pamflow.lammps.tables import WALL_TABLE_POINTS
 from pamflow.scene import ChargeSpec, ContactSpec, Scene
 
 WALL_TABLE = "walls.table"
+SOFT_WALL_TABLE = "walls.soft.table"  # the softened floor of a settle's first part
 WCA_SIGMA_FACTOR = 2.0 ** (-1.0 / 6.0)  # LJ sigma whose minimum sits at the contact sigma
 
 
@@ -165,22 +166,28 @@ def gravity_block(deck: Deck, scene: Scene, group: str = "all") -> None:
     )
 
 
-def floor_block(deck: Deck, scene: Scene, top_variable: str | None = None) -> str | None:
-    """The floor at z = 0 (with gravity), and the moving top wall during a compression.
+def floor_block(deck: Deck, scene: Scene, top_variable: str | None = None,
+                soft_epsilon: float | None = None) -> str | None:
+    """The floor at z = 0 (with gravity), and the moving top wall during a compression;
+    `soft_epsilon`: the softened floor of a settle's first part (SOFT_WALL_TABLE).
 
     Returns the fix ID, whose f_ID[k] is the force on face k."""
     if scene.gravity is None and top_variable is None:
         return None
     c = scene.contact
+    table, eps = (WALL_TABLE, c.wall_epsilon) if soft_epsilon is None else \
+        (SOFT_WALL_TABLE, soft_epsilon)
     faces = []
     if scene.gravity is not None or top_variable is not None:
-        faces.append(f"zlo 0.0 {WALL_TABLE} WALL {num(c.wall_sigma)}")
+        faces.append(f"zlo 0.0 {table} WALL {num(c.wall_sigma)}")
     if top_variable is not None:
-        faces.append(f"zhi v_{top_variable} {WALL_TABLE} WALL {num(c.wall_sigma)}")
+        faces.append(f"zhi v_{top_variable} {table} WALL {num(c.wall_sigma)}")
     comment = (
-        f"Walls: law {c.law}, eps = {num(c.wall_epsilon)} J, sigma = {num(c.wall_sigma)} m, "
-        f"tabulated in {WALL_TABLE}"
+        f"Walls: law {c.law}, eps = {num(eps)} J, sigma = {num(c.wall_sigma)} m, "
+        f"tabulated in {table}"
     )
+    if soft_epsilon is not None:
+        comment = "Soft floor (settle.soft_floor): " + comment[len("Walls: "):]
     if top_variable is not None:
         comment += "\nbottom wall fixed at z = 0 (the floor), top wall driven by v_" + top_variable
     deck.add(comment, f"fix             walls points wall/table linear {WALL_TABLE_POINTS} "
@@ -298,7 +305,7 @@ def health_block(deck: Deck, scene: Scene, every: int, dt: float) -> None:
     h = scene.health
     limit = h.min_distance * scene.contact.sigma
     vmax = h.max_step * scene.contact.sigma / dt
-    every = count(every)
+    h_every, every = every, count(every)
     deck.add(
         f"Health: closest pair of points of distinct rings must stay above {num(limit)} m "
         f"({h.min_distance:g} sigma), checked every {every} steps",
@@ -313,14 +320,20 @@ def health_block(deck: Deck, scene: Scene, every: int, dt: float) -> None:
         "variable        speed2 atom vx*vx+vy*vy+vz*vz",
         "compute         speed2max all reduce max v_speed2",
         "variable        vmax equal sqrt(c_speed2max)",
-        f"fix             health_speed all halt {every} v_vmax > {num(vmax)} "
-        "error hard message yes",
+        speed_halt(scene, h_every, dt),
     )
     deck.add(
         "Checkpoints: two alternating restart files; after a stop the newer one is the last "
         "state that passed the health checks",
         f"restart         {count(h.checkpoint_every)} checkpoint.a.restart checkpoint.b.restart",
     )
+
+
+def speed_halt(scene: Scene, every: int, dt: float) -> str:
+    """The speed monitor of health_block at timestep dt (re-issued when dt changes)."""
+    vmax = scene.health.max_step * scene.contact.sigma / dt
+    return (f"fix             health_speed all halt {count(every)} v_vmax > {num(vmax)} "
+            "error hard message yes")
 
 
 def finish_block(deck: Deck) -> None:

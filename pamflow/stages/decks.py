@@ -13,7 +13,13 @@ from pamflow.lammps import effects as fx
 from pamflow.lammps.deck import Deck, count, num
 from pamflow.lammps.run import FAIL_MARK  # the mark the runner reads the failure by
 from pamflow.scene import ActuationSpec, CompressionSpec, QuasistaticSpec, Scene, ShearSpec
-from pamflow.stages.resume import QS_LEGS, ResumeFrom, qs_restart_name
+from pamflow.stages.resume import (
+    QS_LEGS,
+    SOFT_FLOOR_PARTIAL,
+    SOFT_FLOOR_RESTART,
+    ResumeFrom,
+    qs_restart_name,
+)
 
 # The decks' format: a stage rule's param, so a change of what the decks simulate reruns the
 # stages (Snakemake sees a rule's script, not the package behind it). Bump it when a deck
@@ -93,7 +99,8 @@ def _common(
 
 def _settle_loop(
     deck: Deck, scene: Scene, inp: StageInputs, min_steps: int, max_steps: int, what: str,
-    threshold: tuple[str, float, float | None] | None = None,
+    threshold: tuple[str, float, float | None] | None = None, label: str = "settle",
+    continuing: bool | None = None,
 ) -> None:
     """Run in chunks until the kinetic energy per ring stays below the threshold.
 
@@ -102,7 +109,9 @@ def _settle_loop(
     Resumed from a checkpoint (inp.resume), the loop continues at the checkpoint's step: its
     chunks end at the same absolute steps (multiples of check_every) as in a run that went
     through, and it fails at the same max_steps; the count of calm checks restarts from 0
-    (a resumed settle may take up to calm_checks - 1 checks more than the straight run)."""
+    (a resumed settle may take up to calm_checks - 1 checks more than the straight run).
+    `continuing` (default: resumed) also makes a second loop of one run, e.g. after a soft
+    floor, go on at the step the first one ended; `label` keeps the two loops' labels apart."""
     s = scene.settle
     key, ke, residual = threshold or ("settle", s.ke_per_ring, s.residual_force)
     n_chunks = max(1, -(-max_steps // s.check_every))
@@ -110,7 +119,13 @@ def _settle_loop(
     every, calm = count(s.check_every), count(s.calm_checks)
     min_steps, max_steps = count(min_steps), count(max_steps)
     run = f"  run           {every} post no"
-    if inp.resume is not None:
+    if continuing is None:
+        continuing = inp.resume is not None
+    # a loop variable cannot be redefined before it is exhausted: one per loop of a deck
+    chunk = "chunk" if label == "settle" else f"{label}_chunk"
+    done = "settled" if label == "settle" else f"{label}_settled"
+    mark = "PAMFLOW_SETTLED" if label == "settle" else f"PAMFLOW_{label.upper()}_SETTLED"
+    if continuing:
         left = f"{n_chunks}-floor(step/{every})"
         chunks = f"$(ternary({left}>0,{left},1))"
         run = f"  run           $({every}*(floor(step/{every})+1)) upto post no"
@@ -124,21 +139,21 @@ def _settle_loop(
         f"{min_steps} steps); fail after {max_steps} steps"
         + ("\nResumed: the chunks end at the same steps as before the interruption "
            "(multiples of\n" f"{every}); the calm count restarts from 0"
-           if inp.resume is not None else ""),
+           if inp.resume is not None and continuing else ""),
         "variable        calm equal 0",
-        "label           settle_loop",
-        f"variable        chunk loop {chunks}",
+        f"label           {label}_loop",
+        f"variable        {chunk} loop {chunks}",
         run,
         f'  if "${{ke_ring}} < {num(ke)}" then '
         '"variable calm equal $(v_calm+1)" else "variable calm equal 0"',
-        f'  if "${{calm}} >= {calm} && $(step) >= {min_steps}" then "jump SELF settled"',
-        "next            chunk",
-        "jump            SELF settle_loop",
+        f'  if "${{calm}} >= {calm} && $(step) >= {min_steps}" then "jump SELF {done}"',
+        f"next            {chunk}",
+        f"jump            SELF {label}_loop",
         f'print           "{FAIL_MARK} not settled after $(step) steps: KE per ring '
         f'${{ke_ring}} J > {num(ke)} J"',
         "quit            3",
-        "label           settled",
-        'print           "PAMFLOW_SETTLED step $(step) ke_ring ${ke_ring}"',
+        f"label           {done}",
+        f'print           "{mark} step $(step) ke_ring ${{ke_ring}}"',
     )
 
 
@@ -149,15 +164,29 @@ def _ke_variable(deck: Deck, n_rings: int) -> None:
     )
 
 
+def _soft_first(scene: Scene, inp: StageInputs, stage: str) -> bool:
+    """Whether this equilibrate deck starts on the soft floor (settle.soft_floor), i.e. it
+    is not a run resumed after the soft part."""
+    return (stage == "equilibrate" and scene.settle.soft_floor is not None
+            and not (inp.resume is not None and inp.resume.soft_floor_done))
+
+
+def _settle_timestep(scene: Scene, inp: StageInputs, stage: str) -> float:
+    soft = scene.settle.soft_floor
+    return soft.timestep if soft is not None and _soft_first(scene, inp, stage) else \
+        scene.timestep(stage)
+
+
 def _settle_dynamics(deck: Deck, scene: Scene, inp: StageInputs, stage: str) -> str | None:
     """A settle's forces and damped rigid-body motion of all rings (equilibrate and charge
     alike); returns the floor fix's name, None without a floor."""
     fx.gravity_block(deck, scene)
-    wall = fx.floor_block(deck, scene)
+    soft = scene.settle.soft_floor if _soft_first(scene, inp, stage) else None
+    wall = fx.floor_block(deck, scene, soft_epsilon=soft.wall_epsilon if soft else None)
     fx.rigid_block(deck, scene, scene.settle.damping,
                    masses=fx.type_masses(scene, inp.site_type, inp.site_mass))
     _ke_variable(deck, inp.n_rings)
-    fx.timestep_block(deck, scene.timestep(stage), resume=inp.resume is not None)
+    fx.timestep_block(deck, _settle_timestep(scene, inp, stage), resume=inp.resume is not None)
     return wall
 
 
@@ -166,8 +195,33 @@ def _settle_outputs(deck: Deck, scene: Scene, inp: StageInputs, stage: str,
     """A settle's series (ten rows per check), health checks and trajectory."""
     series, traj = _outputs(inp)
     fx.series_block(deck, scene.settle.check_every // 10 or 1, names, series)
-    fx.health_block(deck, scene, scene.settle.check_every // 10 or 1, scene.timestep(stage))
+    fx.health_block(deck, scene, scene.settle.check_every // 10 or 1,
+                    _settle_timestep(scene, inp, stage))
     fx.trajectory_block(deck, scene.settle.dump_every, traj)
+
+
+def _soft_floor_part(deck: Deck, scene: Scene, inp: StageInputs) -> None:
+    """settle.soft_floor: settle on the soft floor, keep that state (soft_floor.restart,
+    written then renamed, so a kill never leaves a torn one: a resumed run starts after it),
+    then restore the true floor, timestep and speed monitor for the rest of the settle."""
+    soft = scene.settle.soft_floor
+    assert soft is not None
+    s = scene.settle
+    _settle_loop(deck, scene, inp, s.min_steps, s.max_steps,
+                 f"Settle on the soft floor ({num(soft.wall_epsilon)} J, "
+                 f"dt {num(soft.timestep)} s)", label="soft")
+    deck.add(
+        "Keep the soft-floor rest state: a run resumed after this point starts from it",
+        f"write_restart   {SOFT_FLOOR_PARTIAL}",
+        f"shell           mv {SOFT_FLOOR_PARTIAL} {SOFT_FLOOR_RESTART}",
+    )
+    fx.floor_block(deck, scene)
+    dt = scene.timestep("equilibrate")
+    deck.add(
+        "Back to the true floor's timestep and its speed limit",
+        f"timestep        {num(dt)}",
+        fx.speed_halt(scene, s.check_every // 10 or 1, dt),
+    )
 
 
 def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
@@ -196,7 +250,12 @@ def equilibrate_deck(scene: Scene, inp: StageInputs) -> Deck:
     if wall:
         names.append(f"f_{wall}[1]")
     _settle_outputs(deck, scene, inp, "equilibrate", names)
-    _settle_loop(deck, scene, inp, scene.settle.min_steps, scene.settle.max_steps, "Settle")
+    soft = _soft_first(scene, inp, "equilibrate")
+    if soft:
+        _soft_floor_part(deck, scene, inp)
+    _settle_loop(deck, scene, inp, scene.settle.min_steps, scene.settle.max_steps,
+                 "Settle" + (" at the true floor" if scene.settle.soft_floor else ""),
+                 continuing=True if soft else None)
     fx.finish_block(deck)
     return deck
 

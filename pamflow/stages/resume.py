@@ -15,7 +15,10 @@ shear) and the actuation (its run continues up to its last step). A quasi-static
 compression resumes at its last relaxed increment: after each one the deck writes that state
 to `qs.<leg>.<k>.restart` (written under a temporary name, then renamed, so a kill never
 leaves a torn one), and the resumed deck continues its increment loops after it; a kill
-costs at most the increment that was running.
+costs at most the increment that was running. A settle on a soft floor first
+(`settle.soft_floor`) keeps its soft-floor rest state in `soft_floor.restart` (also written,
+then renamed); once that exists, only checkpoints written after it belong to the second part,
+and a resumed run continues that part from the newest of them (or from the soft-floor state).
 """
 
 from __future__ import annotations
@@ -41,6 +44,8 @@ RESUMABLE = ("equilibrate", "charge", "compression", "shear", "actuation")
 UNMEASURED = ("equilibrate", "charge", "actuation")
 QS_LEGS = ("load", "unload")  # the legs of a quasi-static compression, in order
 QS_RESTART = re.compile(r"qs\.(load|unload)\.(\d+)\.restart")  # a relaxed increment's end
+SOFT_FLOOR_RESTART = "soft_floor.restart"  # a settle's state at the end of its soft floor
+SOFT_FLOOR_PARTIAL = "soft_floor.partial.restart"  # ... while being written
 
 
 @dataclass(frozen=True)
@@ -51,6 +56,7 @@ class ResumeFrom:
     checkpoint: str
     measured: dict
     increment: tuple[str, int] | None = None
+    soft_floor_done: bool = False  # a settle past its soft floor (settle.soft_floor)
 
 
 def qs_restart_name(leg: str, k: int | str) -> str:
@@ -88,27 +94,45 @@ def resume_point(out: Path, stage: str, fp: str,
     except (OSError, ValueError, KeyError):
         return None
     increment = last_relaxed_increment(out) if quasistatic else None
+    soft_done = (out / SOFT_FLOOR_RESTART).exists()
     if quasistatic:
         ckpt = qs_restart_name(*increment) if increment else None
+    elif soft_done:
+        ckpt = _after_soft_floor(out, [n for n in CHECKPOINTS if (out / n).exists()])
     else:
         ckpt = last_checkpoint(out)
     if saved != fp or ckpt is None or not (out / SERIES).exists():
         return None
-    return ResumeFrom(checkpoint=ckpt, measured=measured, increment=increment)
+    return ResumeFrom(checkpoint=ckpt, measured=measured, increment=increment,
+                      soft_floor_done=soft_done)
+
+
+def _after_soft_floor(out: Path, names: list[str]) -> str:
+    """The newest of `names` written after the soft-floor state, else that state itself."""
+    soft = (out / SOFT_FLOOR_RESTART).stat().st_mtime_ns
+    later = [n for n in names if (out / n).stat().st_mtime_ns > soft]
+    return max(later, key=lambda n: (out / n).stat().st_mtime_ns) if later \
+        else SOFT_FLOOR_RESTART
 
 
 def older_checkpoint(out: Path, tried: str) -> str | None:
     """The other checkpoint, if the newer one cannot be read (killed while writing it); a
-    relaxed-increment restart has no other (it is renamed into place only once written)."""
+    relaxed-increment or soft-floor restart has no other (each is renamed into place only
+    once written). Past a soft floor, the other is the soft-floor state if the other
+    checkpoint is from before it."""
     if tried not in CHECKPOINTS:
         return None
     other = [n for n in CHECKPOINTS if n != tried and (out / n).exists()]
+    if (out / SOFT_FLOOR_RESTART).exists():
+        return _after_soft_floor(out, other)
     return other[0] if other else None
 
 
 def _leftover_restarts(out: Path) -> list[Path]:
-    """Restart files of an attempt that are no result: checkpoints, relaxed increments."""
-    return [out / n for n in CHECKPOINTS] + sorted(out.glob("qs.*.restart"))
+    """Restart files of an attempt that are no result: checkpoints, relaxed increments, a
+    soft-floor state."""
+    return [out / n for n in (*CHECKPOINTS, SOFT_FLOOR_RESTART, SOFT_FLOOR_PARTIAL)] + \
+        sorted(out.glob("qs.*.restart"))
 
 
 def start_fresh(out: Path, fp: str) -> None:

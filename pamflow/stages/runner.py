@@ -10,6 +10,7 @@ import json
 import logging
 import os
 import platform
+import re
 import time
 from dataclasses import replace
 from pathlib import Path
@@ -22,7 +23,7 @@ from pamflow.errors import FailureKind, StageError
 from pamflow.geometry.torus import centreline_radius
 from pamflow.lammps.data_file import read_data_atoms
 from pamflow.lammps.deck import Deck
-from pamflow.lammps.effects import WALL_TABLE, eq1_hint
+from pamflow.lammps.effects import SOFT_WALL_TABLE, WALL_TABLE, eq1_hint
 from pamflow.lammps.run import RunResult, lammps_version, run_deck, tripped
 from pamflow.lammps.sites import SITES_DATA, site_mass, site_type, write_sites_data
 from pamflow.lammps.tables import write_wall_table
@@ -91,10 +92,14 @@ def build_inputs(scene: Scene, stage: str, files: StagePaths) -> StageInputs:
 
 
 def write_stage_files(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs) -> None:
-    """The files a stage deck reads besides its restart: the wall table, and in the charge
-    stage of a `sites` scene the sites posed from the previous stage's final state."""
+    """The files a stage deck reads besides its restart: the wall table (and the soft
+    floor's, settle.soft_floor), and in the charge stage of a `sites` scene the sites posed
+    from the previous stage's final state."""
     c = scene.contact
     write_wall_table(files.out / WALL_TABLE, c.law, c.wall_epsilon, c.wall_sigma)
+    soft = scene.settle.soft_floor if scene.settle is not None else None
+    if stage == "equilibrate" and soft is not None:
+        write_wall_table(files.out / SOFT_WALL_TABLE, c.law, soft.wall_epsilon, c.wall_sigma)
     if inputs.sites_file:
         assert files.state is not None
         write_sites_data(files.out / inputs.sites_file, scene, files.data, files.state,
@@ -376,7 +381,11 @@ def _run_info(scene: Scene, stage: str, inputs: StageInputs, out: Path, series: 
         info["ke_threshold_J"] = scene.charging.ke_per_ring if own else scene.settle.ke_per_ring
         # the settle loop's own verdict (its KE check is instantaneous; the series row is
         # the mean over the last output interval and may sit above the threshold)
-        info["settled"] = "PAMFLOW_SETTLED" in _log_text(out)
+        text = _log_text(out)
+        info["settled"] = "PAMFLOW_SETTLED" in text
+        soft = re.search(r"PAMFLOW_SOFT_SETTLED step (\d+)", text)
+        if soft:  # settle.soft_floor: the step its soft-floor part ended
+            info["soft_floor_steps"] = int(soft.group(1))
         info["height_m"] = float(series["zmax_m"].iloc[-1] - series["zmin_m"].iloc[-1])
         info["initial_height_m"] = float(series["zmax_m"].iloc[0] - series["zmin_m"].iloc[0])
     if (out / "protocol.json").exists():

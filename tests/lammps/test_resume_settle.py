@@ -4,7 +4,8 @@ must not add the sites again, the checkpoint holds them).
 
 The same stage runs twice from the same state: straight through, and in a child process
 killed (the runner and its LAMMPS, like a lost node) once the second checkpoint exists, then
-run again in the same folder. The resumed run starts at a checkpoint, not at step 0, and its
+run again in the same folder. A settle on a soft floor first (settle.soft_floor) is killed in
+each of its two parts. The resumed run starts at a checkpoint, not at step 0, and its
 chunks end at the same steps as the straight run's; its calm-check counter restarts from 0,
 and it may end a few checks earlier or later.
 
@@ -60,7 +61,29 @@ CHANGES = {"protocols.shear": None,
 CHARGED = CHANGES | {"effects.charge": {"model": "sites", "amount": "2 nC", "per": "ring"},
                      "charging": {"steps": 100000, "max_steps": 400000},
                      "health.checkpoint_every": 20000}
-CASES = {"equilibrate": CHANGES, "charge": CHARGED}
+# settle.soft_floor: the first part on a 0.1 J floor at 15 us, then the true 1 J floor at 5 us;
+# 20 calm checks make the second part >= 2e4 steps, with checkpoints every 5000 in it
+SOFT = CHANGES | {"settle.soft_floor": {"wall_epsilon": "0.1 J", "timestep": "15 us"},
+                  "settle.calm_checks": 20, "health.checkpoint_every": 5000}
+CASES = {"equilibrate": CHANGES, "charge": CHARGED, "soft_floor_first_part": SOFT,
+         "soft_floor_second_part": SOFT}
+STAGE = {"soft_floor_first_part": "equilibrate", "soft_floor_second_part": "equilibrate"}
+
+
+def _newer(a: Path, b: Path) -> bool:
+    return a.exists() and b.exists() and a.stat().st_mtime_ns > b.stat().st_mtime_ns
+
+
+def killable(case: str, out: Path) -> bool:
+    """When to kill: both checkpoints exist (at least one of them is whole); a soft-floor
+    settle in its first part before the soft-floor state is kept, in its second part once a
+    checkpoint newer than that state exists."""
+    soft = out / "soft_floor.restart"
+    if case == "soft_floor_first_part":
+        return (out / "checkpoint.b.restart").exists() and not soft.exists()
+    if case == "soft_floor_second_part":
+        return any(_newer(out / f"checkpoint.{k}.restart", soft) for k in "ab")
+    return (out / "checkpoint.b.restart").exists()
 CHILD = """
 import sys
 sys.path.insert(0, {repo!r})
@@ -72,14 +95,15 @@ run_stage(scene, {stage!r}, {results!r})
 """
 
 
-def kill_and_resume(tmp_path_factory, stage: str, changes: dict):
-    """Run `stage` straight, and killed once both checkpoints exist then run again."""
+def kill_and_resume(tmp_path_factory, case: str, changes: dict):
+    """Run the case's stage straight, and killed (`killable`) then run again."""
+    stage = STAGE.get(case, case)
     scene = load_scenes(make_config(**changes))["tiny"]
-    straight = tmp_path_factory.mktemp(f"straight_{stage}")
+    straight = tmp_path_factory.mktemp(f"straight_{case}")
     build_lattice_files(scene, straight / "tiny" / "lattice")
     for before in scene.stages[:scene.stages.index(stage)]:
         run_stage(scene, before, straight)
-    killed = tmp_path_factory.mktemp(f"killed_{stage}")
+    killed = tmp_path_factory.mktemp(f"killed_{case}")
     shutil.copytree(straight / "tiny", killed / "tiny")
 
     out = killed / "tiny" / stage
@@ -87,11 +111,11 @@ def kill_and_resume(tmp_path_factory, stage: str, changes: dict):
     child = subprocess.Popen([sys.executable, "-c", code], start_new_session=True,
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 300
-    # kill on what the run wrote: both checkpoints exist (at least one of them is whole)
-    while not (out / "checkpoint.b.restart").exists() and time.time() < deadline:
+    # kill on what the run wrote
+    while not killable(case, out) and time.time() < deadline:
         if child.poll() is not None:
             break
-        time.sleep(0.02)
+        time.sleep(0.005)
     if child.poll() is None:
         os.killpg(child.pid, signal.SIGKILL)
     child.wait()
@@ -99,7 +123,7 @@ def kill_and_resume(tmp_path_factory, stage: str, changes: dict):
 
     info_straight = run_stage(scene, stage, straight)
     info_resumed = run_stage(scene, stage, killed)
-    return scene, stage, straight, killed, info_straight, info_resumed
+    return scene, case, straight, killed, info_straight, info_resumed
 
 
 @pytest.fixture(scope="module", params=list(CASES))
@@ -108,10 +132,11 @@ def twin(request, tmp_path_factory):
 
 
 def test_the_killed_stage_resumes_from_a_checkpoint(twin):
-    scene, stage, _, killed, straight, resumed = twin
+    scene, case, _, killed, straight, resumed = twin
+    stage = STAGE.get(case, case)
     assert straight["resumed_from_step"] is None
     start = resumed["resumed_from_step"]
-    every_ckpt = CASES[stage]["health.checkpoint_every"]
+    every_ckpt = CASES[case]["health.checkpoint_every"]
     assert start is not None and start > 0 and start % every_ckpt == 0
     assert resumed["steps_recomputed"] == resumed["steps"] - start
     out = killed / "tiny" / stage
@@ -128,7 +153,8 @@ def test_the_killed_stage_resumes_from_a_checkpoint(twin):
 
 
 def test_the_resumed_stage_reaches_the_same_rest_state(twin):
-    scene, stage, straight_dir, killed_dir, straight, resumed = twin
+    scene, case, straight_dir, killed_dir, straight, resumed = twin
+    stage = STAGE.get(case, case)
     assert straight["settled"] and resumed["settled"]
     thr = scene.settle.ke_per_ring
     assert straight["final_ke_per_ring_J"] < thr and resumed["final_ke_per_ring_J"] < thr
@@ -139,3 +165,20 @@ def test_the_resumed_stage_reaches_the_same_rest_state(twin):
     assert (a[0] == b[0]).all()  # the same atoms: no sites added twice
     shift = np.abs(a[3] - b[3]).max()
     assert shift < 0.01 * scene.contact.sigma, f"largest shift {shift:.3g} m"
+
+
+def test_a_soft_floor_settle_resumes_in_the_part_it_was_killed_in(twin):
+    """Killed before the soft-floor state was kept, the run resumes on the soft floor and
+    still goes through both parts; killed after, it resumes past the soft-floor end."""
+    scene, case, straight_dir, _, straight, resumed = twin
+    if not case.startswith("soft_floor"):
+        pytest.skip("not a soft-floor settle")
+    soft_end = straight["soft_floor_steps"]
+    assert 0 < soft_end < straight["steps"]
+    if case == "soft_floor_first_part":
+        assert resumed["resumed_from_step"] < soft_end
+        assert resumed["soft_floor_steps"] == pytest.approx(soft_end, rel=0.02)
+    else:
+        assert resumed["resumed_from_step"] > soft_end
+    deck = (straight_dir / "tiny" / "equilibrate" / "deck.lmp").read_text()
+    assert "walls.soft.table" in deck and "timestep        1.5e-05" in deck

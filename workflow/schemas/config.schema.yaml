@@ -155,6 +155,20 @@ $defs:
           below 1/2 m (f g TDAMP)^2, the KE of a ring that Langevin drag holds at the drift
           speed f g TDAMP. Means the same at every settle damping, unlike ke_per_ring
           (needs gravity)
+      soft_floor:
+        type: object
+        additionalProperties: false
+        required: [wall_epsilon, timestep]
+        description: >
+          settle first on a floor wall softened to wall_epsilon (below
+          effects.contact.wall_epsilon), at a timestep only the soft floor allows, until the
+          rest threshold holds; then finish at the true floor and settle timestep from that
+          state. The floor is the stiffest contact, so it caps the settle timestep; the rest
+          state is the same within the settle tolerance (README, "Rest state"), so this is a
+          numerical knob (equilibrate stage only)
+        properties:
+          wall_epsilon: {$ref: "#/$defs/quantity", description: the soft floor's epsilon}
+          timestep: {$ref: "#/$defs/quantity", description: timestep on the soft floor}
       check_every: {type: integer, minimum: 1, default: 1000}
       calm_checks: {type: integer, minimum: 1, default: 3, description: consecutive checks below threshold}
       min_steps: {type: integer, minimum: 0, default: 5000}
