@@ -66,8 +66,11 @@ scenes:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 10 us}
+    # soft_floor: the first part of the settle on a 0.1 J floor at 15 us, 3x fewer steps to
+    # the same rest state (README "Rest state": benchmarks/settle_continuation.py)
     settle: {timestep: 5 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
-             check_every: 10000, max_steps: 20000000, dump_every: 1000000}
+             check_every: 10000, max_steps: 20000000, dump_every: 1000000,
+             soft_floor: {wall_epsilon: 0.1 J, timestep: 15 us}}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
@@ -81,8 +84,11 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
+    # soft_floor: the first part of the settle on a 0.1 J floor at 15 us, 3x fewer steps to
+    # the same rest state (README "Rest state": benchmarks/settle_continuation.py)
     settle: {timestep: 5 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
-             check_every: 10000, max_steps: 20000000, dump_every: 1000000}
+             check_every: 10000, max_steps: 20000000, dump_every: 1000000,
+             soft_floor: {wall_epsilon: 0.1 J, timestep: 15 us}}
     # the charged relax (a push of ~48 ring weights per neighbour: G in README "d/R x charge
     # map") may rearrange the sample; allow it 10 s simulated (2e6 steps of 5 us)
     charging: {max_steps: 2000000}
