@@ -110,8 +110,11 @@ scenes:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 10 us}
+    # soft_floor: the first part of the settle on a 0.03 J floor at 15 us, 6x fewer steps to
+    # the same rest state (README "Rest state": benchmarks/settle_continuation.py)
     settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
-             check_every: 25000, max_steps: 50000000, dump_every: 1000000}
+             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
+             soft_floor: {wall_epsilon: 0.03 J, timestep: 15 us}}
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
@@ -132,7 +135,8 @@ scenes:
       charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
     settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
-             check_every: 25000, max_steps: 50000000, dump_every: 1000000}
+             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
+             soft_floor: {wall_epsilon: 0.03 J, timestep: 15 us}}
     charging: {max_steps: 5000000}  # up to 10 s simulated at the settle's 2 us
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
