@@ -66,8 +66,9 @@ scenes:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 10 us}
-    # soft_floor: the first part of the settle on a 0.1 J floor at 15 us, 3x fewer steps to
-    # the same rest state (README "Rest state": benchmarks/settle_continuation.py)
+    # soft_floor: the first part of the settle on a 0.1 J floor at 15 us: on the J4 cell 2.9x
+    # fewer steps to the 0.2 % rest state (README "Rest state"); on this cube 2.3x fewer steps,
+    # but a compression 27 % softer than after the straight settle (README, Fig. 3 J4 and T6)
     settle: {timestep: 5 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
              check_every: 10000, max_steps: 20000000, dump_every: 1000000,
              soft_floor: {wall_epsilon: 0.1 J, timestep: 15 us}}
@@ -84,8 +85,9 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
-    # soft_floor: the first part of the settle on a 0.1 J floor at 15 us, 3x fewer steps to
-    # the same rest state (README "Rest state": benchmarks/settle_continuation.py)
+    # soft_floor: the first part of the settle on a 0.1 J floor at 15 us: on the J4 cell 2.9x
+    # fewer steps to the 0.2 % rest state (README "Rest state"); on this cube 2.3x fewer steps,
+    # but a compression 27 % softer than after the straight settle (README, Fig. 3 J4 and T6)
     settle: {timestep: 5 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
              check_every: 10000, max_steps: 20000000, dump_every: 1000000,
              soft_floor: {wall_epsilon: 0.1 J, timestep: 15 us}}
@@ -110,8 +112,9 @@ scenes:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
     dynamics: {timestep: 1 us, damping: 10 us}
-    # soft_floor: the first part of the settle on a 0.03 J floor at 15 us, 6x fewer steps to
-    # the same rest state (README "Rest state": benchmarks/settle_continuation.py)
+    # soft_floor: the first part of the settle on a 0.03 J floor at 15 us: on the T6 layer 6.4x
+    # fewer steps to the 0.2 % rest state (README "Rest state"); this sample settles in
+    # 1.75e6 steps, where the straight settle had not settled after 5.1e6
     settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
              check_every: 25000, max_steps: 50000000, dump_every: 1000000,
              soft_floor: {wall_epsilon: 0.03 J, timestep: 15 us}}
