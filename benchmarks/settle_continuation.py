@@ -34,6 +34,8 @@ import pandas as pd
 
 from pamflow.analysis.curves import fit_modulus, hysteresis, peak_stress, stress_strain
 from pamflow.config import load_yaml, scene_from_config, validate
+from pamflow.geometry.poses import ring_poses
+from pamflow.lammps.data_file import surface_point_positions
 from pamflow.lattice_files import build_lattice_files
 from pamflow.scene import Scene
 from pamflow.settings import apply_settings
@@ -51,18 +53,12 @@ def scene(config: dict[str, Any], name: str, new: str, settings: dict[str, Any])
     return scene_from_config(new, full["scenes"][new])
 
 
-def centres(data: Path, n_rings: int) -> np.ndarray:
-    """Ring centres (mean of each ring's points) from a LAMMPS data file's Atoms section."""
-    lines = data.read_text().splitlines()
-    start = next(i for i, s in enumerate(lines) if s.startswith("Atoms"))
-    rows = []
-    for s in lines[start + 2:]:
-        if not s.strip():
-            break
-        f = s.split()
-        rows.append((int(f[0]), int(f[1]), float(f[4]), float(f[5]), float(f[6])))
-    a = np.array(sorted(rows))
-    return np.array([a[a[:, 1] == m, 2:5].mean(axis=0) for m in range(1, n_rings + 1)])
+def centres(res: Path, sc: Scene) -> np.ndarray:
+    """Ring centres of a settled state (the package's own pose fit)."""
+    n = sc.lattice.points
+    xyz = surface_point_positions(res / sc.name / "equilibrate" / "final.data",
+                                  res / sc.name / "lattice", n)
+    return ring_poses(xyz, n)[0]
 
 
 def stage(sc: Scene, name: str, res: Path) -> dict:
@@ -113,10 +109,9 @@ def main() -> None:
             build_lattice_files(sc, res / sc.name / "lattice")
             rows[name] = settle_row(stage(sc, "equilibrate", res))
             print(f"{name} settle:", rows[name], flush=True)
-        n = sum(1 for _ in open(work / "reference" / "true" / "lattice" / "rings.csv")) - 1
-        c_ref = centres(work / "reference" / "true" / "equilibrate" / "final.data", n)
-        for name, (_, res) in runs.items():
-            c = centres(res / "true" / "equilibrate" / "final.data", n)
+        c_ref = centres(work / "reference", true)
+        for name, (sc, res) in runs.items():
+            c = centres(res, sc)
             rows[name]["centre_rms_vs_reference_m"] = float(
                 np.sqrt(((c_ref - c) ** 2).sum(axis=1).mean()))
         for name, (sc, res) in runs.items():
