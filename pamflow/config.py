@@ -407,18 +407,12 @@ def _check_soft_floor(scene: Scene, p: str) -> None:
         raise ConfigError(f"{fp}.wall_epsilon", f"{soft.wall_epsilon:.3g} J is not softer than "
                           "the floor (effects.contact.wall_epsilon "
                           f"{scene.contact.wall_epsilon:.3g} J)")
-    dt, damping = soft.timestep, scene.settle.damping
-    if damping < MIN_DAMPING_OVER_TIMESTEP * dt * (1 - 1e-9):
-        raise ConfigError(f"{fp}.timestep", f"{dt:.3g} s is more than 1/"
-                          f"{MIN_DAMPING_OVER_TIMESTEP:g} of the settle damping {damping:.3g} s: "
-                          "the Langevin term is unstable there")
     soft_scene = replace(scene, contact=replace(scene.contact, wall_epsilon=soft.wall_epsilon))
-    for what, w in contact_omega(soft_scene).items():
-        if w * dt >= VERLET_LIMIT:
-            raise ConfigError(
-                f"{fp}.timestep", f"{dt:.3g} s is past the stability limit of the "
-                f"{'soft floor' if what == 'wall' else 'ring contact'}: omega*dt = {w * dt:.2f} "
-                f">= {VERLET_LIMIT:g}; use dt < {VERLET_LIMIT / w:.3g} s")
+    _check_stable(soft.timestep, scene.settle.damping, contact_omega(soft_scene),
+                  what="soft-floor settle", mass=scene.lattice.mass,
+                  dt_key=f"{fp}.timestep", damping_key=f"{fp}.timestep",
+                  softer={"wall": f"soft floor ({fp}.wall_epsilon)",
+                          "ring": "contact (effects.contact.epsilon)"})
 
 
 def _protocol(proto: str, spec: Mapping[str, Any], pp: str, charged: bool) -> Protocol:
@@ -503,36 +497,42 @@ def _timestep_key(scene: Scene, stage: str, p: str) -> str:
     return f"{p}.dynamics.timestep"
 
 
+def _check_stable(dt: float, damping: float, omega: Mapping[str, float], *, what: str,
+                  mass: float, dt_key: str, damping_key: str, softer: Mapping[str, str]) -> None:
+    """A timestep must keep the Langevin term (damping >= 5 dt) and velocity Verlet on every
+    contact in `omega` (omega*dt < 2) stable; `softer` names, per contact, what to soften."""
+    if damping < MIN_DAMPING_OVER_TIMESTEP * dt * (1 - 1e-9):
+        raise ConfigError(
+            damping_key,
+            f"damping time {damping:.3g} s is less than {MIN_DAMPING_OVER_TIMESTEP:g} x the "
+            f"{what} timestep {dt:.3g} s: the Langevin term is unstable there")
+    for contact, w in omega.items():
+        if w * dt >= VERLET_LIMIT:
+            raise ConfigError(
+                dt_key,
+                f"the {what} timestep {dt:.3g} s is past the stability limit of the "
+                f"{contact} contact: a {mass:.3g} kg ring on it oscillates at "
+                f"omega = {w:.3g} rad/s and omega*dt = {w * dt:.2f} >= {VERLET_LIMIT:g}; "
+                f"use dt < {VERLET_LIMIT / w:.3g} s or a softer {softer[contact]}")
+
+
 def _check_timesteps(scene: Scene, p: str) -> None:
     omega = contact_omega(scene)
+    softer = {"wall": "wall (effects.contact.wall_epsilon)",
+              "ring": "contact (effects.contact.epsilon)"}
     for stage in scene.stages:
-        dt = scene.timestep(stage)
-        damping = scene.damping(stage)
-        if damping < MIN_DAMPING_OVER_TIMESTEP * dt:
-            own = stage not in PREPARATION_STAGES and \
-                getattr(scene.protocols[stage], "damping", None) is not None
-            key = (f"{p}.settle.damping" if stage in PREPARATION_STAGES else
-                   f"{p}.protocols.actuation.damping" if stage == "actuation" and own else
-                   f"{p}.protocols.compression.quasistatic.damping" if stage == "compression"
-                   and own else f"{p}.dynamics.damping")
-            raise ConfigError(
-                key,
-                f"damping time {damping:.3g} s is less than {MIN_DAMPING_OVER_TIMESTEP:g} x the "
-                f"{stage} timestep {dt:.3g} s: the Langevin term is unstable there",
-            )
+        own = stage not in PREPARATION_STAGES and \
+            getattr(scene.protocols[stage], "damping", None) is not None
+        damping_key = (f"{p}.settle.damping" if stage in PREPARATION_STAGES else
+                       f"{p}.protocols.actuation.damping" if stage == "actuation" and own else
+                       f"{p}.protocols.compression.quasistatic.damping" if stage == "compression"
+                       and own else f"{p}.dynamics.damping")
         walls = scene.gravity is not None or stage == "compression"
-        for what, w in omega.items():
-            if what == "wall" and not walls:
-                continue
-            if w * dt >= VERLET_LIMIT:
-                raise ConfigError(
-                    _timestep_key(scene, stage, p),
-                    f"the {stage} timestep {dt:.3g} s is past the stability limit of the "
-                    f"{what} contact: a {scene.lattice.mass:.3g} kg ring on it oscillates at "
-                    f"omega = {w:.3g} rad/s and omega*dt = {w * dt:.2f} >= {VERLET_LIMIT:g}; "
-                    f"use dt < {VERLET_LIMIT / w:.3g} s or a softer "
-                    + ("wall (effects.contact.wall_epsilon)" if what == "wall"
-                       else "contact (effects.contact.epsilon)"))
+        _check_stable(scene.timestep(stage), scene.damping(stage),
+                      {k: w for k, w in omega.items() if k != "wall" or walls},
+                      what=stage, mass=scene.lattice.mass,
+                      dt_key=_timestep_key(scene, stage, p), damping_key=damping_key,
+                      softer=softer)
 
 
 def load_scenes(config: Mapping[str, Any]) -> dict[str, Scene]:

@@ -34,7 +34,7 @@ def test_a_soft_floor_is_parsed_in_si():
      "settle.soft_floor.timestep", "Langevin term is unstable"),
     ({"settle.soft_floor": {**SOFT, "timestep": "19 us", "wall_epsilon": "0.9 J"},
       "settle.damping": "1 ms"},  # omega dt = 2.5 on a 0.9 J floor at 19 us
-     "settle.soft_floor.timestep", "stability limit of the soft floor"),
+     "settle.soft_floor.timestep", "stability limit of the wall contact"),
     ({"settle.soft_floor": SOFT, "effects.gravity": None},
      "settle.soft_floor", "no floor to soften"),
     ({"settle.soft_floor": {"wall_epsilon": "0.1 J"}}, "settle.soft_floor", "timestep"),
