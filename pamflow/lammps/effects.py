@@ -177,17 +177,12 @@ def floor_block(deck: Deck, scene: Scene, top_variable: str | None = None,
     c = scene.contact
     table, eps = (WALL_TABLE, c.wall_epsilon) if soft_epsilon is None else \
         (SOFT_WALL_TABLE, soft_epsilon)
-    faces = []
-    if scene.gravity is not None or top_variable is not None:
-        faces.append(f"zlo 0.0 {table} WALL {num(c.wall_sigma)}")
+    faces = [f"zlo 0.0 {table} WALL {num(c.wall_sigma)}"]
     if top_variable is not None:
         faces.append(f"zhi v_{top_variable} {table} WALL {num(c.wall_sigma)}")
-    comment = (
-        f"Walls: law {c.law}, eps = {num(eps)} J, sigma = {num(c.wall_sigma)} m, "
-        f"tabulated in {table}"
-    )
-    if soft_epsilon is not None:
-        comment = "Soft floor (settle.soft_floor): " + comment[len("Walls: "):]
+    title = "Walls" if soft_epsilon is None else "Soft floor (settle.soft_floor)"
+    comment = (f"{title}: law {c.law}, eps = {num(eps)} J, sigma = {num(c.wall_sigma)} m, "
+               f"tabulated in {table}")
     if top_variable is not None:
         comment += "\nbottom wall fixed at z = 0 (the floor), top wall driven by v_" + top_variable
     deck.add(comment, f"fix             walls points wall/table linear {WALL_TABLE_POINTS} "
