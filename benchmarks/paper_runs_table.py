@@ -10,8 +10,15 @@ loading states up to 2 % are the same in the whole cycle. Writes a CSV and
 prints a markdown table beside the paper's value (pamflow/data/paper_values.yaml via the
 scene's `paper` figure). Nothing is asserted; n = 1 per row.
 
+With --ensemble, the finished runs are also grouped by scene (its replicas) into
+pamflow.analysis.ensemble.summary_table (n, mean, std, bootstrap CI of the mean: the same
+statistics as the workflow's results/tables/summary.csv), written there and printed beside a
+Student-t interval of the mean: at 3 replicas the bootstrap interval covers the mean only
+~78 % of the time (that module's docstring), the t interval is the textbook one for a normal
+sample.
+
     python benchmarks/paper_runs_table.py --config config/paper.yaml \
-        fig3_J4_r1 fig3_J4_qs_r1 [--out docs/tables/paper_runs.csv]
+        fig3_J4_r1 fig3_J4_qs_r1 [--out docs/tables/paper_runs.csv] [--ensemble summary.csv]
 """
 
 from __future__ import annotations
@@ -20,9 +27,12 @@ import argparse
 import json
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
+from scipy import stats
 
 from pamflow.analysis.curves import _relaxed_rows, fit_modulus
+from pamflow.analysis.ensemble import summary_table
 from pamflow.config import load_config_file
 from pamflow.layout import stage_dir
 from pamflow.stages.series import read_series
@@ -73,6 +83,7 @@ def main() -> None:
     ap.add_argument("--config", default="config/paper.yaml")
     ap.add_argument("--results", default="results")
     ap.add_argument("--out", help="write the table as CSV here")
+    ap.add_argument("--ensemble", help="write the per-scene replica statistics as CSV here")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
     scenes = load_config_file(Path(args.config))
@@ -109,6 +120,40 @@ def main() -> None:
               f"{r['paper_modulus_MPa']:g} | "
               f"{r['compression_steps']:.3g}, {r['compression_wall_s'] / 60:.0f} min |"
               .replace("nan", "—"))
+    if args.ensemble:
+        write_ensemble(table, args.ensemble)
+
+
+def t_interval(values: np.ndarray, confidence: float = 0.95) -> tuple[float, float]:
+    """Student-t interval of the mean of `values` (NaN below 2 values)."""
+    if len(values) < 2:
+        return float("nan"), float("nan")
+    low, high = stats.t.interval(confidence, len(values) - 1, loc=values.mean(),
+                                 scale=stats.sem(values))
+    return float(low), float(high)
+
+
+def write_ensemble(table: pd.DataFrame, out: str) -> None:
+    """Replica statistics of every scene with finished runs (partial quasi-static rows are
+    left out), as CSV, and a markdown table of the modulus and peak stress."""
+    done = table[table["scene"].notna()] if "scene" in table else table.iloc[0:0]
+    summary = summary_table(done)
+    for q in ("modulus_MPa", "peak_stress_MPa"):
+        bounds = [t_interval(done.loc[done["scene"] == scene, q].to_numpy(dtype=float))
+                  for scene in summary["scene"]]
+        summary[f"{q}_t_low"] = [b[0] for b in bounds]
+        summary[f"{q}_t_high"] = [b[1] for b in bounds]
+    summary.to_csv(out, index=False)
+    print("\n| scene | n | modulus mean ± std (MPa) | 95 % CI bootstrap | 95 % CI t | "
+          "peak mean ± std (MPa) | 95 % CI bootstrap | 95 % CI t |")
+    print("|---|---|---|---|---|---|---|---|")
+    for _, r in summary.iterrows():
+        cells = [f"`{r['scene']}`", f"{r['n']}"]
+        for q in ("modulus_MPa", "peak_stress_MPa"):
+            cells += [f"{r[q + '_mean']:.3g} ± {r[q + '_std']:.2g}",
+                      f"{r[q + '_ci_low']:.3g}–{r[q + '_ci_high']:.3g}",
+                      f"{r[q + '_t_low']:.3g}–{r[q + '_t_high']:.3g}"]
+        print(("| " + " | ".join(cells) + " |").replace("nan–nan", "—").replace("nan", "—"))
 
 
 if __name__ == "__main__":
