@@ -10,6 +10,7 @@ survives Snakemake removing the failed job's outputs.
 from __future__ import annotations
 
 import json
+from collections.abc import Iterable
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +20,7 @@ from pamflow.geometry.linking import linking_matrix_check
 from pamflow.geometry.poses import edges_from_rings_csv, ring_poses
 from pamflow.geometry.torus import centreline_radius
 from pamflow.lammps.data_file import surface_point_positions
+from pamflow.lammps.restart_file import restart_timestep
 from pamflow.scene import Scene
 
 HEALTH_FILE = "health.json"
@@ -33,12 +35,24 @@ def limits(scene: Scene, dt: float) -> dict:
             "checkpoint_every": h.checkpoint_every}
 
 
+def newest_restart(out: Path, names: Iterable[str], newer_than: Path | None = None
+                   ) -> str | None:
+    """The latest of the restart files `names` in a stage folder (only those later than
+    `newer_than`, if given), or None. Later is the larger timestep stored in the file, then
+    the later modification time: a restored folder may give every file the same time, and a
+    file whose header cannot be read counts as before any readable one."""
+    def order(path: Path) -> tuple[int, int]:
+        step = restart_timestep(path)
+        return (-1 if step is None else step, path.stat().st_mtime_ns)
+
+    floor = order(newer_than) if newer_than is not None else (-1, -1)
+    later = [(key, n) for n in names if (out / n).exists() and (key := order(out / n)) > floor]
+    return max(later)[1] if later else None
+
+
 def last_checkpoint(out: Path) -> str | None:
     """The newer of the two alternating checkpoints in a stage folder, or None."""
-    present = [out / name for name in CHECKPOINTS if (out / name).exists()]
-    if not present:
-        return None
-    return max(present, key=lambda p: p.stat().st_mtime_ns).name
+    return newest_restart(out, CHECKPOINTS)
 
 
 def final_catenation(scene: Scene, lattice_dir: Path, state: Path) -> dict:

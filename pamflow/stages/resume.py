@@ -5,7 +5,9 @@ While a protocol stage runs, LAMMPS writes two alternating checkpoints
 renamed to `traj.dcd` only when the stage completes). None of these is a Snakemake output, so
 they survive Snakemake removing a killed job's outputs. On the next run of the same stage
 with the same deck and the same starting restart (`checkpoint.json` holds their hashes) the
-runner continues from the newer checkpoint: the resumed deck reads it, keeps the protocol's
+runner continues from the newer checkpoint (the later step stored in the file,
+`pamflow.lammps.restart_file`, so a restored folder with equal file times still resumes from
+the last one): the resumed deck reads it, keeps the protocol's
 frozen start values (`protocol.json`), writes `series.resume.txt` / `traj.resume.dcd`, and
 these are spliced onto the first part at the resume step.
 
@@ -32,7 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pamflow.stages.health import CHECKPOINTS, last_checkpoint
+from pamflow.stages.health import CHECKPOINTS, last_checkpoint, newest_restart
 
 FINGERPRINT = "checkpoint.json"
 PART_TRAJ = "traj.part.dcd"
@@ -109,10 +111,7 @@ def resume_point(out: Path, stage: str, fp: str,
 
 def _after_soft_floor(out: Path, names: list[str]) -> str:
     """The newest of `names` written after the soft-floor state, else that state itself."""
-    soft = (out / SOFT_FLOOR_RESTART).stat().st_mtime_ns
-    later = [n for n in names if (out / n).stat().st_mtime_ns > soft]
-    return max(later, key=lambda n: (out / n).stat().st_mtime_ns) if later \
-        else SOFT_FLOOR_RESTART
+    return newest_restart(out, names, newer_than=out / SOFT_FLOOR_RESTART) or SOFT_FLOOR_RESTART
 
 
 def older_checkpoint(out: Path, tried: str) -> str | None:
