@@ -12,9 +12,9 @@
 # below 1 % of its weight: the paper's TDAMP 10 us state at 25x fewer steps (README "Rest
 # state"; 1 % keeps the modulus within 1 % of 0.2 %, docs/tables/settle_tolerance.csv).
 
-# Charge (Fig. 3): the paper's 1 nC on every point, carried by 12 (J4) / 18 (T6) sites per ring
+# Charge (Fig. 3): the paper's 1 nC on every point, carried by 10 (J4) / 18 (T6) sites per ring
 # (model sites): force and torque within 0.5 % of every point charged, and the all-pairs
-# Coulomb sum over 1.9e6 site pairs instead of 1.3e8 point pairs (README "Charge models"). The
+# Coulomb sum over 1.3e6 (J4) site pairs instead of 1.3e8 point pairs (README "Charge models"). The
 # timestep stays the paper's 1 us: with Eq. 1 the `balanced` 2 us moves the peak stress by tens
 # of % (README "Timestep with Eq. 1"). One thread per LAMMPS job: scenes run side by side on
 # the 2 cores and reruns are bit-identical.
@@ -83,7 +83,10 @@ scenes:
     effects:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
-      charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm}
+      # 10 sites, not auto's 12: the fewest within 0.5 % of every point charged on this cube
+      # (force 0.053 %, torque 0.24 %), 0.69x the site pairs, so a compression step ~1.45x
+      # cheaper (README "Charge models": 30.4 against 44.3 ms per step side by side)
+      charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm, n_sites: 10}
     dynamics: {timestep: 1 us, damping: 10 us}
     # soft_floor: the first part of the settle on a 0.1 J floor at 15 us: on the J4 cell 2.9x
     # fewer steps to the 0.2 % rest state (README "Rest state"); on this cube 2.3x fewer steps,
