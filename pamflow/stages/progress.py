@@ -16,6 +16,10 @@ of the stage's series file (`fix ave/time ... file`, flushed every row) every
   max_steps. A settle has no reliable ETA: it ends when KE stays below the threshold, so
   the line gives an *estimate* from the recent log-rate of KE decrease, or none.
 
+ETAs count the steps left at the wall time per step of the last `RATE_WINDOW` seconds, not
+of the whole run: on a shared machine the step rate of one run changed tenfold within an hour
+(a paper settle, 19 Dec), and a whole-run mean then keeps the slow part in every later ETA.
+
 Nothing here touches the deck or the dynamics. `progress_line` is the pure part.
 """
 
@@ -37,6 +41,7 @@ log = logging.getLogger("pamflow.progress")
 EVERY_ENV = "PAMFLOW_PROGRESS_EVERY"  # seconds between reports; 0 turns them off
 DEFAULT_EVERY = 30.0
 TAIL_BYTES = 1 << 16  # what the watcher reads of the series file: its recent rows
+RATE_WINDOW = 600.0  # wall seconds over which the step rate of an ETA is measured
 
 
 def report_every() -> float:
@@ -120,10 +125,12 @@ def settle_estimate(history: Sequence[tuple[int, float]], threshold: float) -> f
 
 def progress_line(label: str, sample: Sample | None, target: Target, elapsed: float,
                   start_step: int = 0,
-                  history: Sequence[tuple[int, float]] = ()) -> str:
+                  history: Sequence[tuple[int, float]] = (),
+                  recent: tuple[float, int] | None = None) -> str:
     """One progress report: `label` (scene and stage), the last series row `sample`, the
-    `target`, the wall seconds `elapsed` since LAMMPS started at step `start_step`, and for a
-    settle the recent (step, KE per ring) rows `history` for the estimate."""
+    `target`, the wall seconds `elapsed` since LAMMPS started at step `start_step`, for a
+    settle the recent (step, KE per ring) rows `history` for the estimate, and `recent`
+    (wall seconds, steps) of the last reports: the step rate of the ETAs, if it has steps."""
     head = f"{label}: {duration_text(elapsed)} wall"
     if sample is None:
         return head + ", LAMMPS starting (no output yet)"
@@ -132,6 +139,8 @@ def progress_line(label: str, sample: Sample | None, target: Target, elapsed: fl
         parts.append(f"t = {sample.time_s:.4g} s")
     done = sample.step - start_step
     per_step = elapsed / done if done > 0 else None  # wall seconds per step of this run
+    if recent is not None and recent[1] > 0 and recent[0] > 0:
+        per_step = recent[0] / recent[1]  # of the last reports: follows a change of load
     if target.kind == "settle":
         thr = target.ke_threshold or 0.0
         if sample.ke is not None and thr > 0:
@@ -167,6 +176,8 @@ def progress_line(label: str, sample: Sample | None, target: Target, elapsed: fl
     rate = (f - f0) / elapsed if elapsed > 0 else 0.0
     if f >= 1.0:
         parts.append("ETA 0 s")
+    elif target.total_steps and per_step is not None:
+        parts.append(f"ETA {duration_text((target.total_steps - sample.step) * per_step)}")
     elif rate > 0:
         parts.append(f"ETA {duration_text((1.0 - f) / rate)}")
     else:
@@ -227,6 +238,7 @@ class Watcher:
         self.target = target
         self.every = report_every() if every is None else every
         self.lines: list[str] = []
+        self.marks: list[tuple[float, int]] = []  # (elapsed, step) of the reports
 
     def _target(self) -> Target:
         t = self.target
@@ -252,7 +264,17 @@ class Watcher:
         history = [(int(r[0]), r[names.index("v_ke_ring")]) for r in rows
                    if "v_ke_ring" in names]
         return progress_line(self.label, sample, self._target(), elapsed, start,
-                             history[len(history) // 2:])
+                             history[len(history) // 2:], self._recent(elapsed, sample))
+
+    def _recent(self, elapsed: float, sample: Sample | None) -> tuple[float, int] | None:
+        """(wall seconds, steps) since the oldest report within RATE_WINDOW, if any."""
+        if sample is None:
+            return None
+        self.marks.append((elapsed, sample.step))
+        while len(self.marks) > 2 and elapsed - self.marks[1][0] >= RATE_WINDOW:
+            self.marks.pop(0)
+        t0, s0 = self.marks[0]
+        return (elapsed - t0, sample.step - s0) if sample.step > s0 else None
 
     def _first_rows(self) -> tuple[int, int] | None:
         steps = []

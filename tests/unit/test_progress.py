@@ -58,6 +58,22 @@ def test_a_resumed_run_counts_its_rate_from_the_checkpoint():
     assert "75.0% done" in line and "ETA 60 s" in line  # 25 % per minute since 10000
 
 
+def test_the_eta_counts_the_steps_left_at_the_recent_step_rate():
+    # 5000 steps in 60 s over the run, but the last 1000 steps took 60 s: load went up
+    line = progress_line("x", Sample(step=5000, strain=0.025, leg=1), CYCLE, 60.0,
+                         recent=(60.0, 1000))
+    assert "25.0% done" in line and "ETA 15.0 min" in line  # 15000 steps at 60 ms
+
+
+def test_a_settle_eta_uses_the_recent_step_rate_too():
+    t = Target("settle", ke_threshold=1e-9, max_steps=100000)
+    history = [(s, 1e-5 * math.exp(-s / 1000)) for s in range(1000, 5001, 500)]
+    left = 1000 * math.log(1e4) - 5000
+    line = progress_line("x", Sample(step=5000, ke=history[-1][1]), t, 50.0,
+                         history=history, recent=(10.0, 500))
+    assert f"ETA ~{duration_text(left * 0.02)} (estimate" in line
+
+
 def test_an_actuation_line_gives_the_time_against_the_duration():
     t = Target("duration", total_steps=1000, duration=2e-3)
     line = progress_line("x", Sample(step=250, time_s=5e-4), t, 10.0)
@@ -141,3 +157,23 @@ def test_run_deck_calls_the_watcher_while_lammps_runs_and_survives_a_failing_one
     with caplog.at_level(logging.WARNING):
         lammps_run.run_deck(tmp_path, watch=broken, watch_every=0.1)  # the run still counts
     assert "progress report failed (no series)" in caplog.text
+
+
+def test_the_watcher_eta_follows_a_change_of_step_rate(tmp_path, monkeypatch):
+    from pamflow.stages import progress
+
+    monkeypatch.setattr(progress, "RATE_WINDOW", 100.0)
+    (tmp_path / "protocol.json").write_text('{"steps_per_leg": 10000}')
+    w = Watcher("x", tmp_path, "series.txt", Target("protocol", strain=0.05), every=1)
+
+    def report(elapsed: float, last: int) -> str:
+        rows = "".join(f"{s} {s * 1e-6} 1 0 {s / 20000 * 0.1} 0 0 0 1e-6\n"
+                       for s in range(50, last + 1, 50))
+        (tmp_path / "series.txt").write_text(SERIES + rows)
+        return w.line(elapsed)
+
+    report(50.0, 1000)
+    report(100.0, 2000)  # 20 steps/s so far
+    report(200.0, 2500)  # 5 steps/s over the last 100 s: the machine got busy
+    line = report(300.0, 3000)
+    assert "ETA 56.7 min" in line  # 17000 steps left at 5 steps/s (the run's mean: 10 steps/s)
