@@ -222,8 +222,12 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: sites, amount: 1 uC, per: ring, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
+    # soft_floor: the floor (omega*dt 0.63 at 2 us) caps the settle timestep, the ring contacts
+    # are 9x softer; 0.02 J puts the soft floor at omega*dt 0.67 at 15 us, the Fig. 3 cubes'
+    # soft-floor setting (0.66 J4, 0.65 T6), which on the cells landed on the 0.2 % rest state
     settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
-             check_every: 25000, max_steps: 50000000, dump_every: 1000000}
+             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
+             soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
     protocols:
       actuation: {duration: 20 ms, output_every: 100, dump_every: 500}
 
@@ -243,8 +247,10 @@ scenes:
       gravity: {g: 9.81 m/s^2}
       charge: {model: sites, amount: 0.1 uC, per: ring, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 10 us}
+    # soft_floor as T_shape's: 0.01 J, omega*dt 0.67 at 15 us (ring contacts 0.75)
     settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
-             check_every: 25000, max_steps: 50000000, dump_every: 1000000}
+             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
+             soft_floor: {wall_epsilon: 0.01 J, timestep: 15 us}}
     protocols:
       actuation: {duration: 300 ms, output_every: 500, dump_every: 5000}
 
