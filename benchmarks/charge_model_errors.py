@@ -9,19 +9,29 @@ sites on the
 quadrupole-matched circle, the centreline and the charge-centroid circle. Direct sums, no
 cutoff. Nothing is asserted.
 A torque error is "nan" where the reference torque is symmetry noise (< 1e-3 F Rm).
+With --settled, the ring poses of finished settles (results/<run>/equilibrate/final.data) are
+added: the state a charge stage starts from, e.g. the collapsed T6 sample, whose rings sit
+closer and less regularly than the built lattice.
 
     python benchmarks/charge_model_errors.py [--nq 6 12 24 48]
+    python benchmarks/charge_model_errors.py --nq 12 14 16 18 --only T6 \
+        --config config/paper.yaml --settled fig3_T6_r2
 """
 
 from __future__ import annotations
 
 import argparse
 import time
+from pathlib import Path
 
 import numpy as np
 
 from pamflow import electrostatics as es
+from pamflow.config import load_config_file
 from pamflow.geometry.lattice import build_lattice
+from pamflow.geometry.poses import ring_poses
+from pamflow.lammps.data_file import surface_point_positions
+from pamflow.layout import stage_dir
 
 RINGS = {"J4": (2.68e-3, 0.80e-3, 100), "T6": (2.35e-3, 0.37e-3, 95),  # Fig. 3 geometry
          "T-shape": (6.2e-3, 3.7e-3, 300)}  # the paper's fat T-shape rings (d/R 0.6)
@@ -50,16 +60,40 @@ def configurations() -> list[tuple[str, str, np.ndarray, np.ndarray]]:
     return out
 
 
+def settled(config: str, results: str, runs: list[str]
+            ) -> list[tuple[tuple[float, float, int], str, np.ndarray, np.ndarray]]:
+    """(R, d, points), label, centres and normals of each run's settled state."""
+    scenes = load_config_file(Path(config))
+    out = []
+    for run in runs:
+        lat = scenes[run].lattice
+        out_dir = stage_dir(results, run, "equilibrate")
+        xyz = surface_point_positions(out_dir / "final.data", stage_dir(results, run, "lattice"),
+                                      lat.points)
+        centres, normals = ring_poses(xyz, lat.points)
+        out.append(((lat.R, lat.d, lat.points), f"{run} settled, {len(centres)} rings",
+                    centres, normals))
+    return out
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--nq", nargs="*", type=int, default=[6, 12, 24, 48])
+    p.add_argument("--only", help="only the built configurations of this ring (J4, T6, "
+                                  "T-shape); the settled states are always run")
+    p.add_argument("--radius", nargs="*", default=["quadrupole", "centreline", "centroid"])
+    p.add_argument("--config", default="config/paper.yaml")
+    p.add_argument("--results", default="results")
+    p.add_argument("--settled", nargs="*", default=[], help="runs whose settled state to add")
     args = p.parse_args()
     print(f"{'configuration':32s} {'Nq':>4s} {'radius':>10s} {'energy':>10s} "
           f"{'force RMS':>10s} {'torque RMS':>10s} {'s':>6s}")
-    for topo, label, centres, normals in configurations():
-        R, d, Np = RINGS[topo]
+    cases = [(RINGS[topo], label, c, n) for topo, label, c, n in configurations()
+             if args.only in (None, topo)]
+    for (R, d, Np), label, centres, normals in cases + settled(args.config, args.results,
+                                                               args.settled):
         for nq in args.nq:
-            for radius in ("quadrupole", "centreline", "centroid"):
+            for radius in args.radius:
                 t0 = time.perf_counter()
                 e = es.model_errors(centres, normals, R, d, Np, 1e-7, nq, radius=radius)
                 print(f"{label:32s} {nq:4d} {radius:>10s} {e['energy_rel']:10.2e} "

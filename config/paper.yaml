@@ -12,9 +12,10 @@
 # below 1 % of its weight: the paper's TDAMP 10 us state at 25x fewer steps (README "Rest
 # state"; 1 % keeps the modulus within 1 % of 0.2 %, docs/tables/settle_tolerance.csv).
 
-# Charge (Fig. 3): the paper's 1 nC on every point, carried by 10 (J4) / 18 (T6) sites per ring
-# (model sites): force and torque within 0.5 % of every point charged, and the all-pairs
-# Coulomb sum over 1.3e6 (J4) site pairs instead of 1.3e8 point pairs (README "Charge models"). The
+# Charge (Fig. 3): the paper's 1 nC on every point, carried by 14 (J4) / 24 (T6) sites per ring
+# (model sites): force and torque within 0.5 % of every point charged in the settled samples
+# the charges come on in, and the all-pairs Coulomb sum over 2.6e6 (J4) / 1.1e7 (T6) site
+# pairs instead of 1.3e8 / 1.7e8 point pairs (README "Charge models"). The
 # timestep stays the paper's 1 us: with Eq. 1 the `balanced` 2 us moves the peak stress by tens
 # of % (README "Timestep with Eq. 1"). One thread per LAMMPS job: scenes run side by side on
 # the 2 cores and reruns are bit-identical.
@@ -83,10 +84,10 @@ scenes:
     effects:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
-      # 10 sites, not auto's 12: the fewest within 0.5 % of every point charged on this cube
-      # (force 0.053 %, torque 0.24 %), 0.69x the site pairs, so a compression step ~1.45x
-      # cheaper (README "Charge models": 30.4 against 44.3 ms per step side by side)
-      charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm, n_sites: 10}
+      # 14 sites, not auto's 12: the charges come on in the *settled* state, where linked rings
+      # touch, and there 12 sites are 0.75 % off every point charged in torque, 14 are 0.25 %
+      # (force 0.012 %; settled replicas 2 and 3; README "Charge models", settled states)
+      charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm, n_sites: 14}
     dynamics: {timestep: 1 us, damping: 10 us}
     # soft_floor: the first part of the settle on a 0.1 J floor at 15 us: on the J4 cell 2.9x
     # fewer steps to the 0.2 % rest state (README "Rest state"); on this cube 2.3x fewer steps,
@@ -138,7 +139,9 @@ scenes:
     effects:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
-      charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm}
+      # 24 sites, not auto's 18: in the collapsed, settled sample 18 sites are 1.1 % off every
+      # point charged in torque, 24 are 0.37 % (force 0.03 %; README "Charge models", settled)
+      charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm, n_sites: 24}
     dynamics: {timestep: 1 us, damping: 10 us}
     settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
              check_every: 25000, max_steps: 50000000, dump_every: 1000000,
