@@ -234,8 +234,10 @@ def _check_geometry(lat: LatticeSpec, contact: ContactSpec, p: str) -> None:
 
 
 # Sites per ring for `n_sites: auto`: the smallest counts whose RMS per-ring force and torque
-# errors against the points model stay below 0.5 % on the Fig. 3 cubes (README, "Charge
-# models"; python benchmarks/charge_model_errors.py): J4 0.03 %/0.10 %, T6 0.01 %/0.09 %.
+# errors against the points model stay below 0.5 % on the Fig. 3 cubes as built (README,
+# "Charge models"; python benchmarks/charge_model_errors.py): J4 0.03 %/0.10 %, T6 0.01 %/0.09 %.
+# Settled, where linked rings touch, they are 0.035 %/0.75 % (J4) and 0.09 %/1.1 % (T6): the
+# paper's charged scenes set 14 and 24 (config/paper.yaml).
 AUTO_SITES = {"J4": 12, "T6": 18}
 
 
