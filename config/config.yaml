@@ -66,8 +66,9 @@ scenes:
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm, wall_epsilon: 1 J, wall_sigma: 0.89 mm}
       gravity: {g: 9.81 m/s^2}
-      # on 12 sites per ring (model sites: per-ring force within 0.03 % of every point charged,
-      # README "Charge models"; a tenth of the cost per charged step here)
+      # on 12 sites per ring (model sites: in the settled cell per-ring force 0.2-0.3 % and
+      # torque 0.9 % off every point charged, README "Charge models"; a tenth of the cost
+      # per charged step here)
       charge: {model: sites, n_sites: 12, amount: 1 nC, per: point, cutoff: 20 cm}
     dynamics: {timestep: 1 us, damping: 100 us}
     settle: *settle_j4
