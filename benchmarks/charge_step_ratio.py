@@ -43,7 +43,7 @@ PAIRS = {"relax": ("equilibrate", "charge"), "compression": ("compression", "com
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--scene", default="fig3_J4_charged_r1")
-    p.add_argument("--nq", type=int, help="sites per ring (default: auto)")
+    p.add_argument("--nq", type=int, help="sites per ring (default: the scene's own, or auto)")
     p.add_argument("--steps", type=int, default=300, help="timed steps of each deck")
     p.add_argument("--prep", type=int, default=200, help="steps of each preparation stage")
     p.add_argument("--repeat", type=int, default=3, help="rounds")
@@ -54,7 +54,8 @@ def main() -> None:
     args = p.parse_args()
     base = load_config_file(REPO / "config" / "paper.yaml")[args.scene]
     assert base.charge is not None, f"{args.scene} is not charged"
-    nq = args.nq or AUTO_SITES[base.lattice.topology]
+    own = base.charge.n_sites if base.charge.model == "sites" else None
+    nq = args.nq or own or AUTO_SITES[base.lattice.topology]
     charged = replace(base, name="charged",
                       charge=replace(base.charge, model="sites", n_sites=nq))
     uncharged = replace(base, name="uncharged", charge=None)
