@@ -29,8 +29,7 @@ import numpy as np
 from pamflow import electrostatics as es
 from pamflow.config import load_config_file
 from pamflow.geometry.lattice import build_lattice
-from pamflow.geometry.poses import ring_poses
-from pamflow.lammps.data_file import surface_point_positions
+from pamflow.lammps.data_file import state_ring_poses
 from pamflow.layout import stage_dir
 
 RINGS = {"J4": (2.68e-3, 0.80e-3, 100), "T6": (2.35e-3, 0.37e-3, 95),  # Fig. 3 geometry
@@ -67,10 +66,8 @@ def settled(config: str, results: str, runs: list[str]
     out = []
     for run in runs:
         lat = scenes[run].lattice
-        out_dir = stage_dir(results, run, "equilibrate")
-        xyz = surface_point_positions(out_dir / "final.data", stage_dir(results, run, "lattice"),
-                                      lat.points)
-        centres, normals = ring_poses(xyz, lat.points)
+        centres, normals = state_ring_poses(stage_dir(results, run, "equilibrate") / "final.data",
+                                            stage_dir(results, run, "lattice"), lat.points)
         out.append(((lat.R, lat.d, lat.points), f"{run} settled, {len(centres)} rings",
                     centres, normals))
     return out

@@ -34,8 +34,7 @@ import pandas as pd
 
 from pamflow.analysis.curves import fit_modulus, hysteresis, peak_stress, stress_strain
 from pamflow.config import load_yaml, scene_from_config, validate
-from pamflow.geometry.poses import ring_poses
-from pamflow.lammps.data_file import surface_point_positions
+from pamflow.lammps.data_file import state_ring_poses
 from pamflow.lattice_files import build_lattice_files
 from pamflow.scene import Scene
 from pamflow.settings import apply_settings
@@ -55,10 +54,8 @@ def scene(config: dict[str, Any], name: str, new: str, settings: dict[str, Any])
 
 def centres(res: Path, sc: Scene) -> np.ndarray:
     """Ring centres of a settled state (the package's own pose fit)."""
-    n = sc.lattice.points
-    xyz = surface_point_positions(res / sc.name / "equilibrate" / "final.data",
-                                  res / sc.name / "lattice", n)
-    return ring_poses(xyz, n)[0]
+    return state_ring_poses(res / sc.name / "equilibrate" / "final.data",
+                            res / sc.name / "lattice", sc.lattice.points)[0]
 
 
 def stage(sc: Scene, name: str, res: Path) -> dict:

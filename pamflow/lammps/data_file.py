@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from pamflow.geometry.poses import ring_poses
 from pamflow.lammps.deck import num
 
 POSITION_GRID = 1e-9  # m
@@ -99,3 +100,11 @@ def surface_point_positions(state: Path, lattice_dir: Path, points_per_ring: int
     rings x points per ring (rings.csv of the lattice), never the charge sites after them."""
     n_points = len(pd.read_csv(Path(lattice_dir) / "rings.csv")) * points_per_ring
     return read_data_atoms(state, max_id=n_points)[3]
+
+
+def state_ring_poses(state: Path, lattice_dir: Path,
+                     points_per_ring: int) -> tuple[np.ndarray, np.ndarray]:
+    """Centres and unit normals (N, 3) of the rings in a stage's data file (its surface
+    points only, `surface_point_positions`; pose fit of pamflow.geometry.poses.ring_poses)."""
+    return ring_poses(surface_point_positions(state, lattice_dir, points_per_ring),
+                      points_per_ring)

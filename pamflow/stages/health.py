@@ -17,9 +17,9 @@ import numpy as np
 import pandas as pd
 
 from pamflow.geometry.linking import linking_matrix_check
-from pamflow.geometry.poses import edges_from_rings_csv, ring_poses
+from pamflow.geometry.poses import edges_from_rings_csv
 from pamflow.geometry.torus import centreline_radius
-from pamflow.lammps.data_file import surface_point_positions
+from pamflow.lammps.data_file import state_ring_poses
 from pamflow.lammps.restart_file import restart_timestep
 from pamflow.scene import Scene
 
@@ -57,8 +57,7 @@ def last_checkpoint(out: Path) -> str | None:
 
 def final_catenation(scene: Scene, lattice_dir: Path, state: Path) -> dict:
     """Linking number of every lattice edge (and of every other near pair) in a final state."""
-    xyz = surface_point_positions(state, lattice_dir, scene.lattice.points)
-    centres, normals = ring_poses(xyz, scene.lattice.points)
+    centres, normals = state_ring_poses(state, lattice_dir, scene.lattice.points)
     edges = edges_from_rings_csv(lattice_dir / "rings.csv")
     Rm = centreline_radius(scene.lattice.R, scene.lattice.d)
     rep = linking_matrix_check(centres, normals, Rm, edges, 2.0 * Rm)

@@ -267,7 +267,8 @@ class Watcher:
                              history[len(history) // 2:], self._recent(elapsed, sample))
 
     def _recent(self, elapsed: float, sample: Sample | None) -> tuple[float, int] | None:
-        """(wall seconds, steps) since the oldest report within RATE_WINDOW, if any."""
+        """(wall seconds, steps) since the newest report at least RATE_WINDOW old (or the
+        first report, in the run's first RATE_WINDOW); None if no step was made since."""
         if sample is None:
             return None
         self.marks.append((elapsed, sample.step))
