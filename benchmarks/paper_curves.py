@@ -27,6 +27,12 @@ from pamflow.config import load_config_file  # noqa: E402
 from pamflow.layout import stage_dir  # noqa: E402
 
 
+def fit_quality(row: dict) -> str:
+    """The fit's R^2 for the legend: a modulus fitted to spikes (R^2 ~ 0) is no modulus."""
+    r2 = row.get("modulus_r2")
+    return f" (R$^2$ {r2:.2f})" if r2 is not None and np.isfinite(r2) else ""
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", default="config/paper.yaml")
@@ -46,11 +52,12 @@ def main() -> None:
             row = json.loads((out / "summary.json").read_text())["row"]
             paper = row["paper_modulus_MPa"]
             label = (f"{run}: {'quasi-static' if qs else 'paper protocol'}, "
-                     f"E = {row['modulus_MPa']:.3g} MPa")
+                     f"E = {row['modulus_MPa']:.3g} MPa{fit_quality(row)}")
         else:  # a quasi-static stage still running: its relaxed states so far
             row = partial_quasistatic(args.results, run)
             _, curve = relaxed_curve(args.results, run)
-            label = f"{run}: quasi-static so far, E = {row['modulus_MPa']:.2g} MPa"
+            label = (f"{run}: quasi-static so far, "
+                     f"E = {row['modulus_MPa']:.2g} MPa{fit_quality(row)}")
         for branch, style in (("loading", "-"), ("unloading", ":")):
             part = curve[curve["branch"] == branch]
             for a in (ax, zoom):
