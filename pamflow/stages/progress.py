@@ -123,6 +123,17 @@ def settle_estimate(history: Sequence[tuple[int, float]], threshold: float) -> f
     return max(0.0, (math.log(threshold) - last) / slope)
 
 
+def steps_below(history: Sequence[tuple[int, float]], threshold: float, step: int) -> int:
+    """Steps since the KE last rose above `threshold` (the calm checks already behind),
+    counted from the oldest row of `history` if it never did there."""
+    since = step
+    for s, ke in reversed(history):
+        if not ke < threshold:
+            break
+        since = s
+    return step - since
+
+
 def progress_line(label: str, sample: Sample | None, target: Target, elapsed: float,
                   start_step: int = 0,
                   history: Sequence[tuple[int, float]] = (),
@@ -149,12 +160,17 @@ def progress_line(label: str, sample: Sample | None, target: Target, elapsed: fl
             parts.append(f"{sample.step / target.max_steps:.1%} of max_steps "
                          f"{target.max_steps}")
         left = None
+        calm_left = target.calm_steps
         if sample.ke is not None and thr > 0:
-            left = 0.0 if sample.ke < thr else settle_estimate(history, thr)
+            if sample.ke < thr:
+                left = 0.0
+                calm_left = max(0, target.calm_steps - steps_below(history, thr, sample.step))
+            else:
+                left = settle_estimate(history, thr)
         if left is None or per_step is None:
             parts.append("no ETA (KE not decreasing steadily)")
         else:
-            left = max(left + target.calm_steps, target.min_steps - sample.step)
+            left = max(left + calm_left, target.min_steps - sample.step)
             if target.max_steps:
                 left = min(left, max(0.0, target.max_steps - sample.step))
             parts.append(f"ETA ~{duration_text(left * per_step)} (estimate from the "
