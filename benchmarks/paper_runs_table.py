@@ -35,7 +35,8 @@ from pamflow.analysis.curves import _relaxed_rows, fit_modulus
 from pamflow.analysis.ensemble import summary_table
 from pamflow.config import load_config_file
 from pamflow.layout import stage_dir
-from pamflow.stages.series import read_series
+from pamflow.stages.resume import spliced_series
+from pamflow.stages.series import parse_series
 
 
 def stage_costs(results: str, run: str, stages: list[str]) -> dict[str, float]:
@@ -57,7 +58,8 @@ def stage_costs(results: str, run: str, stages: list[str]) -> dict[str, float]:
 def relaxed_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
     """A running quasi-static stage's series and its start and relaxed states so far, as a
     curve (the rows the analysis keeps: pamflow.analysis.curves)."""
-    series = read_series(stage_dir(results, run, "compression") / "series.txt")
+    text, _ = spliced_series(stage_dir(results, run, "compression"))  # a resumed run's rows too
+    series = parse_series(text)
     relaxed = _relaxed_rows(series)
     return series, relaxed.assign(branch=["loading" if leg > 0 else "unloading"
                                           for leg in relaxed["leg"]])

@@ -143,6 +143,22 @@ def start_fresh(out: Path, fp: str) -> None:
     (out / FINGERPRINT).write_text(json.dumps({"fingerprint": fp}) + "\n")
 
 
+def spliced_series(out: Path) -> tuple[str, int | None]:
+    """The series text a stage has so far with a resumed run's rows spliced on, and the
+    resumed run's first row step (None if there is none); reads, writes nothing: for
+    looking at a stage that is still running."""
+    text = (out / SERIES).read_text()
+    resumed = out / RESUME_SERIES
+    new = ([ln for ln in resumed.read_text().splitlines() if ln and not ln.startswith("#")]
+           if resumed.exists() else [])
+    if not new:
+        return text, None
+    first = int(new[0].split()[0])
+    kept = [ln for ln in text.splitlines()
+            if not ln or ln.startswith("#") or int(ln.split()[0]) < first]
+    return "\n".join(kept + new) + "\n", first
+
+
 def splice(out: Path) -> int | None:
     """Append the resumed run's series and frames to the first part; return the resume step.
 
@@ -154,14 +170,11 @@ def splice(out: Path) -> int | None:
     resumed = out / RESUME_SERIES
     if not resumed.exists():
         return None
-    new = [ln for ln in resumed.read_text().splitlines() if ln and not ln.startswith("#")]
-    if not new:
+    text, first = spliced_series(out)
+    if first is None:
         resumed.unlink()
         return None
-    first = int(new[0].split()[0])
-    old = (out / SERIES).read_text().splitlines()
-    kept = [ln for ln in old if not ln or ln.startswith("#") or int(ln.split()[0]) < first]
-    (out / SERIES).write_text("\n".join(kept + new) + "\n")
+    (out / SERIES).write_text(text)
     resumed.unlink()
     if (out / RESUME_TRAJ).exists():
         _splice_dcd(out / PART_TRAJ, out / RESUME_TRAJ, first)

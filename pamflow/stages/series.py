@@ -42,7 +42,12 @@ COLUMNS = {
 
 def read_series(path: Path) -> pd.DataFrame:
     """Parse `series.txt`; repeated steps at run boundaries keep their last value."""
-    lines = path.read_text().splitlines()
+    return parse_series(path.read_text())
+
+
+def parse_series(text: str) -> pd.DataFrame:
+    """The table of a series file's text (read_series)."""
+    lines = text.splitlines()
     header = next(ln for ln in lines if ln.startswith("# TimeStep"))
     names = header[2:].split()
     rows = [ln.split() for ln in lines if ln and not ln.startswith("#")]

@@ -5,7 +5,14 @@ from __future__ import annotations
 import numpy as np
 from MDAnalysis.lib.formats.libdcd import DCDFile
 
-from pamflow.stages.resume import PART_TRAJ, RESUME_SERIES, RESUME_TRAJ, SERIES, splice
+from pamflow.stages.resume import (
+    PART_TRAJ,
+    RESUME_SERIES,
+    RESUME_TRAJ,
+    SERIES,
+    splice,
+    spliced_series,
+)
 
 
 def write_dcd(path, steps, natoms=3):
@@ -54,3 +61,13 @@ def test_frames_of_the_resumed_run_replace_those_past_the_checkpoint(tmp_path):
     (tmp_path / "log.lammps").write_text("Step Time\n300 0.0\n")
     assert splice(tmp_path) == 300
     assert frames(tmp_path / PART_TRAJ) == [0, 100, 200, 300, 400, 500, 600]
+
+
+def test_the_series_of_a_running_resumed_stage_can_be_read_without_splicing_it(tmp_path):
+    series(tmp_path / SERIES, [100, 200, 300, 400])
+    series(tmp_path / RESUME_SERIES, [400, 500])
+    text, first = spliced_series(tmp_path)
+    assert first == 400
+    assert [ln.split()[0] for ln in text.splitlines()] == ["#", "100", "200", "300", "400", "500"]
+    assert (tmp_path / RESUME_SERIES).exists()  # nothing written or removed
+    assert len((tmp_path / SERIES).read_text().splitlines()) == 5
