@@ -27,16 +27,16 @@ from pathlib import Path
 
 import numpy as np
 
+from pamflow.lammps.data_file import read_data_atoms
 from pamflow.lammps.run import run_deck
 
 K_COULOMB = 8.9875517923e9  # 1 / (4 pi eps0), SI, LAMMPS' qqr2e in units si
 
 
 def sample_centre_and_charge(sites: Path) -> tuple[np.ndarray, float]:
-    """The mean position and total charge of the sites (columns of `Atoms # full`)."""
-    rows = [line.split() for line in sites.read_text().split("Atoms")[1].splitlines()[2:]]
-    a = np.array([r[:7] for r in rows if len(r) >= 7], dtype=float)
-    return a[:, 4:7].mean(axis=0), float(a[:, 3].sum())
+    """The mean position and total charge of the sites."""
+    _, _, charges, xyz = read_data_atoms(sites)
+    return xyz.mean(axis=0), float(charges.sum())
 
 
 def deck(sites: str, centre: np.ndarray, qtot: float, msm: tuple[float, int, int] | None,
