@@ -187,3 +187,21 @@ def test_the_watcher_eta_follows_a_change_of_step_rate(tmp_path, monkeypatch):
     report(200.0, 2500)  # 5 steps/s over the last 100 s: the machine got busy
     line = report(300.0, 3000)
     assert "ETA 56.7 min" in line  # 17000 steps left at 5 steps/s (the run's mean: 10 steps/s)
+
+
+def test_a_resumed_run_without_a_step_count_measures_its_rate_from_its_own_reports(
+        tmp_path):
+    # a quasi-static cycle resumed at strain 0.075 on the unloading leg (62.5 % done): its
+    # first report has no rate yet, the next one the fraction gained per wall second
+    w = Watcher("x", tmp_path, "series.txt", Target("protocol", strain=0.1), every=1)
+
+    def report(elapsed: float, last: int) -> str:
+        rows = "".join(f"{s} {s * 1e-6} -1 0 {0.075 - (s - 100000) * 1e-6} 0 0 0 1e-6\n"
+                       for s in range(100050, last + 1, 50))
+        (tmp_path / "series.txt").write_text(SERIES + rows)
+        return w.line(elapsed)
+
+    first = report(30.0, 101000)
+    assert "63.0% done" in first and "no ETA yet" in first  # not "ETA 18 s"
+    line = report(90.0, 106000)  # strain 0.074 -> 0.069: 2.5 % of the cycle in 60 s
+    assert "65.5% done" in line and "ETA 13.8 min" in line  # 34.5 % left at 2.5 %/min
