@@ -11,7 +11,9 @@ On a charged run's sites (sites.data of its charge stage: the settled sample's r
 computes, once with `coul/cut` over all pairs (the decks' model) and once per MSM setting, the
 net Coulomb force and torque on every ring (intra-ring pairs excluded like in the decks), and
 prints their RMS relative errors and the wall time of the force evaluation per step (atoms held
-still, `run N`), all settings in one run. Nothing is asserted.
+still, `run N`), all settings in one run. The all-pairs reference is first checked against an
+independent direct sum in numpy (`pamflow.electrostatics.ring_forces_torques`) on the same
+sites. Nothing is asserted.
 
     python benchmarks/coulomb_msm.py --sites results/fig3_J4_charged_r2/charge/sites.data \
         [--cutoff 0.005 0.01 0.015] [--grid 32 64 128] [--order 8] [--steps 50] [--msm-steps 2]
@@ -27,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from pamflow.electrostatics import ring_forces_torques
 from pamflow.lammps.data_file import read_data_atoms
 from pamflow.lammps.run import run_deck
 
@@ -62,7 +65,8 @@ def deck(sites: str, centre: np.ndarray, qtot: float, msm: tuple[float, int, int
         lines.append("fix unneutralise sites efield v_ex v_ey v_ez")
     lines += ["neighbor 0.0002 bin", "neigh_modify exclude molecule/intra all one 20000 "
               "page 400000", "comm_modify cutoff 0.21" if msm is None else "", "run 0",
-              "write_dump sites custom forces.txt id mol x y z fx fy fz modify sort id",
+              "write_dump sites custom forces.txt id mol x y z fx fy fz q modify sort id "
+              "format float %.17g",
               f"run {steps} pre no post no", "print PAMFLOW_DONE"]
     return "\n".join(lines) + "\n"
 
@@ -78,6 +82,19 @@ def per_ring(dump: Path) -> tuple[np.ndarray, np.ndarray]:
     force = np.stack([np.bincount(mol, a[:, 5 + k]) for k in range(3)], 1)
     torque = np.stack([np.bincount(mol, tq[:, k]) for k in range(3)], 1)
     return force[n > 0], torque[n > 0]
+
+
+def direct_sum(dump: Path) -> tuple[np.ndarray, np.ndarray]:
+    """Net force and torque per ring from the dumped sites' positions and charges, summed in
+    numpy over all pairs of sites on distinct rings: the oracle for LAMMPS' coul/cut."""
+    a = np.loadtxt(dump, skiprows=9)
+    a = a[np.lexsort((a[:, 0], a[:, 1]))]  # ring by ring
+    counts = np.unique(a[:, 1], return_counts=True)[1]
+    if len(set(counts)) != 1:
+        raise SystemExit(f"{dump}: rings with different numbers of sites {sorted(set(counts))}")
+    per = int(counts[0])
+    centres = a[:, 2:5].reshape(-1, per, 3).mean(axis=1)
+    return ring_forces_torques(a[:, 2:5], per, a[:, 8], centres)
 
 
 def rms_rel(x: np.ndarray, ref: np.ndarray) -> float:
@@ -110,6 +127,9 @@ def main() -> None:
     f0, t0, ms0 = run(top / "allpairs", deck(sites, centre, qtot, None, args.steps), args.steps)
     print(f"{args.sites}: {len(f0)} rings, total charge {qtot:.4g} C; coul/cut over all pairs "
           f"{ms0:.1f} ms per force evaluation")
+    fn, tn = direct_sum(top / "allpairs" / "forces.txt")
+    print(f"coul/cut against a numpy direct sum over the same pairs: ring force "
+          f"{rms_rel(f0, fn):.1e}, ring torque {rms_rel(t0, tn):.1e} (RMS rel.)", flush=True)
     print("| MSM cutoff (mm) | grid | order | ring force error (RMS rel.) | ring torque error "
           "(RMS rel.) | ms per evaluation | x all pairs |")
     print("|---|---|---|---|---|---|---|")

@@ -138,14 +138,15 @@ def progress_line(label: str, sample: Sample | None, target: Target, elapsed: fl
                   start_step: int = 0,
                   history: Sequence[tuple[int, float]] = (),
                   recent: tuple[float, int] | None = None,
-                  recent_fraction: tuple[float, float] | None = None) -> str:
+                  gained: tuple[float, float] | None = None) -> str:
     """One progress report: `label` (scene and stage), the last series row `sample`, the
     `target`, the wall seconds `elapsed` since LAMMPS started at step `start_step`, for a
     settle the recent (step, KE per ring) rows `history` for the estimate, and `recent`
     (wall seconds, steps) of the last reports: the step rate of the ETAs, if it has steps.
-    Where the step count is not known (strain along the legs), `recent_fraction` (wall
-    seconds, fraction gained) of the last reports gives the rate: a resumed run starts at
-    its checkpoint's strain, not at 0."""
+    Where the step count is not known (strain along the legs), `gained` (wall seconds,
+    fraction gained) since this run's first report gives the rate: a resumed run starts at
+    its checkpoint's strain, not at 0, and a quasi-static cycle alternates ramps with holds
+    of unknown length, so only its mean over the run says anything."""
     head = f"{label}: {duration_text(elapsed)} wall"
     if sample is None:
         return head + ", LAMMPS starting (no output yet)"
@@ -196,8 +197,8 @@ def progress_line(label: str, sample: Sample | None, target: Target, elapsed: fl
     rate = (f - f0) / elapsed if elapsed > 0 else 0.0
     if not target.total_steps:
         rate = 0.0  # the fraction at this run's start is not known from the steps
-        if recent_fraction is not None and recent_fraction[0] > 0:
-            rate = recent_fraction[1] / recent_fraction[0]
+        if gained is not None and gained[0] > 0:
+            rate = gained[1] / gained[0]
     if f >= 1.0:
         parts.append("ETA 0 s")
     elif target.total_steps and per_step is not None:
@@ -262,7 +263,8 @@ class Watcher:
         self.target = target
         self.every = report_every() if every is None else every
         self.lines: list[str] = []
-        self.marks: list[tuple[float, int, float]] = []  # (elapsed, step, fraction)
+        self.marks: list[tuple[float, int]] = []  # (elapsed, step) of the reports
+        self.first: tuple[float, float] | None = None  # (elapsed, fraction) of the first
 
     def _target(self) -> Target:
         t = self.target
@@ -288,26 +290,27 @@ class Watcher:
         history = [(int(r[0]), r[names.index("v_ke_ring")]) for r in rows
                    if "v_ke_ring" in names]
         target = self._target()
-        recent = self._recent(elapsed, sample, target)
+        gained = None
+        if sample is not None:
+            f = fraction_done(sample, target)
+            if f is not None:
+                if self.first is None:
+                    self.first = (elapsed, f)
+                gained = (elapsed - self.first[0], f - self.first[1])
         return progress_line(self.label, sample, target, elapsed, start,
-                             history[len(history) // 2:],
-                             None if recent is None else recent[:2],
-                             None if recent is None else (recent[0], recent[2]))
+                             history[len(history) // 2:], self._recent(elapsed, sample),
+                             gained)
 
-    def _recent(self, elapsed: float, sample: Sample | None,
-                target: Target) -> tuple[float, int, float] | None:
-        """(wall seconds, steps, fraction of the target) gained since the newest report at
-        least RATE_WINDOW old (or the first report, in the run's first RATE_WINDOW); None if
-        no step was made since."""
+    def _recent(self, elapsed: float, sample: Sample | None) -> tuple[float, int] | None:
+        """(wall seconds, steps) since the newest report at least RATE_WINDOW old (or the
+        first report, in the run's first RATE_WINDOW); None if no step was made since."""
         if sample is None:
             return None
-        self.marks.append((elapsed, sample.step, fraction_done(sample, target) or 0.0))
+        self.marks.append((elapsed, sample.step))
         while len(self.marks) > 2 and elapsed - self.marks[1][0] >= RATE_WINDOW:
             self.marks.pop(0)
-        t0, s0, f0 = self.marks[0]
-        if sample.step <= s0:
-            return None
-        return elapsed - t0, sample.step - s0, self.marks[-1][2] - f0
+        t0, s0 = self.marks[0]
+        return (elapsed - t0, sample.step - s0) if sample.step > s0 else None
 
     def _first_rows(self) -> tuple[int, int] | None:
         steps = []

@@ -192,7 +192,8 @@ def test_the_watcher_eta_follows_a_change_of_step_rate(tmp_path, monkeypatch):
 def test_a_resumed_run_without_a_step_count_measures_its_rate_from_its_own_reports(
         tmp_path):
     # a quasi-static cycle resumed at strain 0.075 on the unloading leg (62.5 % done): its
-    # first report has no rate yet, the next one the fraction gained per wall second
+    # first report has no rate yet, later ones the fraction gained per wall second since it,
+    # holds included
     w = Watcher("x", tmp_path, "series.txt", Target("protocol", strain=0.1), every=1)
 
     def report(elapsed: float, last: int) -> str:
@@ -203,5 +204,6 @@ def test_a_resumed_run_without_a_step_count_measures_its_rate_from_its_own_repor
 
     first = report(30.0, 101000)
     assert "63.0% done" in first and "no ETA yet" in first  # not "ETA 18 s"
+    report(60.0, 101000)  # a hold: relaxing at the same strain
     line = report(90.0, 106000)  # strain 0.074 -> 0.069: 2.5 % of the cycle in 60 s
     assert "65.5% done" in line and "ETA 13.8 min" in line  # 34.5 % left at 2.5 %/min
