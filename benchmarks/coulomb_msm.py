@@ -29,11 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
-from pamflow.electrostatics import ring_forces_torques
+from pamflow.electrostatics import COULOMB_K, LAMMPS_SI_COULOMB_K, ring_forces_torques
 from pamflow.lammps.data_file import read_data_atoms
 from pamflow.lammps.run import run_deck
-
-K_COULOMB = 8.9875517923e9  # 1 / (4 pi eps0), SI, LAMMPS' qqr2e in units si
 
 
 def sample_centre_and_charge(sites: Path) -> tuple[np.ndarray, float]:
@@ -61,7 +59,7 @@ def deck(sites: str, centre: np.ndarray, qtot: float, msm: tuple[float, int, int
             lines.append(f"variable d{ax} atom {ax}-({c})")
         lines.append("variable r3 atom (v_dx*v_dx+v_dy*v_dy+v_dz*v_dz)^1.5")
         for ax in "xyz":  # minus the field of the neutraliser: + k Q (r - c) / |r - c|^3
-            lines.append(f"variable e{ax} atom {K_COULOMB}*{qtot}*v_d{ax}/v_r3")
+            lines.append(f"variable e{ax} atom {LAMMPS_SI_COULOMB_K}*{qtot}*v_d{ax}/v_r3")
         lines.append("fix unneutralise sites efield v_ex v_ey v_ez")
     lines += ["neighbor 0.0002 bin", "neigh_modify exclude molecule/intra all one 20000 "
               "page 400000", "comm_modify cutoff 0.21" if msm is None else "", "run 0",
@@ -128,8 +126,11 @@ def main() -> None:
     print(f"{args.sites}: {len(f0)} rings, total charge {qtot:.4g} C; coul/cut over all pairs "
           f"{ms0:.1f} ms per force evaluation")
     fn, tn = direct_sum(top / "allpairs" / "forces.txt")
+    k = LAMMPS_SI_COULOMB_K / COULOMB_K  # LAMMPS' qqr2e (units si) against 1/(4 pi eps0)
     print(f"coul/cut against a numpy direct sum over the same pairs: ring force "
-          f"{rms_rel(f0, fn):.1e}, ring torque {rms_rel(t0, tn):.1e} (RMS rel.)", flush=True)
+          f"{rms_rel(f0, fn):.1e}, ring torque {rms_rel(t0, tn):.1e} (RMS rel.); with LAMMPS' "
+          f"Coulomb constant {LAMMPS_SI_COULOMB_K:g}: {rms_rel(f0, k * fn):.1e}, "
+          f"{rms_rel(t0, k * tn):.1e}", flush=True)
     print("| MSM cutoff (mm) | grid | order | ring force error (RMS rel.) | ring torque error "
           "(RMS rel.) | ms per evaluation | x all pairs |")
     print("|---|---|---|---|---|---|---|")
