@@ -77,7 +77,7 @@ scenes:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
   fig3_J4_charged:
-    description: Fig. 3 J4, 162 rings x 100 points, 1 nC per point (100 nC per ring on 12 sites)
+    description: Fig. 3 J4, 162 rings x 100 points, 1 nC per point (100 nC per ring on 14 sites)
     paper: figure3
     replicas: 3  # independent realisations (README "Replicas and uncertainty"): mean and 95 % CI
     lattice: {topology: J4, cells: [3, 3, 3], R: 2.68 mm, d: 0.80 mm, points: 100, mass: 10 g}
@@ -126,7 +126,7 @@ scenes:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
   fig3_T6_charged:
-    description: Fig. 3 T6, 195 rings x 95 points, 1 nC per point (95 nC per ring on 18 sites)
+    description: Fig. 3 T6, 195 rings x 95 points, 1 nC per point (95 nC per ring on 24 sites)
     paper: figure3
     replicas: 3  # independent realisations (README "Replicas and uncertainty"): mean and 95 % CI
     lattice:
