@@ -15,7 +15,10 @@ any dynamics: every trajectory comes from LAMMPS.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
+from scipy import special
 
 from pamflow.geometry.torus import place_rings, torus_points
 
@@ -57,13 +60,16 @@ def charge_centroid_radius(R: float, d: float) -> float:
 
 
 def ring_forces_torques(positions: np.ndarray, per_ring: int, charges: np.ndarray,
-                        centres: np.ndarray, cutoff: float = np.inf,
-                        chunk: int = 256) -> tuple[np.ndarray, np.ndarray]:
+                        centres: np.ndarray, cutoff: float = np.inf, chunk: int = 256,
+                        radial: Callable[[np.ndarray], np.ndarray] | None = None,
+                        ) -> tuple[np.ndarray, np.ndarray]:
     """Net Coulomb force (N, 3) and torque about each centre (N, 3) on every ring.
 
     `positions` (N * per_ring, 3), ring i owning rows i*per_ring .. (i+1)*per_ring - 1;
     `charges` per charge (N * per_ring,). Pairs on the same ring are excluded (rigid), and
-    pairs farther apart than `cutoff` (coul/cut) are left out."""
+    pairs farther apart than `cutoff` (coul/cut) are left out. `radial(r)` is the pair force
+    over k q_i q_j r (1/r^3 for Coulomb, the default): another kernel, such as one part of
+    a short/long split (`erfc_short`), sums the same pairs."""
     pos = np.asarray(positions, float)
     q = np.asarray(charges, float)
     ring = np.arange(len(pos)) // per_ring
@@ -75,11 +81,24 @@ def ring_forces_torques(positions: np.ndarray, per_ring: int, charges: np.ndarra
         r2 = np.einsum("amk,amk->am", d, d)
         keep = (ring[a, None] != ring[None, :]) & (r2 <= cutoff * cutoff)
         r2 = np.where(keep, r2, np.inf)
-        w = COULOMB_K * q[a, None] * q[None, :] / (r2 * np.sqrt(r2))
+        kern = 1.0 / (r2 * np.sqrt(r2)) if radial is None else radial(np.sqrt(r2))
+        w = COULOMB_K * q[a, None] * q[None, :] * np.where(keep, kern, 0.0)
         force[a] = np.einsum("am,amk->ak", w, d)
     per_force = force.reshape(n_rings, per_ring, 3)
     arm = pos.reshape(n_rings, per_ring, 3) - np.asarray(centres, float)[:, None, :]
     return per_force.sum(axis=1), np.cross(arm, per_force).sum(axis=1)
+
+
+def erfc_short(alpha: float) -> Callable[[np.ndarray], np.ndarray]:
+    """The short-range part of 1/r split at 1/alpha, as a `radial` kernel: the force of the
+    potential erfc(alpha r)/r over r (the Ewald split; 1/r^3 minus it is the smooth long-range
+    part erf(alpha r)/r)."""
+    def radial(r: np.ndarray) -> np.ndarray:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            f = (special.erfc(alpha * r) / r
+                 + 2.0 * alpha / np.sqrt(np.pi) * np.exp(-(alpha * r) ** 2)) / (r * r)
+        return np.where(np.isfinite(r), f, 0.0)
+    return radial
 
 
 def coulomb_energy(positions: np.ndarray, per_ring: int, charges: np.ndarray,

@@ -75,3 +75,26 @@ def test_energy_of_two_charges_and_of_a_ring_pair_far_apart():
     pts = es.point_positions(centres, normals, R, d, 100)
     e = es.coulomb_energy(pts, 100, np.full(200, Q / 100))
     assert e == pytest.approx(es.COULOMB_K * Q * Q / 0.0616, rel=1e-3)
+
+
+def test_the_erfc_short_kernel_is_the_force_of_erfc_r_over_r():
+    alpha, r = 300.0, np.array([1e-3, 4e-3, 9e-3])
+    h = 1e-9
+    from scipy.special import erfc
+
+    phi = lambda x: erfc(alpha * x) / x  # noqa: E731
+    force = -(phi(r + h) - phi(r - h)) / (2 * h)  # central difference of the potential
+    assert es.erfc_short(alpha)(r) * r == pytest.approx(force, rel=1e-6)
+
+
+def test_a_short_long_split_sums_back_to_coulomb():
+    rng = np.random.default_rng(2)
+    centres = rng.uniform(-0.01, 0.01, (6, 3))
+    pts = es.site_positions(centres, rng.normal(size=(6, 3)), RM, 8)
+    q = np.full(len(pts), 1e-9)
+    short = es.erfc_short(200.0)
+    f, t = es.ring_forces_torques(pts, 8, q, centres)
+    fs, ts = es.ring_forces_torques(pts, 8, q, centres, radial=short)
+    fl, tl = es.ring_forces_torques(pts, 8, q, centres, radial=lambda r: r**-3.0 - short(r))
+    assert fs + fl == pytest.approx(f, rel=1e-9) and ts + tl == pytest.approx(t, rel=1e-9)
+    assert np.abs(fs).max() < np.abs(f).max()  # the kernel did change the sum
