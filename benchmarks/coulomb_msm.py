@@ -29,7 +29,12 @@ from pathlib import Path
 
 import numpy as np
 
-from pamflow.electrostatics import COULOMB_K, LAMMPS_SI_COULOMB_K, ring_forces_torques
+from pamflow.electrostatics import (
+    COULOMB_K,
+    LAMMPS_SI_COULOMB_K,
+    ring_forces_torques,
+    ring_major,
+)
 from pamflow.lammps.data_file import read_data_atoms
 from pamflow.lammps.run import run_deck
 
@@ -86,11 +91,8 @@ def direct_sum(dump: Path) -> tuple[np.ndarray, np.ndarray]:
     """Net force and torque per ring from the dumped sites' positions and charges, summed in
     numpy over all pairs of sites on distinct rings: the oracle for LAMMPS' coul/cut."""
     a = np.loadtxt(dump, skiprows=9)
-    a = a[np.lexsort((a[:, 0], a[:, 1]))]  # ring by ring
-    counts = np.unique(a[:, 1], return_counts=True)[1]
-    if len(set(counts)) != 1:
-        raise SystemExit(f"{dump}: rings with different numbers of sites {sorted(set(counts))}")
-    per = int(counts[0])
+    order, per = ring_major(a[:, 1])
+    a = a[order]
     centres = a[:, 2:5].reshape(-1, per, 3).mean(axis=1)
     return ring_forces_torques(a[:, 2:5], per, a[:, 8], centres)
 

@@ -33,7 +33,12 @@ from pathlib import Path
 import numpy as np
 from scipy import special
 
-from pamflow.electrostatics import erfc_short, ring_forces_torques, site_positions
+from pamflow.electrostatics import (
+    erfc_short,
+    ring_forces_torques,
+    ring_major,
+    site_positions,
+)
 from pamflow.lammps.data_file import read_data_atoms
 
 
@@ -43,13 +48,8 @@ def rings_of_sites(sites: Path
     radius of its sites' circle, from a charge stage's sites.data."""
     _, mol, q, xyz = read_data_atoms(sites)
     keep = q != 0  # the sites; the surface points carry no charge
-    mol, q, xyz = mol[keep], q[keep], xyz[keep]
-    order = np.lexsort((np.arange(len(mol)), mol))
-    mol, q, xyz = mol[order], q[order], xyz[order]
-    counts = np.unique(mol, return_counts=True)[1]
-    if len(set(counts)) != 1:
-        raise SystemExit(f"{sites}: rings with different numbers of sites {sorted(set(counts))}")
-    per = int(counts[0])
+    order, per = ring_major(mol[keep])
+    q, xyz = q[keep][order], xyz[keep][order]
     ring = xyz.reshape(-1, per, 3)
     centres = ring.mean(axis=1)
     normals = np.array([np.linalg.svd(r - c)[2][-1] for r, c in zip(ring, centres, strict=True)])

@@ -59,6 +59,17 @@ def charge_centroid_radius(R: float, d: float) -> float:
     return Rm + r * r / (2.0 * Rm)
 
 
+def ring_major(mol: np.ndarray) -> tuple[np.ndarray, int]:
+    """The order that lists charges ring by ring (molecule ids ascending, stable within a
+    ring), the layout `ring_forces_torques` reads, and the charges per ring; ValueError if
+    the rings hold different numbers."""
+    mol = np.asarray(mol)
+    counts = np.unique(mol, return_counts=True)[1]
+    if len(set(counts.tolist())) != 1:
+        raise ValueError(f"rings hold different numbers of charges: {sorted(set(counts))}")
+    return np.argsort(mol, kind="stable"), int(counts[0])
+
+
 def ring_forces_torques(positions: np.ndarray, per_ring: int, charges: np.ndarray,
                         centres: np.ndarray, cutoff: float = np.inf, chunk: int = 256,
                         radial: Callable[[np.ndarray], np.ndarray] | None = None,

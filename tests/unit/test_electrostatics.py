@@ -98,3 +98,10 @@ def test_a_short_long_split_sums_back_to_coulomb():
     fl, tl = es.ring_forces_torques(pts, 8, q, centres, radial=lambda r: r**-3.0 - short(r))
     assert fs + fl == pytest.approx(f, rel=1e-9) and ts + tl == pytest.approx(t, rel=1e-9)
     assert np.abs(fs).max() < np.abs(f).max()  # the kernel did change the sum
+
+
+def test_ring_major_lists_charges_ring_by_ring_and_refuses_uneven_rings():
+    order, per = es.ring_major(np.array([2, 1, 2, 1, 3, 3]))
+    assert per == 2 and order.tolist() == [1, 3, 0, 2, 4, 5]
+    with pytest.raises(ValueError, match="different numbers"):
+        es.ring_major(np.array([1, 1, 2]))
