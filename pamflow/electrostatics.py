@@ -70,9 +70,13 @@ def ring_major(mol: np.ndarray) -> tuple[np.ndarray, int]:
     return np.argsort(mol, kind="stable"), int(counts[0])
 
 
+PAIRS_PER_CHUNK = 4_000_000  # pair vectors held at once (~100 MB of float64)
+
+
 def ring_forces_torques(positions: np.ndarray, per_ring: int, charges: np.ndarray,
                         centres: np.ndarray, cutoff: float = np.inf, chunk: int = 256,
                         radial: Callable[[np.ndarray], np.ndarray] | None = None,
+                        targets: np.ndarray | None = None,
                         ) -> tuple[np.ndarray, np.ndarray]:
     """Net Coulomb force (N, 3) and torque about each centre (N, 3) on every ring.
 
@@ -80,23 +84,27 @@ def ring_forces_torques(positions: np.ndarray, per_ring: int, charges: np.ndarra
     `charges` per charge (N * per_ring,). Pairs on the same ring are excluded (rigid), and
     pairs farther apart than `cutoff` (coul/cut) are left out. `radial(r)` is the pair force
     over k q_i q_j r (1/r^3 for Coulomb, the default): another kernel, such as one part of
-    a short/long split (`erfc_short`), sums the same pairs."""
+    a short/long split (`erfc_short`), sums the same pairs. With `targets` (ring indices)
+    only those rings' force and torque, from every charge, in that order."""
     pos = np.asarray(positions, float)
     q = np.asarray(charges, float)
     ring = np.arange(len(pos)) // per_ring
-    n_rings = len(pos) // per_ring
-    force = np.zeros((len(pos), 3))
-    for start in range(0, len(pos), chunk):
-        a = slice(start, min(start + chunk, len(pos)))
-        d = pos[a, None, :] - pos[None, :, :]  # (A, M, 3), from every charge to a's
+    rings = np.arange(len(pos) // per_ring) if targets is None else np.asarray(targets, int)
+    rows = (rings[:, None] * per_ring + np.arange(per_ring)).ravel()
+    chunk = max(1, min(chunk, PAIRS_PER_CHUNK // max(1, len(pos))))
+    force = np.zeros((len(rows), 3))
+    for start in range(0, len(rows), chunk):
+        a = slice(start, min(start + chunk, len(rows)))
+        r_a = rows[a]
+        d = pos[r_a, None, :] - pos[None, :, :]  # (A, M, 3), from every charge to a's
         r2 = np.einsum("amk,amk->am", d, d)
-        keep = (ring[a, None] != ring[None, :]) & (r2 <= cutoff * cutoff)
+        keep = (ring[r_a, None] != ring[None, :]) & (r2 <= cutoff * cutoff)
         r2 = np.where(keep, r2, np.inf)
         kern = 1.0 / (r2 * np.sqrt(r2)) if radial is None else radial(np.sqrt(r2))
-        w = COULOMB_K * q[a, None] * q[None, :] * np.where(keep, kern, 0.0)
+        w = COULOMB_K * q[r_a, None] * q[None, :] * np.where(keep, kern, 0.0)
         force[a] = np.einsum("am,amk->ak", w, d)
-    per_force = force.reshape(n_rings, per_ring, 3)
-    arm = pos.reshape(n_rings, per_ring, 3) - np.asarray(centres, float)[:, None, :]
+    per_force = force.reshape(len(rings), per_ring, 3)
+    arm = pos[rows].reshape(len(rings), per_ring, 3) - np.asarray(centres, float)[rings, None, :]
     return per_force.sum(axis=1), np.cross(arm, per_force).sum(axis=1)
 
 
@@ -134,14 +142,33 @@ def model_errors(centres: np.ndarray, normals: np.ndarray, R: float, d: float, n
                  ring_charge: float, n_sites: int, radius: str = "quadrupole",
                  cutoff: float = np.inf) -> dict[str, float]:
     """RMS per-ring force and torque error of `sites` against `points`, relative to the RMS
-    per-ring force (torque) of `points`; and the largest per-ring relative force error."""
+    per-ring force (torque) of `points`; and the largest per-ring relative force error;
+    rings posed by `centres` and `normals` (the builder's points)."""
     n = len(centres)
     pts = point_positions(centres, normals, R, d, n_points)
-    f_ref, t_ref = ring_forces_torques(pts, n_points, np.full(len(pts), ring_charge / n_points),
-                                       centres, cutoff)
+    q_pts = np.full(len(pts), ring_charge / n_points)
     sites = site_positions(centres, normals, site_radius(R, d, radius), n_sites)
     q_sites = np.full(n * n_sites, ring_charge / n_sites)
-    f, t = ring_forces_torques(sites, n_sites, q_sites, centres, cutoff)
+    errors = sites_vs_points(pts, n_points, sites, n_sites, q_sites, R + d / 2.0, cutoff)
+    e_ref = coulomb_energy(pts, n_points, q_pts, cutoff)
+    e = coulomb_energy(sites, n_sites, q_sites, cutoff)
+    return {"energy_rel": abs(e - e_ref) / abs(e_ref)} | errors
+
+
+def sites_vs_points(points: np.ndarray, n_points: int, sites: np.ndarray, n_sites: int,
+                    site_charges: np.ndarray, ring_radius: float, cutoff: float = np.inf,
+                    targets: np.ndarray | None = None) -> dict[str, float]:
+    """Per-ring force and torque errors of charge `sites` (ring by ring, `site_charges`)
+    against the same rings' charge spread evenly over their surface `points`: RMS relative
+    to the points' RMS force (torque), and the largest force error over the largest force.
+    Torques about each ring's point centroid; with `targets` (ring indices) on those rings
+    only, from every charge."""
+    n = len(points) // n_points
+    centres = np.asarray(points, float).reshape(n, n_points, 3).mean(axis=1)
+    q_ring = np.asarray(site_charges, float).reshape(n, n_sites).sum(axis=1)
+    f_ref, t_ref = ring_forces_torques(points, n_points, np.repeat(q_ring / n_points, n_points),
+                                       centres, cutoff, targets=targets)
+    f, t = ring_forces_torques(sites, n_sites, site_charges, centres, cutoff, targets=targets)
 
     def rms(x: np.ndarray) -> float:
         return float(np.sqrt(np.mean(np.einsum("ij,ij->i", x, x))))
@@ -149,11 +176,8 @@ def model_errors(centres: np.ndarray, normals: np.ndarray, R: float, d: float, n
     fnorm = np.linalg.norm(f_ref, axis=1)
     # a torque below 1e-3 force x ring radius is the points' discreteness around a symmetric
     # configuration whose smooth-charge torque is zero: no relative error to quote
-    torque_scale = rms(f_ref) * (R + d / 2.0)
-    e_ref = coulomb_energy(pts, n_points, np.full(len(pts), ring_charge / n_points), cutoff)
-    e = coulomb_energy(sites, n_sites, q_sites, cutoff)
-    return {"energy_rel": abs(e - e_ref) / abs(e_ref),
-            "force_rms_rel": rms(f - f_ref) / rms(f_ref),
+    torque_scale = rms(f_ref) * ring_radius
+    return {"force_rms_rel": rms(f - f_ref) / rms(f_ref),
             "torque_rms_rel": (rms(t - t_ref) / rms(t_ref) if rms(t_ref) > 1e-3 * torque_scale
                                else float("nan")),
             "force_max_rel": float(np.max(np.linalg.norm(f - f_ref, axis=1) / fnorm.max())),

@@ -29,7 +29,7 @@ from pamflow.lammps.sites import SITES_DATA, site_mass, site_type, write_sites_d
 from pamflow.lammps.tables import write_wall_table
 from pamflow.layout import StagePaths, stage_dir, stage_input_files
 from pamflow.scene import Scene, ShearSpec
-from pamflow.stages import health, progress, resume
+from pamflow.stages import charge_model_check, health, progress, resume
 from pamflow.stages.decks import DECK_BUILDERS, StageInputs
 from pamflow.stages.series import read_series
 
@@ -104,6 +104,8 @@ def write_stage_files(scene: Scene, stage: str, files: StagePaths, inputs: Stage
         assert files.state is not None
         write_sites_data(files.out / inputs.sites_file, scene, files.data, files.state,
                          inputs.n_rings)
+        charge_model_check.write_check(files.out, scene, files.state,
+                                       files.out / inputs.sites_file, stage)
 
 
 def _log_text(out: Path) -> str:
@@ -390,4 +392,7 @@ def _run_info(scene: Scene, stage: str, inputs: StageInputs, out: Path, series: 
         info["initial_height_m"] = float(series["zmax_m"].iloc[0] - series["zmin_m"].iloc[0])
     if (out / "protocol.json").exists():
         info["protocol"] = json.loads((out / "protocol.json").read_text())
+    if inputs.sites_file:  # measured by write_stage_files on this run's starting state
+        info["charge_model_error"] = json.loads(
+            (out / charge_model_check.CHECK_FILE).read_text())
     return info

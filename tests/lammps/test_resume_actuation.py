@@ -53,3 +53,12 @@ def test_the_killed_actuation_resumes_and_matches_the_straight_run(twin):
     assert (xa[0] == xb[0]).all()
     shift = np.abs(xa[3] - xb[3]).max()
     assert shift < 0.01 * scene.contact.sigma, f"largest shift {shift:.3g} m"
+
+
+def test_the_actuation_records_its_sites_error_on_its_starting_state(twin):
+    scene, stage, straight_dir, _, straight, resumed = twin
+    err = straight["charge_model_error"]
+    assert err["n_sites"] == scene.charge.n_sites and err["rings_checked"] == err["rings"]
+    assert 0 < err["force_rms_rel"] < 0.05  # sites are not points, but close
+    assert (straight_dir / "tiny" / stage / "charge_model.json").exists()
+    assert resumed["charge_model_error"] == err  # the same starting state, the same check
