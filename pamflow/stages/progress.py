@@ -192,13 +192,11 @@ def progress_line(label: str, sample: Sample | None, target: Target, elapsed: fl
     if f is None:
         return head + ", " + ", ".join(parts) + ", no ETA"
     parts.append(f"{f:.1%} done")
-    # this run's start: a resumed run counts from its checkpoint's step
-    f0 = min(1.0, start_step / target.total_steps) if target.total_steps else 0.0
-    rate = (f - f0) / elapsed if elapsed > 0 else 0.0
-    if not target.total_steps:
-        rate = 0.0  # the fraction at this run's start is not known from the steps
-        if gained is not None and gained[0] > 0:
-            rate = gained[1] / gained[0]
+    if target.total_steps:  # a resumed run counts from its checkpoint's step
+        f0 = min(1.0, start_step / target.total_steps)
+        rate = (f - f0) / elapsed if elapsed > 0 else 0.0
+    else:  # the fraction at this run's start is not known from its steps
+        rate = gained[1] / gained[0] if gained is not None and gained[0] > 0 else 0.0
     if f >= 1.0:
         parts.append("ETA 0 s")
     elif target.total_steps and per_step is not None:
