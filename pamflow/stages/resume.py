@@ -9,7 +9,9 @@ runner continues from the newer checkpoint (the later step stored in the file,
 `pamflow.lammps.restart_file`, so a restored folder with equal file times still resumes from
 the last one): the resumed deck reads it, keeps the protocol's
 frozen start values (`protocol.json`), writes `series.resume.txt` / `traj.resume.dcd`, and
-these are spliced onto the first part at the resume step.
+these are spliced onto the first part at the resume step. A resumed run that is killed in
+turn leaves them unspliced; the next resume splices them on before it starts its own, so a
+stage killed any number of times keeps every row it computed.
 
 Resumable: the settles (equilibrate, charge: the settle loop continues at the checkpoint's
 step, see `pamflow.stages.decks._settle_loop`), the continuous loading cycles (compression,

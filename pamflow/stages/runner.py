@@ -197,13 +197,15 @@ def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
     """Continue an interrupted protocol from its newer checkpoint (the older one if the
     newer cannot be read); return LAMMPS' result and the step the run resumed at."""
     log.info("scene %s, stage %s: resuming from %s", scene.name, stage, point.checkpoint)
+    # a resumed run killed in turn left its rows unspliced: keep them before this one starts
+    resume.splice(out)
     for attempt in (point.checkpoint, resume.older_checkpoint(out, point.checkpoint)):
         if attempt is None:
             break
         here = replace(point, checkpoint=attempt)
         text = DECK_BUILDERS[stage](scene, replace(inputs, resume=here)).render()
         (out / "deck.resume.lmp").write_text(text)
-        (out / resume.RESUME_SERIES).unlink(missing_ok=True)
+        (out / resume.RESUME_SERIES).unlink(missing_ok=True)  # an attempt on a torn checkpoint
         (out / resume.RESUME_TRAJ).unlink(missing_ok=True)
         try:
             result = run_deck(out, "deck.resume.lmp", threads=threads, ranks=ranks,
