@@ -25,13 +25,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from scipy import stats
 
-from pamflow.analysis.curves import _relaxed_rows, fit_modulus
+from pamflow.analysis.curves import AnalysisError, _relaxed_rows, check_output_grid, fit_modulus
 from pamflow.analysis.ensemble import summary_table
 from pamflow.config import load_config_file
 from pamflow.layout import stage_dir
@@ -60,6 +61,10 @@ def relaxed_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
     curve (the rows the analysis keeps: pamflow.analysis.curves)."""
     text, _ = spliced_series(stage_dir(results, run, "compression"))  # a resumed run's rows too
     series = parse_series(text)
+    try:
+        check_output_grid(series["step"].to_numpy())
+    except AnalysisError as err:  # say so, and show what is there
+        print(f"{run}: {err}", file=sys.stderr)
     relaxed = _relaxed_rows(series)
     return series, relaxed.assign(branch=["loading" if leg > 0 else "unloading"
                                           for leg in relaxed["leg"]])

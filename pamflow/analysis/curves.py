@@ -71,6 +71,7 @@ def stress_strain(thermo: pd.DataFrame) -> pd.DataFrame:
     _require_columns(thermo, _THERMO_COLUMNS, "thermo table")
     if len(thermo) == 0:
         raise AnalysisError("thermo table has no rows")
+    check_output_grid(pd.to_numeric(thermo["step"], errors="coerce").to_numpy())
     if RELAXED in thermo.columns:
         thermo = _relaxed_rows(thermo)
     steps = thermo["step"].to_numpy()
@@ -85,6 +86,29 @@ def stress_strain(thermo: pd.DataFrame) -> pd.DataFrame:
             "time_s": numeric["time_s"],
         }
     )
+
+
+def check_output_grid(steps: np.ndarray) -> None:
+    """Refuse rows out of step order, and a gap wider than the output interval (the most
+    common step difference): lost rows would join the curve across them (a loop integral
+    over a missing branch) without a word."""
+    if len(steps) < 3:
+        return
+    diff = np.diff(steps)
+    back = np.flatnonzero(~(diff > 0))
+    if back.size:
+        i = int(back[0])
+        raise AnalysisError(f"thermo rows out of step order: step {steps[i + 1]:.0f} after "
+                            f"{steps[i]:.0f}")
+    values, counts = np.unique(diff, return_counts=True)
+    every = values[np.argmax(counts)]
+    gaps = np.flatnonzero(diff > every)
+    if gaps.size:
+        i = int(gaps[0])
+        raise AnalysisError(
+            f"thermo rows missing between steps {steps[i]:.0f} and {steps[i + 1]:.0f} (output "
+            f"every {every:.0f} steps; {gaps.size} gap(s)): the series of a stage killed and "
+            "resumed lost rows, and a curve joined across them would be wrong")
 
 
 def _relaxed_rows(thermo: pd.DataFrame) -> pd.DataFrame:

@@ -329,3 +329,13 @@ def test_quasistatic_table_keeps_the_first_row_and_the_relaxed_rows() -> None:
     thermo["relaxed"] = 0
     with pytest.raises(AnalysisError, match="no relaxed rows"):
         stress_strain(thermo)
+
+
+def test_a_series_with_lost_rows_or_rows_out_of_order_is_refused():
+    load, unload = cycle_strains(0.05, 0.005)
+    thermo = make_thermo(load, 1e6 * load, unload, 1e6 * unload)
+    stress_strain(thermo)  # a whole cycle on the output grid passes
+    with pytest.raises(AnalysisError, match=f"missing between steps {4 * EVERY} and {9 * EVERY}"):
+        stress_strain(thermo.drop(index=range(5, 9)))  # rows 5-8 lost, as by a bad resume
+    with pytest.raises(AnalysisError, match="out of step order"):
+        stress_strain(pd.concat([thermo.iloc[:6], thermo.iloc[4:]]))  # rows 4-5 twice
