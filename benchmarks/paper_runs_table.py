@@ -6,7 +6,8 @@ Reads, under a results root in the standard layout, each named run's compression
 checkpoint records only its last part, so its total is in the rule log). A quasi-static run
 still going (no summary yet) gets a row from the relaxed increments it has logged so far: the
 same fit (pamflow.analysis.curves.fit_modulus, to 2 %) on those states, marked partial; the
-loading states up to 2 % are the same in the whole cycle. Writes a CSV and
+loading states up to 2 % are the same in the whole cycle. So does a continuous cycle still
+going, once its loading rows pass 2 % strain. Writes a CSV and
 prints a markdown table beside the paper's value (pamflow/data/paper_values.yaml via the
 scene's `paper` figure). Nothing is asserted; n = 1 per row.
 
@@ -32,12 +33,20 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from pamflow.analysis.curves import AnalysisError, _relaxed_rows, check_output_grid, fit_modulus
+from pamflow.analysis.curves import (
+    AnalysisError,
+    _relaxed_rows,
+    check_output_grid,
+    fit_modulus,
+    stress_strain,
+)
 from pamflow.analysis.ensemble import summary_table
 from pamflow.config import load_config_file
 from pamflow.layout import stage_dir
 from pamflow.stages.resume import spliced_series
 from pamflow.stages.series import parse_series
+
+FIT_STRAIN = 0.02  # the modulus fit range (pamflow.analysis.curves.fit_modulus default)
 
 
 def stage_costs(results: str, run: str, stages: list[str]) -> dict[str, float]:
@@ -85,6 +94,25 @@ def partial_quasistatic(results: str, run: str) -> dict:
             "compression_wall_s": float("nan")}
 
 
+def partial_cycle(results: str, run: str) -> dict:
+    """The modulus a running continuous compression has reached: the analysis' own curve and
+    fit (pamflow.analysis.curves) on its loading rows so far, once they pass the fit range."""
+    text, _ = spliced_series(stage_dir(results, run, "compression"))
+    series = parse_series(text)
+    curve = stress_strain(series)
+    top = float(curve["strain"].max())
+    fit = fit_modulus(curve) if top >= FIT_STRAIN else None
+    return {"run": run, "modulus_MPa": fit.modulus_Pa / 1e6 if fit else float("nan"),
+            "modulus_stderr_MPa": fit.stderr_Pa / 1e6 if fit else float("nan"),
+            "modulus_r2": fit.r2 if fit else float("nan"),
+            "peak_stress_MPa": float("nan"), "hysteresis_kJ_m3": float("nan"),
+            "contacts_per_ring": float("nan"), "paper_modulus_MPa": float("nan"),
+            "partial": f"loading to strain {top:.3g} so far",
+            "compression_steps": int(series["step"].iloc[-1]),
+            "ke_per_ring_median_J": float(series["ke_per_ring_J"].median()),
+            "compression_wall_s": float("nan")}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", default="config/paper.yaml")
@@ -102,6 +130,13 @@ def main() -> None:
         if not summary.exists() and spec.quasistatic is not None:
             row = partial_quasistatic(args.results, run)
             row["protocol_detail"] = f"quasi-static, partial: {row['partial']}"
+            rows.append(row)
+            continue
+        if not summary.exists():  # a continuous cycle still running
+            row = partial_cycle(args.results, run)
+            row["protocol_detail"] = (f"{spec.rate * 100:g} cm/s, TDAMP "
+                                      f"{scene.damping('compression') * 1e6:g} us, partial: "
+                                      f"{row['partial']}")
             rows.append(row)
             continue
         row = json.loads(summary.read_text())["row"]
