@@ -3,7 +3,8 @@
 Plots each named run's compression curve (stress_strain.csv of rule analyse; a quasi-static
 run's relaxed states as markers) and, dashed, the line of slope E_paper from the origin, with
 the fitted modulus in the legend; a quasi-static run still going, its relaxed states so far
-(benchmarks/paper_runs_table.py fits those). Nothing is asserted; n = 1 per curve.
+(benchmarks/paper_runs_table.py fits those); a continuous cycle still going, its loading so
+far. Nothing is asserted; n = 1 per curve.
 
     python benchmarks/paper_curves.py --config config/paper.yaml fig3_J4_r1 fig3_J4_qs_r1 \
         --title "Fig. 3 J4, 162 rings" --out docs/figures/paper_fig3_J4.png
@@ -21,10 +22,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from paper_runs_table import partial_quasistatic, relaxed_curve  # noqa: E402
+from paper_runs_table import partial_cycle, partial_quasistatic, relaxed_curve  # noqa: E402
 
+from pamflow.analysis.curves import stress_strain  # noqa: E402
 from pamflow.config import load_config_file  # noqa: E402
 from pamflow.layout import stage_dir  # noqa: E402
+from pamflow.stages.resume import spliced_series  # noqa: E402
+from pamflow.stages.series import parse_series  # noqa: E402
 
 
 def fit_quality(row: dict) -> str:
@@ -53,11 +57,16 @@ def main() -> None:
             paper = row["paper_modulus_MPa"]
             label = (f"{run}: {'quasi-static' if qs else 'paper protocol'}, "
                      f"E = {row['modulus_MPa']:.3g} MPa{fit_quality(row)}")
-        else:  # a quasi-static stage still running: its relaxed states so far
+        elif qs:  # a quasi-static stage still running: its relaxed states so far
             row = partial_quasistatic(args.results, run)
             _, curve = relaxed_curve(args.results, run)
             label = (f"{run}: quasi-static so far, "
                      f"E = {row['modulus_MPa']:.2g} MPa{fit_quality(row)}")
+        else:  # a continuous cycle still running: its loading so far
+            row = partial_cycle(args.results, run)
+            curve = stress_strain(parse_series(spliced_series(out)[0]))
+            label = (f"{run}: paper protocol so far, "
+                     f"E = {row['modulus_MPa']:.3g} MPa{fit_quality(row)}")
         for branch, style in (("loading", "-"), ("unloading", ":")):
             part = curve[curve["branch"] == branch]
             for a in (ax, zoom):
