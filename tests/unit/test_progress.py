@@ -126,6 +126,12 @@ SERIES = ("# Time-averaged data for fix series\n"
           "# TimeStep v_t v_leg v_ztop v_strain v_fwall v_stress f_walls[1] v_ke_ring\n")
 
 
+def write_series(folder, steps, leg: int, strain) -> None:
+    """A compression series.txt with one row per step of `steps` on `leg`, strain(step)."""
+    rows = "".join(f"{s} {s * 1e-6} {leg} 0 {strain(s)} 0 0 0 1e-6\n" for s in steps)
+    (folder / "series.txt").write_text(SERIES + rows)
+
+
 def test_the_watcher_reads_complete_rows_and_the_cycle_length(tmp_path, caplog):
     rows = "".join(f"{s} {s * 1e-6} 1 0 {s / 20000 * 0.1} 0 0 0 1e-6\n"
                    for s in range(50, 5001, 50))
@@ -177,9 +183,7 @@ def test_the_watcher_eta_follows_a_change_of_step_rate(tmp_path, monkeypatch):
     w = Watcher("x", tmp_path, "series.txt", Target("protocol", strain=0.05), every=1)
 
     def report(elapsed: float, last: int) -> str:
-        rows = "".join(f"{s} {s * 1e-6} 1 0 {s / 20000 * 0.1} 0 0 0 1e-6\n"
-                       for s in range(50, last + 1, 50))
-        (tmp_path / "series.txt").write_text(SERIES + rows)
+        write_series(tmp_path, range(50, last + 1, 50), 1, lambda s: s / 20000 * 0.1)
         return w.line(elapsed)
 
     report(50.0, 1000)
@@ -197,9 +201,8 @@ def test_a_resumed_run_without_a_step_count_measures_its_rate_from_its_own_repor
     w = Watcher("x", tmp_path, "series.txt", Target("protocol", strain=0.1), every=1)
 
     def report(elapsed: float, last: int) -> str:
-        rows = "".join(f"{s} {s * 1e-6} -1 0 {0.075 - (s - 100000) * 1e-6} 0 0 0 1e-6\n"
-                       for s in range(100050, last + 1, 50))
-        (tmp_path / "series.txt").write_text(SERIES + rows)
+        write_series(tmp_path, range(100050, last + 1, 50), -1,
+                     lambda s: 0.075 - (s - 100000) * 1e-6)
         return w.line(elapsed)
 
     first = report(30.0, 101000)
