@@ -22,13 +22,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from paper_runs_table import partial_cycle, partial_quasistatic, relaxed_curve  # noqa: E402
+from paper_runs_table import (  # noqa: E402
+    cycle_curve,
+    partial_cycle,
+    partial_quasistatic,
+    relaxed_curve,
+)
 
-from pamflow.analysis.curves import stress_strain  # noqa: E402
 from pamflow.config import load_config_file  # noqa: E402
 from pamflow.layout import stage_dir  # noqa: E402
-from pamflow.stages.resume import spliced_series  # noqa: E402
-from pamflow.stages.series import parse_series  # noqa: E402
 
 
 def fit_quality(row: dict) -> str:
@@ -64,7 +66,7 @@ def main() -> None:
                      f"E = {row['modulus_MPa']:.2g} MPa{fit_quality(row)}")
         else:  # a continuous cycle still running: its loading so far
             row = partial_cycle(args.results, run)
-            curve = stress_strain(parse_series(spliced_series(out)[0]))
+            _, curve = cycle_curve(args.results, run)
             label = (f"{run}: paper protocol so far, "
                      f"E = {row['modulus_MPa']:.3g} MPa{fit_quality(row)}")
         for branch, style in (("loading", "-"), ("unloading", ":")):

@@ -34,6 +34,7 @@ import pandas as pd
 from scipy import stats
 
 from pamflow.analysis.curves import (
+    FIT_STRAIN_MAX,
     AnalysisError,
     _relaxed_rows,
     check_output_grid,
@@ -45,8 +46,6 @@ from pamflow.config import load_config_file
 from pamflow.layout import stage_dir
 from pamflow.stages.resume import spliced_series
 from pamflow.stages.series import parse_series
-
-FIT_STRAIN = 0.02  # the modulus fit range (pamflow.analysis.curves.fit_modulus default)
 
 
 def stage_costs(results: str, run: str, stages: list[str]) -> dict[str, float]:
@@ -94,14 +93,18 @@ def partial_quasistatic(results: str, run: str) -> dict:
             "compression_wall_s": float("nan")}
 
 
+def cycle_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """A running continuous compression's series and its curve so far (the analysis' own)."""
+    series = parse_series(spliced_series(stage_dir(results, run, "compression"))[0])
+    return series, stress_strain(series)
+
+
 def partial_cycle(results: str, run: str) -> dict:
     """The modulus a running continuous compression has reached: the analysis' own curve and
     fit (pamflow.analysis.curves) on its loading rows so far, once they pass the fit range."""
-    text, _ = spliced_series(stage_dir(results, run, "compression"))
-    series = parse_series(text)
-    curve = stress_strain(series)
+    series, curve = cycle_curve(results, run)
     top = float(curve["strain"].max())
-    fit = fit_modulus(curve) if top >= FIT_STRAIN else None
+    fit = fit_modulus(curve) if top >= FIT_STRAIN_MAX else None
     return {"run": run, "modulus_MPa": fit.modulus_Pa / 1e6 if fit else float("nan"),
             "modulus_stderr_MPa": fit.stderr_Pa / 1e6 if fit else float("nan"),
             "modulus_r2": fit.r2 if fit else float("nan"),

@@ -49,6 +49,9 @@ class AnalysisError(PamflowError, ValueError):
     """
 
 
+FIT_STRAIN_MAX = 0.02  # the modulus fit range (the paper's linear fit to 2 %)
+
+
 def _require_columns(table: pd.DataFrame, columns: tuple[str, ...], what: str) -> None:
     for column in columns:
         if column not in table.columns:
@@ -189,7 +192,7 @@ class ModulusFit:
     strain_max: float
 
 
-def fit_modulus(curve: pd.DataFrame, strain_max: float = 0.02) -> ModulusFit:
+def fit_modulus(curve: pd.DataFrame, strain_max: float = FIT_STRAIN_MAX) -> ModulusFit:
     """OLS slope of the loading branch over ``strain <= strain_max`` (inclusive).
 
     The standard error is the classical one, sqrt(SSR / (n - 2) / Sxx), so it is only
