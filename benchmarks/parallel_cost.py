@@ -1,15 +1,16 @@
 """ms per step of MPI ranks x OpenMP threads mixes on one paper lattice, uncharged and charged.
 
-For each mix (default 1x1, 1x2, 2x1 on the 2-core machine) it builds the lattice of
-`--scene` (default fig3_J4_r1: the 162-ring J4 cube, 100 points per ring), times a piece of its
+For each mix (default 1x1, 1x2, 2x1 on the 2-core machine) it builds the lattice of `--scene`
+(default fig3_J4_r1: the 162-ring J4 cube, 100 points per ring), times a piece of its
 equilibrate deck (contacts, gravity, floor, rigid rings) and then, from that restart, a piece
 of the charge deck of the same lattice charged as `--charged-scene` with the `sites` model
-(default fig3_J4_charged, 12 sites per ring), with LAMMPS' own loop timer. Each mix is
-repeated `--repeat` times, the mixes interleaved (the table prints the best and, in
-brackets, the worst; other load on the machine only ever slows a run down). Nothing is asserted.
+(default fig3_J4_charged; `--nq` sites per ring, default auto's 14), with LAMMPS' own loop
+timer. Each mix is repeated `--repeat` times, the mixes interleaved (the table prints the best
+and, in brackets, the worst; other load on the machine only ever slows a run down). Nothing is
+asserted.
 
     python benchmarks/parallel_cost.py [--mixes 1x1 1x2 2x1] [--steps 2000]
-                                       [--charged-steps 300] [--repeat 2]
+                                       [--charged-steps 300] [--repeat 2] [--nq 12]
 """
 
 from __future__ import annotations
@@ -37,11 +38,12 @@ def main() -> None:
     p.add_argument("--steps", type=int, default=2000, help="timed uncharged steps")
     p.add_argument("--charged-steps", type=int, default=300, help="timed charged steps")
     p.add_argument("--repeat", type=int, default=2)
+    p.add_argument("--nq", type=int, help="sites per ring of the charged deck (default: auto)")
     args = p.parse_args()
     scenes = load_config_file(REPO / "config" / "paper.yaml")
     charged = scenes[args.charged_scene]
     assert charged.charge is not None, f"{args.charged_scene} is not charged"
-    nq = AUTO_SITES[charged.lattice.topology]
+    nq = args.nq or AUTO_SITES[charged.lattice.topology]
     scene = replace(charged, name="bench",
                     charge=replace(charged.charge, model="sites", n_sites=nq))
     assert scene.lattice == scenes[args.scene].lattice, "scenes differ in lattice"

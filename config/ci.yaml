@@ -47,7 +47,7 @@ scenes:
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
-      charge: {model: sites, amount: 0.3 nC, per: point}
+      charge: {model: sites, n_sites: 12, amount: 0.3 nC, per: point}
     protocols:
       compression: {strain: 0.05, rate: 20 cm/s, output_every: 20}
 

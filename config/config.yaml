@@ -109,7 +109,7 @@ scenes:
   t_shape:
     description: >
       reduced J4 T-shape (30 rings, paper 192) of the paper's rings (R 6.2 mm, d 3.7 mm, 2 g),
-      1 uC per ring on 12 charge sites per ring; free actuation on the floor
+      1 uC per ring on 14 charge sites per ring (auto); free actuation on the floor
     paper: T_shape
     lattice:
       topology: J4
@@ -134,7 +134,7 @@ scenes:
   ladder:
     description: >
       reduced J4 ladder (78 rings: two 5-cell rails, 3 rungs; paper 540) of the Fig. 3 rings
-      (1 g), 0.1 uC per ring on 12 charge sites per ring; free actuation on the floor
+      (1 g), 0.1 uC per ring on 14 charge sites per ring (auto); free actuation on the floor
     paper: ladder
     lattice:
       topology: J4
@@ -174,8 +174,8 @@ presets:
           protocols.compression.output_every: 1000, protocols.compression.dump_every: 20000}
   balanced:
     description: >
-      20x the paper's timestep (TDAMP/5 at the paper's 10 us), 12 (J4) / 18 (T6) charge
-      sites per ring
+      20x the paper's timestep (TDAMP/5 at the paper's 10 us), auto's 14 (J4) / 24 (T6)
+      charge sites per ring
     set: {dynamics.timestep: 2 us, effects.charge.model: sites, effects.charge.n_sites: auto,
           protocols.compression.output_every: 50, protocols.compression.dump_every: 1000}
   fast:
@@ -372,12 +372,18 @@ charge_map:
   planned_replicas: 5
   groups: [0.5, 2, 5]
   charge: {model: sites, n_sites: auto, cutoff: 20 cm}
+  # The map in docs/charge_map ran on 12 (J4) / 18 (T6) sites per ring, the counts kept here.
+  # In these settled 60-point cells they are 0.9 % (J4) and 2.1-2.7 % (T6) off every point
+  # charged in torque, and each run says so (README "Charge models"); at the planned paper
+  # sizes drop them for auto's 14 / 24.
   topologies:
     J4:
       scene: *cmap_j4
+      charge: {n_sites: 12}
       d_over_R: [0.12, 0.16, 0.24, 0.30]  # 0.30: the paper's J4 (0.2985)
       planned_cells: [3, 3, 3]            # 162 rings, the paper's Fig. 3 J4
     T6:
       scene: *cmap_t6
+      charge: {n_sites: 18}
       d_over_R: [0.08, 0.12, 0.16, 0.20]  # 0.16: the paper's T6 (0.157)
       planned_cells: [3, 3, 3]            # 104 rings

@@ -84,7 +84,7 @@ scenes:
     effects:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
-      # 14 sites, not auto's 12: the charges come on in the *settled* state, where linked rings
+      # 14 sites, auto's count: the charges come on in the *settled* state, where linked rings
       # touch, and there 12 sites are 0.75 % off every point charged in torque, 14 are 0.25 %
       # (force 0.012 %; settled replicas 2 and 3; README "Charge models", settled states)
       charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm, n_sites: 14}
@@ -139,7 +139,7 @@ scenes:
     effects:
       contact: {law: eq1, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
       gravity: {g: 9.81 m/s^2}
-      # 24 sites, not auto's 18: in the collapsed, settled sample 18 sites are 1.1 % off every
+      # 24 sites, auto's count: in the collapsed, settled sample 18 sites are 1.1 % off every
       # point charged in torque, 24 are 0.37 % (force 0.03 %; README "Charge models", settled)
       charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm, n_sites: 24}
     dynamics: {timestep: 1 us, damping: 10 us}
@@ -209,9 +209,9 @@ scenes:
   # (T-shape) and ~5 cm/s (ladder) per ring, ms and tens of ms over mm-cm, while 1 uC shared by
   # the whole T-shape (5 nC per ring) barely lifts a ring against gravity (config/README.md).
   # The shapes lie flat on the floor; the paper does not give them, the cell boxes below give
-  # its ring counts. 12 charge sites per ring (n_sites auto) instead of every point charged.
+  # its ring counts. 14 charge sites per ring (n_sites auto) instead of every point charged.
   T_shape:
-    description: J4 T-shape, 192 rings x 952 points, 1 uC per ring on 12 sites, free actuation
+    description: J4 T-shape, 192 rings x 952 points, 1 uC per ring on 14 sites, free actuation
     paper: T_shape
     lattice:
       topology: J4
@@ -235,7 +235,7 @@ scenes:
       actuation: {duration: 20 ms, output_every: 100, dump_every: 500}
 
   ladder:
-    description: J4 ladder, 540 rings x 100 points (two 30-cell rails, 15 rungs), 0.1 uC per ring on 12 sites
+    description: J4 ladder, 540 rings x 100 points (two 30-cell rails, 15 rungs), 0.1 uC per ring on 14 sites
     paper: ladder
     lattice:
       topology: J4

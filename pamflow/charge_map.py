@@ -190,7 +190,8 @@ def charge_map_scenes(config: Mapping[str, Any], planned: bool = True) -> dict[s
                     "effects.contact.epsilon": f"{point['epsilon_J']!r} J"}
         charge = None
         if point["role"] == "charged":
-            charge = {**section["charge"], "amount": f"{point['charge_C']!r} C", "per": "ring"}
+            charge = {**section["charge"], **spec.get("charge", {}),
+                      "amount": f"{point['charge_C']!r} C", "per": "ring"}
         raws[point["scene"]] = point_raw(_with_contact(spec["scene"]), replicas,
                                          f"charge_map.topologies.{point['topology']}",
                                          settings, charge)

@@ -233,12 +233,11 @@ def _check_geometry(lat: LatticeSpec, contact: ContactSpec, p: str) -> None:
         )
 
 
-# Sites per ring for `n_sites: auto`: the smallest counts whose RMS per-ring force and torque
-# errors against the points model stay below 0.5 % on the Fig. 3 cubes as built (README,
-# "Charge models"; python benchmarks/charge_model_errors.py): J4 0.03 %/0.10 %, T6 0.01 %/0.09 %.
-# Settled, where linked rings touch, they are 0.035 %/0.75 % (J4) and 0.09 %/1.1 % (T6): the
-# paper's charged scenes set 14 and 24 (config/paper.yaml).
-AUTO_SITES = {"J4": 12, "T6": 18}
+# Sites per ring for `n_sites: auto`: the fewest whose RMS per-ring torque error against the
+# points model stays below 0.5 % in the settled Fig. 3 samples, the state charges come on in
+# (README "Charge models"; benchmarks/charge_model_errors.py --settled): J4 0.25 % at 14
+# (0.47 % at 13, 0.75 % at 12), T6 0.37 % at 24 (0.48 % at 22, 1.1 % at 18); force <= 0.03 %.
+AUTO_SITES = {"J4": 14, "T6": 24}
 
 
 def _n_sites(q: Mapping[str, Any], topology: str) -> int:

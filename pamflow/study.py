@@ -59,7 +59,7 @@ def _run_name(reference: str, knob: str, label: str) -> str:
 
 def _build(name: str, raw: Mapping[str, Any], presets: Mapping[str, Any]) -> tuple[Scene, str]:
     """The run's scene (validated like any config scene) and its SI content as text: equal
-    text, equal simulation (so `n_sites: auto` and 12 on a J4 ring, or '1 cm/s' and
+    text, equal simulation (so `n_sites: auto` and 14 on a J4 ring, or '1 cm/s' and
     '10 mm/s', are one run)."""
     data = validate(expand_presets({"scenes": {name: dict(raw)}, "presets": dict(presets)}))
     scene = scene_from_config(name, data["scenes"][name])

@@ -3,10 +3,10 @@ come on in.
 
 `n_sites` is numerics: a few sites per ring stand in for the paper's charged surface points.
 Their error depends on how close the rings are (README "Charge models": ≈ 0.1 % in torque on
-lattices as built, 0.75 % on the settled Fig. 3 J4 cube at 12 sites), so a stage that writes
-sites measures it on its own starting state: the direct sum of `pamflow.electrostatics` on
-every ring, or on as many rings as PAIR_BUDGET point pairs allow (at least MIN_RINGS, evenly
-spread over the ring ids), from every charge. The numbers go to
+lattices as built, 0.75 % on the settled Fig. 3 J4 cube at 12 sites, 0.25 % at 14), so a stage
+that writes sites measures it on its own starting state: the direct sum of
+`pamflow.electrostatics` on every ring, or on as many rings as PAIR_BUDGET point pairs allow
+(at least MIN_RINGS, evenly spread over the ring ids), from every charge. The numbers go to
 charge_model.json beside sites.data (and from there into the stage's run.json); above BUDGET
 the log says so and names the key that lowers it. It does not stop the run: the error is a
 property of the model the config chose.

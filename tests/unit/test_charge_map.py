@@ -115,6 +115,25 @@ def test_scenes_carry_the_point_values_and_pair_the_replicas():
     assert len(big) == 5 * len(points)  # planned_replicas default
 
 
+def test_a_topology_charge_overrides_the_section_key_by_key():
+    plain = charge_map_scenes(small_config(charge={"cutoff": "5 cm"}), planned=False)
+    config = small_config(charge={"cutoff": "5 cm"})
+    config["charge_map"]["topologies"]["J4"]["charge"] = {"n_sites": 12}
+    pinned = charge_map_scenes(config, planned=False)
+    charged = [n for n, sc in pinned.items() if sc.charge is not None]
+    assert charged
+    for name in charged:
+        assert plain[name].charge.n_sites == 14  # auto on J4
+        assert pinned[name].charge.n_sites == 12
+        assert pinned[name].charge.cutoff == pytest.approx(0.05)  # the section's, kept
+
+
+def test_the_demo_map_keeps_the_sites_it_ran_with(demo):
+    sites = {sc.lattice.topology: sc.charge.n_sites
+             for sc in charge_map_scenes(demo, planned=False).values() if sc.charge is not None}
+    assert sites == {"J4": 12, "T6": 18}
+
+
 def test_a_reference_scene_without_effects_still_gets_the_point_contact():
     """The default contact must follow d too (a setting never creates an effect)."""
     config = small_config()
@@ -165,6 +184,8 @@ def test_a_d_over_R_beyond_the_limit_names_its_key():
      "charge_map.topologies.J4.scene.lattice.R"),
     (lambda c: c["charge_map"]["charge"].update(amount="1 nC") if "charge" in c["charge_map"]
      else c["charge_map"].update(charge={"amount": "1 nC"}), "charge_map.charge"),
+    (lambda c: c["charge_map"]["topologies"]["J4"].update(charge={"n_sites": 2}),
+     "charge_map.topologies.J4.charge.n_sites"),
 ])
 def test_bad_input_names_the_key(edit, key):
     config = small_config()

@@ -133,8 +133,8 @@ def test_shipped_configs_are_valid():
         assert scenes, name
 
 
-@pytest.mark.parametrize("topology, cells, n", [("J4", [1, 1, 1], 12), ("T6", [2, 2, 1], 18)])
-def test_sites_per_ring_auto_follows_the_measured_table(topology, cells, n):
+@pytest.mark.parametrize("topology, cells, n", [("J4", [1, 1, 1], 14), ("T6", [2, 2, 1], 24)])
+def test_sites_per_ring_auto_follows_the_settled_table(topology, cells, n):
     changes = {"lattice.topology": topology, "lattice.cells": cells,
                "effects.charge": {"model": "sites", "amount": "1 nC"}}
     if topology == "T6":

@@ -57,7 +57,7 @@ def test_preset_replaces_the_scene_values_it_lists():
     cfg["presets"] = PRESETS
     scene = load_scenes(cfg)["tiny"]
     assert scene.dynamics.timestep == pytest.approx(1e-6)
-    assert scene.charge.model == "sites" and scene.charge.n_sites == 12  # auto on J4
+    assert scene.charge.model == "sites" and scene.charge.n_sites == 14  # auto on J4
     assert scene.dynamics.damping == pytest.approx(10e-6)  # not in the preset: the scene's
 
 

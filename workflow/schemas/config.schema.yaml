@@ -101,8 +101,8 @@ $defs:
           - {type: string, enum: [auto]}
         default: auto
         description: >
-          sites per ring for model sites; auto = 12 (J4) or 18 (T6), the smallest counts whose
-          per-ring force and torque errors stay below 0.5 % on the Fig. 3 cubes
+          sites per ring for model sites; auto = 14 (J4) or 24 (T6), the fewest whose per-ring
+          force and torque errors stay below 0.5 % in the settled Fig. 3 samples
       amount: {$ref: "#/$defs/quantity", description: charge per 'per' unit}
       per: {type: string, enum: [point, ring, total], default: point}
       cutoff: {$ref: "#/$defs/quantity", default: "20 cm"}
@@ -545,6 +545,19 @@ properties:
                 minItems: 1
                 items: {type: number, exclusiveMinimum: 0}
                 description: the d/R values, d = (d/R) R at the scene's R; each within the limit
+              charge:
+                type: object
+                additionalProperties: false
+                description: >
+                  this topology's charge settings, over charge_map.charge key by key (no
+                  defaults of its own), e.g. its own n_sites
+                properties:
+                  model: {type: string, enum: [points, sites]}
+                  n_sites:
+                    oneOf:
+                      - {type: integer, minimum: 3}
+                      - {type: string, enum: [auto]}
+                  cutoff: {$ref: "#/$defs/quantity"}
               planned_cells:
                 type: array
                 items: {type: integer, minimum: 1}
