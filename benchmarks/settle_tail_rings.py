@@ -7,7 +7,12 @@ stage), writes its atoms with LAMMPS (`write_dump`), and prints: the mean KE per
 the threshold, the share of the KE the most energetic rings carry, what the mean would be
 without them, and per ring its KE over the threshold, the residual force its drift speed
 means (|v| / (g TDAMP), in ring weights), its centre, its height in the sample and its
-number of links in the net. Nothing is asserted; n = 1 (one checkpoint of one replica).
+number of links in the net. With both checkpoints readable it also tells creep from
+rattle: per ring, how far its centre moved between the older and the newer checkpoint against
+its speed times the time between them, and the cosine between its two velocities. A ring that
+creeps (slides or tips under a steady unbalanced force) moves about |v| dt with its velocity
+kept (cosine near 1); one that rattles moves much less than |v| dt and turns its velocity
+round. Nothing is asserted; n = 1 (one or two checkpoints of one replica).
 
     python benchmarks/settle_tail_rings.py --config config/paper.yaml fig3_J4_r1 [--top 10]
 """
@@ -30,22 +35,24 @@ from pamflow.stages.health import CHECKPOINTS, last_checkpoint
 DUMP_COLUMNS = ["id", "mol", "type", "mass", "x", "y", "z", "vx", "vy", "vz"]
 
 
-def checkpoint_atoms(restart: Path) -> tuple[int, pd.DataFrame]:
-    """The step of a restart file and its atoms (ids, molecule, mass, position, velocity),
-    via LAMMPS."""
+def checkpoint_atoms(restart: Path) -> tuple[int, float, pd.DataFrame]:
+    """The step and simulated time of a restart file and its atoms (ids, molecule, mass,
+    position, velocity), via LAMMPS."""
     with tempfile.TemporaryDirectory() as tmp:
         deck = Path(tmp) / "dump.lmp"
         deck.write_text(
             "units           si\n"
             f"read_restart    {restart.resolve()}\n"
             f"write_dump      all custom atoms.dump {' '.join(DUMP_COLUMNS)} modify sort id\n"
+            'print           "$(time:%.12g)" file time.txt\n'
         )
         subprocess.run(lammps_command(deck.name) + ["-log", "none", "-screen", "none"],
                        cwd=tmp, check=True)
         lines = (Path(tmp) / "atoms.dump").read_text().splitlines()
+        time = float((Path(tmp) / "time.txt").read_text().split()[0])
     step = int(lines[lines.index("ITEM: TIMESTEP") + 1])
     start = lines.index(next(ln for ln in lines if ln.startswith("ITEM: ATOMS"))) + 1
-    return step, pd.DataFrame(np.loadtxt(lines[start:]), columns=DUMP_COLUMNS)
+    return step, time, pd.DataFrame(np.loadtxt(lines[start:]), columns=DUMP_COLUMNS)
 
 
 def ring_table(atoms: pd.DataFrame, g: float, tdamp: float, links: pd.Series) -> pd.DataFrame:
@@ -60,7 +67,22 @@ def ring_table(atoms: pd.DataFrame, g: float, tdamp: float, links: pd.Series) ->
     speed = np.sqrt(sum((per[f"v{c}m"] / per["mass"]) ** 2 for c in "xyz"))
     out["drift_force_per_weight"] = speed / (g * tdamp)
     out["links"] = links.reindex(out.index).to_numpy()
+    for c in "xyz":
+        out[f"v{c}"] = per[f"v{c}m"] / per["mass"]
     return out
+
+
+def creep_or_rattle(old: pd.DataFrame, new: pd.DataFrame, dt: float) -> pd.DataFrame:
+    """Per ring: centre displacement between two checkpoints dt apart over its mean speed
+    times dt (about 1 for creep, << 1 for rattle), and the cosine between its velocities."""
+    move = 1e-3 * np.sqrt(sum((new[f"{c}_mm"] - old[f"{c}_mm"]) ** 2 for c in "xyz"))
+    v_old = np.sqrt(sum(old[f"v{c}"] ** 2 for c in "xyz"))
+    v_new = np.sqrt(sum(new[f"v{c}"] ** 2 for c in "xyz"))
+    dot = sum(old[f"v{c}"] * new[f"v{c}"] for c in "xyz")
+    return pd.DataFrame({"move_um": 1e6 * move,
+                         "move_over_v_dt": move / (0.5 * (v_old + v_new) * dt),
+                         "cos_v": dot / (v_old * v_new),
+                         "dz_um": 1e3 * (new["z_mm"] - old["z_mm"])})
 
 
 def main() -> None:
@@ -83,11 +105,21 @@ def main() -> None:
                             index_col="ring")
     links = rings_csv["neighbours"].astype(str).str.split().str.len()
     try:
-        step, atoms = checkpoint_atoms(restart)
+        step, time, atoms = checkpoint_atoms(restart)
     except subprocess.CalledProcessError:  # caught mid-write by the running settle
         restart = next(out / n for n in CHECKPOINTS if n != newest)
-        step, atoms = checkpoint_atoms(restart)
+        step, time, atoms = checkpoint_atoms(restart)
     rings = ring_table(atoms, g, tdamp, links)
+    older = None
+    other = next(out / n for n in CHECKPOINTS if out / n != restart)
+    if other.exists():
+        try:
+            o_step, o_time, o_atoms = checkpoint_atoms(other)
+            if o_step < step:
+                older = (o_step, creep_or_rattle(ring_table(o_atoms, g, tdamp, links), rings,
+                                                 time - o_time), time - o_time)
+        except subprocess.CalledProcessError:
+            pass
     pts = rings["ke_J"].sort_values(ascending=False)
     zlo, zhi = rings["z_mm"].min(), rings["z_mm"].max()
     print(f"{args.scene}: checkpoint {restart.name} at step {step}, {len(rings)} rings, threshold "
@@ -99,13 +131,23 @@ def main() -> None:
         rest = pts.iloc[k:].mean() / threshold
         print(f"  top {k:2d} rings carry {100 * share:5.1f} % of the KE; "
               f"the other {len(pts) - k} average {rest:.2f} x threshold")
+    extra = ""
+    if older is not None:
+        print(f"since the checkpoint at step {older[0]} ({older[2]:.3g} s earlier): move = its "
+              "centre's displacement, move/(v dt) ~ 1 and cos(v) ~ 1 for creep, << 1 for rattle")
+        extra = f" {'move (um)':>9} {'move/(v dt)':>11} {'cos(v)':>6} {'dz (um)':>8}"
     print(f"{'ring':>5} {'KE/thr':>8} {'force/weight':>12} {'links':>5} "
-          f"{'centre x, y, z (mm)':>24} {'height in sample':>16}")
+          f"{'centre x, y, z (mm)':>24} {'height in sample':>16}{extra}")
     for ring in pts.index[: args.top]:
         r = rings.loc[ring]
-        print(f"{ring:5d} {r['ke_J'] / threshold:8.1f} {r['drift_force_per_weight']:12.3f} "
-              f"{int(r['links']):5d} {r['x_mm']:8.2f}{r['y_mm']:8.2f}{r['z_mm']:8.2f} "
-              f"{(r['z_mm'] - zlo) / (zhi - zlo):16.2f}")
+        line = (f"{ring:5d} {r['ke_J'] / threshold:8.1f} {r['drift_force_per_weight']:12.3f} "
+                f"{int(r['links']):5d} {r['x_mm']:8.2f}{r['y_mm']:8.2f}{r['z_mm']:8.2f} "
+                f"{(r['z_mm'] - zlo) / (zhi - zlo):16.2f}")
+        if older is not None:
+            c = older[1].loc[ring]
+            line += (f" {c['move_um']:9.1f} {c['move_over_v_dt']:11.2f} {c['cos_v']:6.2f}"
+                     f" {c['dz_um']:8.1f}")
+        print(line)
 
 
 if __name__ == "__main__":
