@@ -51,8 +51,11 @@ def main() -> None:
     raw = config["scenes"][args.scene]
     if not args.no_study_set and config.get("study"):
         raw = apply_settings(raw, config["study"]["set"], "study.set")
-    runs = {f"{args.scene}_{name}": raw | {"preset": name} for name in presets}
+    # one realisation per preset (a cost, not an ensemble): a scene's `replicas` would
+    # otherwise expand every preset into its replicas, out of step with `presets`
+    runs = {f"{args.scene}_{name}": raw | {"preset": name, "replicas": 1} for name in presets}
     scenes = load_scenes({"scenes": runs, "presets": config["presets"]})
+    assert list(scenes) == list(runs), f"expected one scene per preset, got {list(scenes)}"
     rows = []
     with tempfile.TemporaryDirectory(dir=args.workdir) as tmp:
         res = Path(tmp)
