@@ -134,12 +134,17 @@ def _bootstrap(data: tuple[np.ndarray, ...], statistic: Callable[..., Any], meth
     return low, high, method
 
 
+# The statistics sum each resample in sorted order, so a resample that holds the sample's own
+# values (in any order) gives the observed statistic bit for bit. BCa's bias correction counts
+# the resamples below the observed statistic (ties count half); summed in drawn order, those
+# theoretically equal resamples (5!/5^5 = 3.8 % of them at n = 5) land 1 ulp either side, and
+# a 1-ulp change in the input moved a 95 % bound by 1.3 % (the demo's j4_cell, 20 Dec).
 def _mean(x: np.ndarray, axis: int = -1) -> np.ndarray:
-    return np.mean(x, axis=axis)
+    return np.mean(np.sort(x, axis=axis), axis=axis)
 
 
 def _ratio_of_means(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
-    return np.mean(a, axis=axis) / np.mean(b, axis=axis)
+    return _mean(a, axis) / _mean(b, axis)
 
 
 def _mean_stats(values: np.ndarray, confidence: float, n_resamples: int, min_n_ci: int,

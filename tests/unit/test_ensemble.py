@@ -201,6 +201,32 @@ def test_seeded_and_independent_of_other_groups_and_row_order():
     assert first.loc["a", cols].tolist() != other.loc["a", cols].tolist()
 
 
+# Two fresh-clone runs of the demo (20 Dec) fitted the j4_cell moduli 0-2 ulp apart
+MODULI_RUN_A = [0.9635908163424967, 5.509375217254479, 20.489024799889567, 1.9439447141952466,
+                3.0570845153091435]
+MODULI_RUN_B = [0.9635908163424969, 5.509375217254479, 20.489024799889567, 1.943944714195247,
+                3.057084515309144]
+
+
+@pytest.mark.parametrize("n_resamples", [FAST, 9999])
+def test_a_bca_bound_does_not_move_with_the_last_bits_of_the_input(n_resamples):
+    """Resamples that are the sample itself in another order tie with the observed mean;
+    summed in drawn order they did not (the upper bound moved 16.78 -> 17.00 MPa)."""
+    cols = ["modulus_MPa_ci_low", "modulus_MPa_ci_high", "modulus_MPa_ci_method"]
+    a = summary_table(_table(_rows("j4_cell", MODULI_RUN_A)), n_resamples=n_resamples)
+    b = summary_table(_table(_rows("j4_cell", MODULI_RUN_B)), n_resamples=n_resamples)
+    assert a.loc[0, cols[2]] == b.loc[0, cols[2]] == "BCa"
+    assert a.loc[0, cols[:2]].to_numpy(float) == pytest.approx(
+        b.loc[0, cols[:2]].to_numpy(float), rel=1e-12)
+    rng = np.random.default_rng(5)
+    for _ in range(20):  # and for any sample whose values move by an ulp or two
+        x = rng.lognormal(1.0, 1.0, 6)
+        y = x * (1 + rng.integers(-2, 3, x.size) * np.finfo(float).eps)
+        ca = summary_table(_table(_rows("s", x)), n_resamples=FAST).loc[0, cols[:2]]
+        cb = summary_table(_table(_rows("s", y)), n_resamples=FAST).loc[0, cols[:2]]
+        assert ca.to_numpy(float) == pytest.approx(cb.to_numpy(float), rel=1e-12)
+
+
 def test_missing_columns_and_bad_arguments_raise():
     moduli = _table(_rows("s", [1.0, 2.0, 3.0]))
     with pytest.raises(AnalysisError, match="modulus_r2"):
