@@ -18,8 +18,14 @@ Student-t interval of the mean: at 3 replicas the bootstrap interval covers the 
 ~78 % of the time (that module's docstring), the t interval is the textbook one for a normal
 sample.
 
+With --relaxed DIR, each quasi-static run's relaxed states (running or finished) go to
+DIR/<run>_relaxed.csv with their force balance: floor force - weight - top-wall force. At
+rest it is 0; what is left is the net drag on rings still drifting within the relax
+criterion (settle.ke_per_ring), i.e. how well a relaxed wall force is known.
+
     python benchmarks/paper_runs_table.py --config config/paper.yaml \
-        fig3_J4_r1 fig3_J4_qs_r1 [--out docs/tables/paper_runs.csv] [--ensemble summary.csv]
+        fig3_J4_r1 fig3_J4_qs_r1 [--out docs/tables/paper_runs.csv] [--ensemble summary.csv] \
+        [--relaxed docs/tables]
 """
 
 from __future__ import annotations
@@ -93,6 +99,17 @@ def partial_quasistatic(results: str, run: str) -> dict:
             "compression_wall_s": float("nan")}
 
 
+def relaxed_balance(results: str, run: str, weight: float) -> pd.DataFrame:
+    """A quasi-static run's relaxed states with their force balance (N): the floor's upward
+    push less the weight and the top wall's downward push."""
+    _, curve = relaxed_curve(results, run)
+    balance = -curve["floor_force_N"] - weight - curve["force_N"]
+    return curve[["step", "time_s", "branch", "strain", "force_N", "stress_Pa",
+                  "floor_force_N", "ke_per_ring_J"]].assign(
+        weight_N=weight, imbalance_N=balance,
+        imbalance_over_wall=balance.abs() / curve["force_N"].abs())
+
+
 def cycle_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
     """A running continuous compression's series and its curve so far (the analysis' own)."""
     series = parse_series(spliced_series(stage_dir(results, run, "compression"))[0])
@@ -122,6 +139,7 @@ def main() -> None:
     ap.add_argument("--results", default="results")
     ap.add_argument("--out", help="write the table as CSV here")
     ap.add_argument("--ensemble", help="write the per-scene replica statistics as CSV here")
+    ap.add_argument("--relaxed", help="write each quasi-static run's relaxed states here")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
     scenes = load_config_file(Path(args.config))
@@ -130,6 +148,13 @@ def main() -> None:
         scene = scenes[run]
         summary = stage_dir(args.results, run, "compression") / "summary.json"
         spec = scene.protocols["compression"]
+        if args.relaxed and spec.quasistatic is not None:
+            rings = len(pd.read_csv(stage_dir(args.results, run, "lattice") / "rings.csv"))
+            balance = relaxed_balance(args.results, run,
+                                      rings * scene.lattice.mass * scene.gravity.g)
+            balance.to_csv(Path(args.relaxed) / f"{run}_relaxed.csv", index=False)
+            print(f"{run}: relaxed states and force balance (N)\n"
+                  + balance.to_string(index=False, float_format=lambda v: f"{v:.4g}") + "\n")
         if not summary.exists() and spec.quasistatic is not None:
             row = partial_quasistatic(args.results, run)
             row["protocol_detail"] = f"quasi-static, partial: {row['partial']}"
@@ -158,8 +183,8 @@ def main() -> None:
           "compression steps, wall |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| `{r['run']}` | {r['protocol_detail']} | {r['modulus_MPa']:.1f} ± "
-              f"{r['modulus_stderr_MPa']:.1f} | {r['modulus_r2']:.2f} | "
+        print(f"| `{r['run']}` | {r['protocol_detail']} | {r['modulus_MPa']:.3g} ± "
+              f"{r['modulus_stderr_MPa']:.2g} | {r['modulus_r2']:.2f} | "
               f"{r['peak_stress_MPa']:.2f} | {r['hysteresis_kJ_m3']:.0f} | "
               f"{r['contacts_per_ring']:.2f} | {r['ke_per_ring_median_J']:.2g} | "
               f"{r['paper_modulus_MPa']:g} | "
