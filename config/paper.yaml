@@ -203,6 +203,26 @@ scenes:
         quasistatic: {increments: 10, ke_per_ring: 1e-9 J, check_every: 1000,
                       max_steps: 3000000, damping: 100 us}
 
+  # fig3_T6_qs relaxed as far as the settle: 1e-9 J per ring at TDAMP 100 us lets a 10 g ring
+  # drift under 0.46 of its weight, and in fig3_T6_qs_r2 the force balance (floor - weight -
+  # wall) was 0.55-2.2 N at 1-2 % strain against wall forces of 1.0-1.5 N, and the sample
+  # still sagging (2.3-3.9 N of its 19.1 N weight off the floor) while unloading (README).
+  # residual_force 0.01 (KE 4.8e-13 J) is the settle's criterion: the relax's convergence.
+  fig3_T6_qs_calm:
+    <<: *fig3_T6
+    description: Fig. 3 T6, uncharged, wca, quasi-static, each increment relaxed to 1 % of a ring's weight
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
+      gravity: {g: 9.81 m/s^2}
+    protocols:
+      compression:
+        strain: 0.1
+        rate: 1 cm/s
+        output_every: 200
+        dump_every: 10000
+        quasistatic: {increments: 10, residual_force: 0.01, check_every: 1000,
+                      max_steps: 5000000, damping: 100 us}
+
   # Electrostatic actuation (the paper's supplementary videos). The paper does not say whether
   # its charge is per ring or per structure; these files use per ring, the reading that gives
   # the paper's actuation times: with TDAMP = 10 us a ring drifts at a * TDAMP, i.e. ~1-4 m/s

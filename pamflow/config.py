@@ -260,14 +260,19 @@ def _actuation(spec: Mapping[str, Any], pp: str, charged: bool) -> ActuationSpec
     )
 
 
-def _quasistatic(spec: Mapping[str, Any], pp: str, output_every: int) -> QuasistaticSpec:
+def _quasistatic(spec: Mapping[str, Any], pp: str, output_every: int, mass: float,
+                 gravity: GravitySpec | None, loading_damping: float) -> QuasistaticSpec:
+    """The increments and their rest threshold (the settle's rules, at the hold's TDAMP)."""
+    damping = _qpos(spec, "damping", "time", pp) if "damping" in spec else None
     return QuasistaticSpec(
         increments=int(spec["increments"]),
-        ke_per_ring=_qpos(spec, "ke_per_ring", "energy", pp),
+        ke_per_ring=_rest_threshold(spec, pp, mass, gravity,
+                                    damping if damping is not None else loading_damping),
         calm_checks=int(spec["calm_checks"]),
         check_every=int(spec.get("check_every", output_every)),
         max_steps=int(spec["max_steps"]),
-        damping=_qpos(spec, "damping", "time", pp) if "damping" in spec else None,
+        damping=damping,
+        residual_force=float(spec["residual_force"]) if "residual_force" in spec else None,
     )
 
 
@@ -416,7 +421,8 @@ def _check_soft_floor(scene: Scene, p: str) -> None:
                           "ring": "contact (effects.contact.epsilon)"})
 
 
-def _protocol(proto: str, spec: Mapping[str, Any], pp: str, charged: bool) -> Protocol:
+def _protocol(proto: str, spec: Mapping[str, Any], pp: str, charged: bool, mass: float,
+              gravity: GravitySpec | None, loading_damping: float) -> Protocol:
     """One protocol's spec (actuation, compression or shear) from its config section."""
     if proto == "actuation":
         return _actuation(spec, pp, charged)
@@ -431,8 +437,8 @@ def _protocol(proto: str, spec: Mapping[str, Any], pp: str, charged: bool) -> Pr
         dump_every=spec["dump_every"],
     )
     if proto == "compression":
-        qs = _quasistatic(spec["quasistatic"], f"{pp}.quasistatic", spec["output_every"]) \
-            if "quasistatic" in spec else None
+        qs = _quasistatic(spec["quasistatic"], f"{pp}.quasistatic", spec["output_every"],
+                          mass, gravity, loading_damping) if "quasistatic" in spec else None
         return CompressionSpec(**common, quasistatic=qs)
     return ShearSpec(direction=spec["direction"], layer=spec["layer"],
                      to_failure=bool(spec["to_failure"]),
@@ -451,7 +457,8 @@ def scene_from_config(name: str, raw: Mapping[str, Any]) -> Scene:
     _check_geometry(lattice, contact, f"{p}.lattice")
     settle = _settle(raw["settle"], f"{p}.settle", lattice.mass, gravity)
     protocols: dict[str, Protocol] = {
-        proto: _protocol(proto, spec, f"{p}.protocols.{proto}", charge is not None)
+        proto: _protocol(proto, spec, f"{p}.protocols.{proto}", charge is not None,
+                         lattice.mass, gravity, dynamics.damping)
         for proto, spec in raw.get("protocols", {}).items()
     }
     scene = Scene(

@@ -117,6 +117,7 @@ class QuasistaticSpec:
     check_every: int  # steps between checks
     max_steps: int  # relaxation cap per increment: the stage fails past it
     damping: float | None = None  # Langevin TDAMP, s (None: dynamics.damping)
+    residual_force: float | None = None  # the fraction of a ring's weight ke_per_ring is from
 
 
 @dataclass(frozen=True)

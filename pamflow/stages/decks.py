@@ -583,7 +583,11 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
         scene, inp, "compression",
         f"Quasi-static loading-unloading cycle to strain {spec.strain:g} in {n} increments "
         f"per leg, each moved at {num(spec.rate)} m/s and relaxed to KE per ring < "
-        f"{num(qs.ke_per_ring)} J; stress sampled in the relaxed states (v_relaxed = 1).",
+        f"{num(qs.ke_per_ring)} J"
+        + ("" if qs.residual_force is None else
+           f" (quasistatic.residual_force {qs.residual_force:g}: the KE of a ring drifting at "
+           f"{qs.residual_force:g} g TDAMP)")
+        + "; stress sampled in the relaxed states (v_relaxed = 1).",
     )
     _protocol_measure(deck, r)
     _qs_wall(deck, spec, scene.contact.wall_sigma, n, r)

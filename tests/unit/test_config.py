@@ -212,6 +212,26 @@ def test_quasistatic_bad_threshold_refused():
            "scenes.tiny.protocols.compression.quasistatic.ke_per_ring", "")
 
 
+def test_quasistatic_residual_force_uses_the_hold_damping_and_the_ring_weight():
+    # a 10 g ring held at TDAMP 100 us with 1 % of its weight unbalanced: KE 0.5 m (f g TDAMP)^2
+    qs = load_scenes(make_config(**{QS: {"residual_force": 0.01, "damping": "100 us"}}))[
+        "tiny"].protocols["compression"].quasistatic
+    assert qs.ke_per_ring == pytest.approx(0.5 * 0.01 * (0.01 * 9.81 * 100e-6) ** 2)
+    assert qs.residual_force == 0.01
+    # without its own damping, the hold runs at dynamics.damping, and so does the threshold
+    scene = load_scenes(make_config(**{QS: {"residual_force": 0.01}}))["tiny"]
+    tdamp = scene.dynamics.damping
+    assert scene.protocols["compression"].quasistatic.ke_per_ring == pytest.approx(
+        0.5 * 0.01 * (0.01 * 9.81 * tdamp) ** 2)
+
+
+def test_quasistatic_residual_force_refuses_a_second_threshold_and_no_gravity():
+    refuse(make_config(**{QS: {"residual_force": 0.01, "ke_per_ring": "1e-9 J"}}),
+           "scenes.tiny.protocols.compression.quasistatic.residual_force", "not both")
+    refuse(make_config(**{QS: {"residual_force": 0.01}, "effects.gravity": None}),
+           "scenes.tiny.protocols.compression.quasistatic.residual_force", "no gravity")
+
+
 def test_settle_ke_threshold_defaults_to_1e_10_joule():
     scene = load_scenes(make_config(**{"settle.ke_per_ring": None}))["tiny"]
     assert scene.settle.ke_per_ring == pytest.approx(1e-10)

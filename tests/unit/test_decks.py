@@ -329,6 +329,19 @@ def test_quasistatic_damping_sets_the_drag():
     assert drag_time(cmds, scene) == pytest.approx(1e-3)
 
 
+def test_quasistatic_residual_force_is_the_deck_threshold_and_says_so():
+    qs = {k: v for k, v in QS.items() if k != "ke_per_ring"} | {"residual_force": 0.01,
+                                                                 "damping": "100 us"}
+    scene = load_scenes(make_config(**{"protocols.compression.quasistatic": qs}))["tiny"]
+    deck = DECK_BUILDERS["compression"](scene, inputs(scene))
+    ke = 0.5 * scene.lattice.mass * (0.01 * scene.gravity.g * 1e-4) ** 2
+    thr = scene.protocols["compression"].quasistatic.ke_per_ring
+    assert thr == pytest.approx(ke)
+    cmds = lines(deck.commands())
+    assert sum(c.startswith('if "${ke_ring} < ') and f"< {thr:.10g}" in c for c in cmds) == 2
+    assert "quasistatic.residual_force 0.01" in deck.render()
+
+
 def test_quasistatic_deck_resumes_only_after_a_relaxed_increment():
     from pamflow.stages.resume import ResumeFrom
 

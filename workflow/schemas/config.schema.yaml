@@ -195,9 +195,16 @@ $defs:
       relaxed states (absent: one continuous cycle at constant speed)
     properties:
       increments: {type: integer, minimum: 2, default: 20, description: strain steps per leg}
-      ke_per_ring: {$ref: "#/$defs/quantity", default: "1e-10 J",
-                    description: "relaxed when the kinetic energy per ring is below this (the
-                      settle default: relaxed states as calm as the settled start state)"}
+      ke_per_ring: {$ref: "#/$defs/quantity",
+                    description: "relaxed when the kinetic energy per ring is below this
+                      (default 1e-10 J, the settle's default)"}
+      residual_force:
+        type: number
+        exclusiveMinimum: 0
+        description: >
+          instead of ke_per_ring: relaxed when the KE per ring is below 1/2 m (f g TDAMP)^2,
+          a ring drifting under this fraction f of its weight at the hold's TDAMP (as
+          settle.residual_force)
       calm_checks: {type: integer, minimum: 1, default: 2, description: consecutive checks below threshold}
       check_every: {type: integer, minimum: 1,
                     description: steps between relaxation checks (default the protocol's output_every)}
