@@ -281,7 +281,8 @@ DEFAULT_KE_PER_RING = "1e-10 J"
 
 def _rest_threshold(s: Mapping[str, Any], sp: str, mass: float, gravity: GravitySpec | None,
                     damping: float) -> float:
-    """The settle's KE-per-ring threshold (J): given, or from `residual_force` f.
+    """A rest threshold, KE per ring (J), of a settle, charge relax or quasi-static hold:
+    given, or from `residual_force` f.
 
     Under Langevin drag a ring that is still pushed by a net force F drifts at F TDAMP / m,
     so a fixed KE threshold means a residual force that grows as 1/TDAMP: 1e-10 J on a 10 g
