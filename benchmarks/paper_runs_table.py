@@ -23,9 +23,12 @@ DIR/<run>_relaxed.csv with their force balance: floor force - weight - top-wall 
 rest it is 0; what is left is the net drag on rings still drifting within the relax
 criterion (settle.ke_per_ring), i.e. how well a relaxed wall force is known.
 
+With --stress-at e1 e2 ..., each continuous cycle's loading stress near those strains: the
+mean and standard deviation of its curve's loading rows within +-0.25 % of each strain.
+
     python benchmarks/paper_runs_table.py --config config/paper.yaml \
         fig3_J4_r1 fig3_J4_qs_r1 [--out docs/tables/paper_runs.csv] [--ensemble summary.csv] \
-        [--relaxed docs/tables]
+        [--relaxed docs/tables] [--stress-at 0.02 0.04 0.06 0.08]
 """
 
 from __future__ import annotations
@@ -110,6 +113,17 @@ def relaxed_balance(results: str, run: str, weight: float) -> pd.DataFrame:
         imbalance_over_wall=balance.abs() / curve["force_N"].abs())
 
 
+def loading_stress_at(curve: pd.DataFrame, strains: list[float], half_width: float = 0.0025
+                      ) -> list[tuple[float, float, float]]:
+    """(strain, mean, sd) of a curve's loading stress (Pa) within half_width of each strain."""
+    loading = curve[curve["branch"] == "loading"]
+    out = []
+    for e in strains:
+        near = loading[(loading["strain"] - e).abs() < half_width]["stress_Pa"]
+        out.append((e, float(near.mean()), float(near.std())))
+    return out
+
+
 def cycle_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
     """A running continuous compression's series and its curve so far (the analysis' own)."""
     series = parse_series(spliced_series(stage_dir(results, run, "compression"))[0])
@@ -140,6 +154,8 @@ def main() -> None:
     ap.add_argument("--out", help="write the table as CSV here")
     ap.add_argument("--ensemble", help="write the per-scene replica statistics as CSV here")
     ap.add_argument("--relaxed", help="write each quasi-static run's relaxed states here")
+    ap.add_argument("--stress-at", nargs="*", type=float, default=[],
+                    help="print each continuous cycle's loading stress near these strains")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
     scenes = load_config_file(Path(args.config))
@@ -148,6 +164,10 @@ def main() -> None:
         scene = scenes[run]
         summary = stage_dir(args.results, run, "compression") / "summary.json"
         spec = scene.protocols["compression"]
+        if args.stress_at and spec.quasistatic is None:
+            near = loading_stress_at(cycle_curve(args.results, run)[1], args.stress_at)
+            print(f"{run}: loading stress (MPa, mean +- sd within 0.25 % of the strain) "
+                  + ", ".join(f"{e:g}: {m / 1e6:.3g} +- {sd / 1e6:.2g}" for e, m, sd in near))
         if args.relaxed and spec.quasistatic is not None:
             rings = len(pd.read_csv(stage_dir(args.results, run, "lattice") / "rings.csv"))
             balance = relaxed_balance(args.results, run,
