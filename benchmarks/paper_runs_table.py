@@ -90,9 +90,14 @@ def relaxed_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
 def partial_quasistatic(results: str, run: str) -> dict:
     """The modulus from the relaxed states a running quasi-static stage has logged."""
     series, curve = relaxed_curve(results, run)
-    fit = fit_modulus(curve[["strain", "stress_Pa", "branch", "time_s"]])
-    return {"run": run, "modulus_MPa": fit.modulus_Pa / 1e6,
-            "modulus_stderr_MPa": fit.stderr_Pa / 1e6, "modulus_r2": fit.r2,
+    try:
+        fit = fit_modulus(curve[["strain", "stress_Pa", "branch", "time_s"]])
+        modulus = (fit.modulus_Pa / 1e6, fit.stderr_Pa / 1e6, fit.r2)
+    except AnalysisError as err:  # too few relaxed states yet for the fit range
+        print(f"{run}: no modulus yet: {err}", file=sys.stderr)
+        modulus = (float("nan"),) * 3
+    return {"run": run, "modulus_MPa": modulus[0],
+            "modulus_stderr_MPa": modulus[1], "modulus_r2": modulus[2],
             "peak_stress_MPa": float("nan"), "hysteresis_kJ_m3": float("nan"),
             "contacts_per_ring": float("nan"), "paper_modulus_MPa": float("nan"),
             "partial": f"{len(curve) - 1} relaxed increments to strain "
