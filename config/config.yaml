@@ -300,9 +300,9 @@ study:
 
 # Convergence in sample size (`snakemake --cores 2 convergence`, results/convergence/): the
 # paper's Fig. 3 rings (100 / 95 points) at growing sizes, uncharged and charged (the paper's
-# 1 nC per point, T6 0.3 nC: 1 nC blows the small T6 samples apart), on 12 (J4) / 18 (T6)
-# sites per ring as in the demo cells, 3 replicas each, settled and loaded like the demo
-# cells. `sizes` run with `convergence`; planned_sizes only with `convergence_planned`
+# 1 nC per point, T6 0.3 nC: 1 nC blows the small T6 samples apart), on `auto` sites per ring
+# (14 J4 / 24 T6: within 0.5 % of every point charged in settled samples), 3 replicas each,
+# settled and loaded like the demo cells. `sizes` run with `convergence`; planned_sizes only with `convergence_planned`
 # (plan them with -n, or under SLURM).
 x-conv-j4: &conv_j4
   lattice: {topology: J4, R: 2.68 mm, d: 0.80 mm, points: 100, mass: 10 g}
@@ -326,15 +326,15 @@ x-conv-t6: &conv_t6
     compression: {strain: 0.1, rate: 5 cm/s}
 convergence:
   replicas: 3
-  charge: {model: sites, n_sites: 12, amount: 1 nC, per: point, cutoff: 20 cm}
+  charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm}
   topologies:
     J4:
       scene: *conv_j4
-      sizes: [[1, 1, 1], [2, 1, 1]]                     # 6, 12 rings
-      planned_sizes: [[2, 2, 1], [2, 2, 2], [3, 3, 3]]  # 24, 48, 162 (the paper's Fig. 3)
+      sizes: [[1, 1, 1], [2, 1, 1], [2, 2, 1]]          # 6, 12, 24 rings
+      planned_sizes: [[2, 2, 2], [3, 3, 3]]             # 48, 162 (the paper's Fig. 3)
     T6:
       scene: *conv_t6
-      charge: {model: sites, n_sites: 18, amount: 0.3 nC, per: point, cutoff: 20 cm}
+      charge: {model: sites, amount: 0.3 nC, per: point, cutoff: 20 cm}
       sizes: [[2, 2, 1]]                                # 12 rings
       planned_sizes: [[2, 2, 2], [3, 3, 2], [3, 3, 3]]  # 28, 68, 104
 
