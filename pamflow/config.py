@@ -78,27 +78,38 @@ def _schema() -> dict[str, Any]:
 @lru_cache(maxsize=1)
 def _validator() -> jsonschema.Draft202012Validator:
     """One default-filling validator per process (a study validates each of its runs)."""
-    return _default_setting_validator()(_schema())
+    schema = _schema()
+    return _default_setting_validator(schema)(schema)
 
 
-def _wants_integer(schema: Any) -> bool:
-    """Whether a (sub)schema asks for an integer (type integer, or one branch of oneOf/anyOf)."""
+def _wants_integer(schema: Any, root: Mapping[str, Any] | None = None) -> bool:
+    """Whether a (sub)schema asks for an integer (type integer, or one branch of oneOf/anyOf),
+    following a local `$ref` ("#/$defs/...") into `root`."""
     if not isinstance(schema, dict):
         return False
+    ref = schema.get("$ref")
+    if isinstance(ref, str) and ref.startswith("#/") and root is not None:
+        target: Any = root
+        for part in ref[2:].split("/"):
+            target = target.get(part, {}) if isinstance(target, dict) else {}
+        if _wants_integer(target, root):
+            return True
     t = schema.get("type")
     if t == "integer" or (isinstance(t, list) and "integer" in t):
         return True
-    return any(_wants_integer(s) for s in [*schema.get("oneOf", []), *schema.get("anyOf", [])])
+    return any(_wants_integer(s, root)
+               for s in [*schema.get("oneOf", []), *schema.get("anyOf", [])])
 
 
 def _integral_float(value: Any) -> bool:
     return isinstance(value, float) and value.is_integer()
 
 
-def _default_setting_validator() -> type:
+def _default_setting_validator(root: Mapping[str, Any]) -> type:
     """A Draft 2020-12 validator that fills `default`s (copied, never shared) and casts the
     integral floats of integer keys to int (50.0 -> 50: JSON Schema's integer type admits
-    50.0, LAMMPS does not; 50.5 fails the type check, naming the key)."""
+    50.0, LAMMPS does not; 50.5 fails the type check, naming the key); `root` is the schema
+    whose local `$ref`s an integer key may point through."""
     base = jsonschema.Draft202012Validator
     validate_properties = base.VALIDATORS["properties"]
     validate_items = base.VALIDATORS["items"]
@@ -111,12 +122,13 @@ def _default_setting_validator() -> type:
         yield from validate_properties(validator, properties, instance, schema)
         if isinstance(instance, dict):
             for prop, sub in properties.items():
-                if _wants_integer(sub) and _integral_float(instance.get(prop)):
+                if (_wants_integer(sub, root)
+                        and _integral_float(instance.get(prop))):
                     instance[prop] = int(instance[prop])
 
     def cast_items(validator, items, instance, schema):  # type: ignore[no-untyped-def]
         yield from validate_items(validator, items, instance, schema)
-        if isinstance(instance, list) and _wants_integer(items):
+        if isinstance(instance, list) and _wants_integer(items, root):
             instance[:] = [int(v) if _integral_float(v) else v for v in instance]
 
     return jsonschema.validators.extend(base, {"properties": set_defaults, "items": cast_items})

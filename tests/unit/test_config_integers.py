@@ -127,3 +127,37 @@ def test_other_names_are_anchored_at_the_true_end(where):
     with pytest.raises(ConfigError) as err:
         load_scenes(cfg)
     assert err.value.key == key, err.value
+
+
+MAP_SCENE = {
+    "lattice": {"topology": "J4", "cells": [1, 1, 1], "R": "2.68 mm", "d": "0.80 mm",
+                "points": 60, "mass": "10 g"},
+    "effects": {"contact": {"sigma": "1.12 mm"}, "gravity": {"g": "9.81 m/s^2"}},
+    "protocols": {"compression": {"strain": 0.05, "rate": "20 cm/s"}},
+}
+
+
+def _map_config(path: str, value) -> dict:
+    """A config with a charge map whose `path` (charge_map.charge or one topology's) holds
+    n_sites = value: the three n_sites keys share one schema definition ($defs/n_sites)."""
+    cfg = {"scenes": {"x": copy.deepcopy(MAP_SCENE)},
+           "charge_map": {"replicas": 3, "groups": [0.5],
+                          "topologies": {"J4": {"scene": copy.deepcopy(MAP_SCENE),
+                                                "d_over_R": [0.3]}}}}
+    node = cfg
+    for k in path.split(".")[:-1]:
+        node = node.setdefault(k, {})
+    node["n_sites"] = value
+    return cfg
+
+
+@pytest.mark.parametrize("path", ["charge_map.charge.n_sites",
+                                  "charge_map.topologies.J4.charge.n_sites"])
+def test_charge_map_sites_are_cast_through_the_shared_definition(path):
+    assert _get(validate(_map_config(path, 14.0)), path) == 14
+    assert type(_get(validate(_map_config(path, 14.0)), path)) is int
+    assert _get(validate(_map_config(path, "auto")), path) == "auto"
+    for bad in (14.5, 2, "many"):
+        with pytest.raises(ConfigError) as err:
+            validate(_map_config(path, bad))
+        assert err.value.key == path, (bad, err.value)

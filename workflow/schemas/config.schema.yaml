@@ -9,6 +9,11 @@ patternProperties:
   "^x-": {description: "free blocks for YAML anchors (&name / <<: *name), ignored"}
 
 $defs:
+  n_sites:
+    description: sites per ring of the sites charge model, or auto (14 J4, 24 T6)
+    oneOf:
+      - {type: integer, minimum: 3}
+      - {type: string, enum: [auto]}
   quantity:
     type: string
     pattern: "^\\s*[-+]?[0-9.]+([eE][-+]?[0-9]+)?\\s*[A-Za-z].*\\Z"
@@ -96,9 +101,7 @@ $defs:
           sqrt(Rm^2 + r^2/2) in the ring plane (matches the surface charge's quadrupole), the
           surface points keep the contacts (see README, "Charge models", for its error)
       n_sites:
-        oneOf:
-          - {type: integer, minimum: 3}
-          - {type: string, enum: [auto]}
+        $ref: "#/$defs/n_sites"
         default: auto
         description: >
           sites per ring for model sites; auto = 14 (J4) or 24 (T6), the fewest whose per-ring
@@ -525,11 +528,7 @@ properties:
         description: the charge effect of the charged runs, without amount (set per point from G, per ring)
         properties:
           model: {type: string, enum: [points, sites], default: sites}
-          n_sites:
-            oneOf:
-              - {type: integer, minimum: 3}
-              - {type: string, enum: [auto]}
-            default: auto
+          n_sites: {$ref: "#/$defs/n_sites", default: auto}
           cutoff: {$ref: "#/$defs/quantity", default: 20 cm}
       topologies:
         type: object
@@ -560,10 +559,7 @@ properties:
                   defaults of its own), e.g. its own n_sites
                 properties:
                   model: {type: string, enum: [points, sites]}
-                  n_sites:
-                    oneOf:
-                      - {type: integer, minimum: 3}
-                      - {type: string, enum: [auto]}
+                  n_sites: {$ref: "#/$defs/n_sites"}
                   cutoff: {$ref: "#/$defs/quantity"}
               planned_cells:
                 type: array
