@@ -222,14 +222,15 @@ def convergence_job(smk: Any) -> None:
     """The convergence table and figure from the runs' summaries and stage records."""
     import json
 
-    from pamflow.analysis.convergence import convergence_table, stage_costs
+    from pamflow.analysis.convergence import convergence_table, sites_errors, stage_costs
     from pamflow.analysis.tables import moduli_table
     from pamflow.plots.convergence import plot_convergence
 
     _setup_logging(smk.log[0] if smk.log else None)
     moduli = moduli_table([Path(f) for f in smk.input.summaries])
-    costs = stage_costs([json.loads(Path(f).read_text()) for f in smk.input.runs])
-    table = convergence_table(moduli, smk.params.points, costs, r2_min=smk.params.r2_min)
+    runs = [json.loads(Path(f).read_text()) for f in smk.input.runs]
+    table = convergence_table(moduli, smk.params.points, stage_costs(runs),
+                              r2_min=smk.params.r2_min, sites=sites_errors(runs))
     table.to_csv(smk.output.table, index=False)
     plot_convergence(table, Path(smk.output.plot))
     for _, row in table.iterrows():

@@ -19,12 +19,26 @@ def stage_costs(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
                           "steps": r["steps"]} for r in runs])
 
 
+def sites_errors(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
+    """Per ensemble, the sites per ring and the largest RMS per-ring force and torque errors
+    against every point charged over its replicas (the charge stage's own check, measured on
+    the state the charges came on in): the charge model's numerics error beside its result."""
+    rows = [{"ensemble": r.get("ensemble", r["scene"]), "n_sites": e["n_sites"],
+             "force_rms_rel": e["force_rms_rel"], "torque_rms_rel": e["torque_rms_rel"]}
+            for r in runs if (e := r.get("charge_model_error"))]
+    if not rows:
+        return pd.DataFrame(columns=["n_sites", "force_rms_rel", "torque_rms_rel"])
+    return pd.DataFrame(rows).groupby("ensemble").max()
+
+
 def convergence_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
-                      costs: pd.DataFrame, r2_min: float = 0.5) -> pd.DataFrame:
+                      costs: pd.DataFrame, r2_min: float = 0.5,
+                      sites: pd.DataFrame | None = None) -> pd.DataFrame:
     """One row per topology and size: rings, the uncharged and charged modulus (n, mean,
     relative spread std/mean, 95 % CI, resolved), <Z>, the stiffening ratio with its CI and
-    verdict, and the mean wall time per replica of each role (its own stages; a charged
-    replica that starts from the uncharged settle is charged for that settle too)."""
+    verdict, the mean wall time per replica of each role (its own stages; a charged
+    replica that starts from the uncharged settle is charged for that settle too) and, with
+    `sites` (sites_errors), the charged runs' sites per ring and largest charge-model error."""
     stats = summary_table(moduli, r2_min=r2_min).set_index(["scene", "protocol"])
     per_run = costs.groupby(["ensemble", "run"])["wall_time_s"].sum()
     settle = costs[costs["stage"] == "equilibrate"].groupby("ensemble")["wall_time_s"].mean()
@@ -49,6 +63,11 @@ def convergence_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
                     f"{role}_n_poor_fit": int(s["n_poor_fit"]),
                     f"{role}_contacts_per_ring": float(sub["contacts_per_ring"].mean()),
                     f"{role}_wall_s_per_replica": float(per_run.loc[name].mean())}
+        if sites is not None and names.get("charged") in sites.index:
+            e = sites.loc[names["charged"]]
+            row |= {"charged_n_sites": int(e["n_sites"]),
+                    "charged_sites_force_err_max": float(e["force_rms_rel"]),
+                    "charged_sites_torque_err_max": float(e["torque_rms_rel"])}
         if "uncharged" in names and "charged" in names:
             own_settle = names["charged"] in settle.index
             if not own_settle:  # it started from the uncharged replicas' settles

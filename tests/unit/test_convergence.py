@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from pamflow.analysis.convergence import convergence_table, stage_costs
+from pamflow.analysis.convergence import convergence_table, sites_errors, stage_costs
 from pamflow.convergence import convergence_points, convergence_scenes
 from pamflow.scene import shared_settles
 
@@ -51,10 +51,23 @@ def test_table_means_ratio_and_cost():
                 ["charge", "compression"]
             runs += [{"scene": run, "ensemble": f"c_{role}", "stage": st, "wall_time_s": 10.0,
                       "steps": 100} for st in stages]
-    table = convergence_table(pd.DataFrame(rows), points, stage_costs(runs))
+            if role == "charged":  # the charge stage's own check of the sites model
+                runs[-2]["charge_model_error"] = {"n_sites": 14, "force_rms_rel": 1e-4 * k,
+                                                  "torque_rms_rel": 1e-3 * k}
+    table = convergence_table(pd.DataFrame(rows), points, stage_costs(runs),
+                              sites=sites_errors(runs))
     row = table.iloc[0]
     assert row["rings"] == 6 and row["uncharged_n"] == 4
     assert row["ratio_ci_low"] < 4.0 < row["ratio_ci_high"] and row["ratio_resolved"]
     assert row["uncharged_wall_s_per_replica"] == pytest.approx(20.0)
     # the charged replica is charged for the settle it shares: 10 + 10 + 10
     assert row["charged_wall_s_per_replica"] == pytest.approx(30.0)
+    # the worst replica's charge-model error, not the mean: replica 4's
+    assert row["charged_n_sites"] == 14
+    assert row["charged_sites_torque_err_max"] == pytest.approx(4e-3)
+    assert row["charged_sites_force_err_max"] == pytest.approx(4e-4)
+
+
+def test_sites_errors_without_charged_runs_is_empty():
+    runs = [{"scene": "u_r1", "stage": "equilibrate", "wall_time_s": 1.0, "steps": 1}]
+    assert sites_errors(runs).empty
