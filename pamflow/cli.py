@@ -71,7 +71,8 @@ def _status(args: argparse.Namespace) -> int:
     from pamflow.status import WORKFLOW, format_table, status
 
     rows = status(Path(args.directory), args.configfile,
-                  Path(args.snakefile) if args.snakefile else WORKFLOW, args.stale_after)
+                  Path(args.snakefile) if args.snakefile else WORKFLOW, args.stale_after,
+                  args.target)
     print(format_table(rows))
     return 0
 
@@ -122,6 +123,9 @@ def parser() -> argparse.ArgumentParser:
                    help="a stage without run.json whose log and files were written within this "
                    "many seconds is running, older is stopped (default: 4 progress intervals, "
                    "at least 120 s)")
+    s.add_argument("target", nargs="?", default=None,
+                   help="a sweep target whose runs to show (convergence, charge_map, or their "
+                   "_planned); default: the config's scenes")
     s.set_defaults(func=_status)
     return p
 

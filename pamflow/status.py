@@ -27,6 +27,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
+from typing import Any
 
 from pamflow.errors import PamflowError
 from pamflow.layout import LATTICE_FILES, STAGE_FILES, rule_log, stage_dir, stage_file
@@ -64,11 +65,39 @@ class StageStatus:
     detail: str = ""
 
 
+# The sweep targets whose runs are not config scenes: target -> (config section, planned).
+SWEEP_TARGETS = {"convergence": ("convergence", False),
+                 "convergence_planned": ("convergence", True),
+                 "charge_map": ("charge_map", False),
+                 "charge_map_planned": ("charge_map", True)}
+
+
+def target_scenes(config: Mapping[str, Any], target: str | None = None) -> dict[str, Scene]:
+    """The runs a target makes: the config's scenes (default target), or a sweep's runs."""
+    from pamflow.charge_map import charge_map_scenes
+    from pamflow.config import load_scenes
+    from pamflow.convergence import convergence_scenes
+
+    if target is None:
+        return load_scenes(config)
+    if target not in SWEEP_TARGETS:
+        raise PamflowError(f"status knows the default target and {sorted(SWEEP_TARGETS)}, "
+                           f"not '{target}'")
+    section, planned = SWEEP_TARGETS[target]
+    runs = (convergence_scenes if section == "convergence" else charge_map_scenes)(config,
+                                                                                   planned)
+    if not runs:
+        raise PamflowError(f"target {target}: the config has no '{section}' section")
+    return runs
+
+
 def snakemake_summary(directory: Path, configfile: Path | None,
-                      snakefile: Path = WORKFLOW) -> dict[str, Summary]:
-    """`snakemake --summary` of the default target: output path -> Snakemake's status."""
+                      snakefile: Path = WORKFLOW, target: str | None = None
+                      ) -> dict[str, Summary]:
+    """`snakemake --summary` of `target` (default: the default target): output path ->
+    Snakemake's status."""
     cmd = [sys.executable, "-m", "snakemake", "-s", str(snakefile), "--directory",
-           str(directory), "--summary", "--nolock", "--cores", "1"]
+           str(directory), "--summary", "--nolock", "--cores", "1", *([target] if target else [])]
     if configfile is not None:
         cmd += ["--configfile", str(configfile)]
     proc = subprocess.run(cmd, capture_output=True, text=True)
@@ -164,7 +193,7 @@ def stage_status(scene: str, stage: str, results: str, workdir: Path,
     info = summary.get(marker)
     if info is None:
         return StageStatus(scene, stage, "not started",
-                           detail="not in the workflow's default target")
+                           detail="not in the target's plan")
     if info.status != "missing":
         wall = _wall_of_run(folder) if stage != "lattice" else _log_span(lines)
         if not info.pending:
@@ -237,10 +266,10 @@ def format_table(rows: list[StageStatus]) -> str:
 
 
 def status(directory: Path, configfile: Path | None = None, snakefile: Path = WORKFLOW,
-           stale_after: float | None = None) -> list[StageStatus]:
+           stale_after: float | None = None, target: str | None = None) -> list[StageStatus]:
     """The status rows of the run in `directory` with `configfile` (default: the workflow's
-    own default, config/config.yaml in `directory`)."""
-    from pamflow.config import load_scenes, load_yaml
+    own default, config/config.yaml in `directory`), for the default target or a sweep's."""
+    from pamflow.config import load_yaml
 
     directory = Path(directory).resolve()
     path = Path(configfile) if configfile is not None else directory / "config" / "config.yaml"
@@ -249,6 +278,6 @@ def status(directory: Path, configfile: Path | None = None, snakefile: Path = WO
     if not path.exists():
         raise PamflowError(f"no config file {path} (give --configfile)")
     data = load_yaml(path)
-    scenes = load_scenes(data)
-    summary = snakemake_summary(directory, path, snakefile)
+    scenes = target_scenes(data, target)
+    summary = snakemake_summary(directory, path, snakefile, target)
     return run_status(scenes, directory, data.get("results", "results"), summary, stale_after)

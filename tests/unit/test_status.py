@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 from pamflow.status import StageStatus, Summary, format_table, stage_status
 
@@ -74,3 +75,41 @@ def test_not_started_and_the_table(tmp_path):
     text = format_table([row, StageStatus("a", "lattice", "done", 3.0)])
     assert text.splitlines()[0].split() == ["scene", "stage", "state", "wall", "detail"]
     assert text.splitlines()[-1] == "1 done, 1 not started"
+
+
+def test_a_sweep_target_shows_its_runs_and_asks_snakemake_about_that_target(monkeypatch):
+    import subprocess
+
+    import pytest
+    import yaml
+
+    from pamflow.convergence import convergence_scenes
+    from pamflow.errors import PamflowError
+    from pamflow.status import snakemake_summary, target_scenes
+
+    config = yaml.safe_load(open("config/config.yaml"))
+    runs = target_scenes(config, "convergence")
+    assert set(runs) == set(convergence_scenes(config, planned=False))
+    assert all(n.startswith("conv_") for n in runs)
+    assert set(target_scenes(config, "convergence_planned")) > set(runs)
+    default = target_scenes(config)  # the config's scenes, replicas expanded
+    assert "j4_cell_r5" in default and not set(default) & set(runs)
+    with pytest.raises(PamflowError, match="accuracy"):
+        target_scenes(config, "accuracy")
+    with pytest.raises(PamflowError, match="no 'charge_map' section"):
+        target_scenes({"scenes": config["scenes"]}, "charge_map")
+
+    seen = []
+
+    def fake_run(cmd, **kw):
+        seen.append(cmd)
+        return subprocess.CompletedProcess(cmd, 0, "output_file\tdate\trule\tlog\tstatus\tplan\n"
+                                           "results/x/lattice/lattice.data\t-\tlattice\t-\t"
+                                           "missing\tupdate pending\n", "")
+
+    monkeypatch.setattr(subprocess, "run", fake_run)
+    rows = snakemake_summary(Path("."), None, target="convergence")
+    assert seen[0][-1] == "convergence" and "--summary" in seen[0]
+    assert rows["results/x/lattice/lattice.data"].pending
+    snakemake_summary(Path("."), None)
+    assert "convergence" not in seen[1]
