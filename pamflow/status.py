@@ -161,11 +161,14 @@ def failure_cause(lines: list[str], folder: Path) -> str | None:
 
 
 def _newest_write(paths: list[Path]) -> float | None:
+    """The newest modification time of the paths, and of the files in those that are
+    folders (a folder's own time counts: a stage that has just made its folder is running)."""
     times = []
     for p in paths:
         try:
             if p.is_dir():
-                times += [c.stat().st_mtime for c in p.iterdir() if c.is_file()]
+                times += [p.stat().st_mtime, *(c.stat().st_mtime for c in p.iterdir()
+                                              if c.is_file())]
             elif p.exists():
                 times.append(p.stat().st_mtime)
         except OSError:

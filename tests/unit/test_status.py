@@ -113,3 +113,9 @@ def test_a_sweep_target_shows_its_runs_and_asks_snakemake_about_that_target(monk
     assert rows["results/x/lattice/lattice.data"].pending
     snakemake_summary(Path("."), None)
     assert "convergence" not in seen[1]
+
+
+def test_a_stage_that_has_only_made_its_folder_is_running_not_killed(tmp_path):
+    (tmp_path / "results" / "a" / "compression").mkdir(parents=True)  # no log, no file yet
+    row = state(tmp_path, {RUN: Summary("missing", True)})
+    assert row.state == "running", row
