@@ -327,6 +327,10 @@ x-conv-t6: &conv_t6
 convergence:
   replicas: 3
   charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm}
+  # every point also quasi-statically (on the same settle): at 5 cm/s and TDAMP 100 us a ring
+  # moving with the wall feels a drag of 50x its weight, so the rate modulus is mostly drag;
+  # each 1 % increment relaxes until the force left on a ring is below 1 % of its weight
+  quasistatic: {increments: 10, residual_force: 0.01, check_every: 1000, max_steps: 2000000}
   topologies:
     J4:
       scene: *conv_j4

@@ -252,10 +252,10 @@ class Scene:
                            settle=None, charging=None, protocols={}, health=None, paper=None,
                            description="")
         view = replace(self.for_stage(stage), description="")
-        if stage == "equilibrate":
-            return replace(view, charge=None, charging=None, protocols={})
+        if stage == "equilibrate":  # nor which paper figure the scene is for (analysis reads it)
+            return replace(view, charge=None, charging=None, protocols={}, paper=None)
         if stage == "charge":
-            return replace(view, protocols={})
+            return replace(view, protocols={}, paper=None)
         if stage not in self.protocols:
             raise ValueError(f"scene '{self.name}' has no stage '{stage}'")
         charged = stage == "actuation" or "charge" in self.preparation_stages
@@ -302,25 +302,44 @@ def _build(cls: type, values: dict[str, Any]) -> Any:
     return cls(**kwargs)
 
 
-def settle_key(scene: Scene) -> str:
-    """What makes two scenes' lattice and settle the same run: their stage views of both,
-    less the names (a lattice data file carries its scene's name only in its title)."""
+# Preparation stages a scene can take from another scene's identical run.
+SHAREABLE_STAGES = ("equilibrate", "charge")
+
+
+def stage_key(scene: Scene, stage: str) -> str:
+    """What makes two scenes' runs of `stage` the same run: their stage views of it and of
+    every stage before it, less the names (a lattice data file carries its scene's name only
+    in its title)."""
     def anonymous(view: Scene) -> Scene:
         return replace(view, name="", ensemble=None, replica=None)
-    return repr([scene_params(anonymous(scene.stage_view(s))) for s in ("lattice", "equilibrate")])
+    upto = ["lattice", *scene.stages[:scene.stages.index(stage) + 1]]
+    return repr([scene_params(anonymous(scene.stage_view(s))) for s in upto])
+
+
+def settle_key(scene: Scene) -> str:
+    """What makes two scenes' lattice and settle the same run (stage_key of the settle)."""
+    return stage_key(scene, "equilibrate")
+
+
+def shared_stages(scenes: dict[str, Scene]) -> dict[str, dict[str, str]]:
+    """For every scene and each of its SHAREABLE_STAGES, the scene whose run of it the scene
+    uses: itself, or the first scene (in config order) whose run of that stage and of every
+    stage before it is the same (the uncharged twin's settle for a charged scene; a charged
+    scene's charge relax for its quasi-static twin), which is then simulated once."""
+    first: dict[tuple[str, str], str] = {}
+    return {name: {st: first.setdefault((st, stage_key(scene, st)), name)
+                   for st in SHAREABLE_STAGES if st in scene.stages}
+            for name, scene in scenes.items()}
 
 
 def shared_settles(scenes: dict[str, Scene]) -> dict[str, str]:
-    """For every scene, the scene whose settle it starts from: itself, or the first scene
-    (in config order) with the same lattice and settle (e.g. the uncharged twin of a
-    charged scene, replica by replica), which is then simulated once."""
-    first: dict[str, str] = {}
-    return {name: first.setdefault(settle_key(scene), name) for name, scene in scenes.items()}
+    """For every scene, the scene whose settle it starts from (shared_stages' settle)."""
+    return {name: own.get("equilibrate", name) for name, own in shared_stages(scenes).items()}
 
 
 def stage_runs(scenes: dict[str, Scene]) -> dict[str, list[str]]:
-    """The stages each scene runs itself: all of them, less a settle it shares."""
-    donors = shared_settles(scenes)
-    return {name: [st for st in scene.stages if st != "equilibrate" or donors[name] == name]
+    """The stages each scene runs itself: all of them, less those it shares."""
+    donors = shared_stages(scenes)
+    return {name: [st for st in scene.stages if donors[name].get(st, name) == name]
             for name, scene in scenes.items()}
 

@@ -31,7 +31,7 @@ from typing import Any
 
 from pamflow.errors import PamflowError
 from pamflow.layout import LATTICE_FILES, STAGE_FILES, rule_log, stage_dir, stage_file
-from pamflow.scene import Scene, shared_settles, stage_runs
+from pamflow.scene import Scene, shared_stages, stage_runs
 from pamflow.stages.progress import duration_text, report_every
 
 WORKFLOW = Path(__file__).resolve().parent.parent / "workflow" / "Snakefile"
@@ -233,21 +233,23 @@ def run_status(scenes: Mapping[str, Scene], workdir: Path, results: str,
                summary: Mapping[str, Summary], stale_after: float | None = None,
                now: float | None = None) -> list[StageStatus]:
     """Every (scene, stage) row: the lattice and each stage of each scene; a settle shared
-    with another scene (pamflow.scene.shared_settles) shows that scene's state."""
+    with another scene (pamflow.scene.shared_stages) shows that scene's state."""
     stale = stale_after if stale_after is not None else max(120.0, 4 * report_every())
     now = time.time() if now is None else now
     own = stage_runs(dict(scenes))
-    donors = shared_settles(dict(scenes))
+    donors = shared_stages(dict(scenes))
     rows: list[StageStatus] = []
     for name, scene in scenes.items():
         previous: str | None = None
         for stage in ["lattice", *scene.stages]:
             if stage == "lattice" or stage in own[name]:
                 row = stage_status(name, stage, results, workdir, summary, previous, stale, now)
-            else:  # a settle another scene runs (config order: the donor's row came first)
-                donor = next(r for r in rows if (r.scene, r.stage) == (donors[name], stage))
+            else:  # a stage another scene runs (config order: the donor's row came first)
+                donor = next(r for r in rows
+                             if (r.scene, r.stage) == (donors[name][stage], stage))
+                what = "settle" if stage == "equilibrate" else f"{stage} stage"
                 row = StageStatus(name, stage, donor.state, donor.wall_s,
-                                  f"shared: the settle of {donor.scene}")
+                                  f"shared: the {what} of {donor.scene}")
             rows.append(row)
             previous = row.state if previous in (None, "done") else previous
     return rows

@@ -31,24 +31,46 @@ def sites_errors(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
     return pd.DataFrame(rows).groupby("ensemble").max()
 
 
+def _shared_cost(costs: pd.DataFrame, points: Sequence[dict[str, Any]], topology: str,
+                 cells: tuple[int, ...], role: str, name: str) -> float:
+    """Mean wall time per replica of the preparation stages `name` takes from another
+    ensemble of its size (pamflow.scene.shared_stages): the settle from whichever ran it,
+    the charge relax from the same role's run of it."""
+    size = [p for p in points if p["topology"] == topology and tuple(p["cells"]) == cells]
+    mine = set(costs.loc[costs["ensemble"] == name, "stage"])
+    total = 0.0
+    for stage, donors in (("equilibrate", {p["scene"] for p in size}),
+                          ("charge", {p["scene"] for p in size if p["role"] == role})):
+        if stage in mine or (stage == "charge" and role != "charged"):
+            continue
+        ran = costs[(costs["stage"] == stage) & costs["ensemble"].isin(donors)]
+        if len(ran):
+            total += float(ran.groupby("ensemble")["wall_time_s"].mean().iloc[0])
+    return total
+
+
 def convergence_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
                       costs: pd.DataFrame, r2_min: float = 0.5,
                       sites: pd.DataFrame | None = None) -> pd.DataFrame:
-    """One row per topology and size: rings, the uncharged and charged modulus (n, mean,
-    relative spread std/mean, 95 % CI, resolved), <Z>, the stiffening ratio with its CI and
-    verdict, the mean wall time per replica of each role (its own stages; a charged
-    replica that starts from the uncharged settle is charged for that settle too) and, with
-    `sites` (sites_errors), the charged runs' sites per ring and largest charge-model error."""
+    """One row per topology, size and protocol (rate, quasistatic): rings, the uncharged
+    and charged modulus (n, mean, relative spread std/mean, 95 % CI, resolved), <Z>, the
+    stiffening ratio with its CI and verdict, the mean wall time per replica of each role
+    (its own stages; a replica that starts from another's settle is charged for that settle
+    too) and, with `sites` (sites_errors), the charged runs' sites per ring and largest
+    charge-model error."""
     stats = summary_table(moduli, r2_min=r2_min).set_index(["scene", "protocol"])
     per_run = costs.groupby(["ensemble", "run"])["wall_time_s"].sum()
-    settle = costs[costs["stage"] == "equilibrate"].groupby("ensemble")["wall_time_s"].mean()
     rows = []
-    sizes = sorted({(p["topology"], tuple(p["cells"])) for p in points},
-                   key=lambda k: (k[0], int(np.prod(k[1]))))
-    for topology, cells in sizes:
+    order = {"rate": 0, "quasistatic": 1}
+    sizes = sorted({(p["topology"], tuple(p["cells"]), p.get("protocol", "rate"))
+                    for p in points},
+                   key=lambda k: (k[0], order.get(k[2], 2), int(np.prod(k[1]))))
+    for topology, cells, protocol in sizes:
         names = {p["role"]: p["scene"] for p in points
-                 if p["topology"] == topology and tuple(p["cells"]) == cells}
-        row: dict[str, Any] = {"topology": topology, "cells": "x".join(map(str, cells))}
+                 if p["topology"] == topology and tuple(p["cells"]) == cells
+                 and p.get("protocol", "rate") == protocol}
+        row: dict[str, Any] = {"topology": topology, "cells": "x".join(map(str, cells)),
+                               "protocol": protocol}
         for role, name in names.items():
             s = stats.loc[(name, "compression")]
             sub = moduli[(moduli["scene"] == name) & (moduli["protocol"] == "compression")]
@@ -62,16 +84,14 @@ def convergence_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
                     f"{role}_resolved": bool(s["modulus_MPa_resolved"]),
                     f"{role}_n_poor_fit": int(s["n_poor_fit"]),
                     f"{role}_contacts_per_ring": float(sub["contacts_per_ring"].mean()),
-                    f"{role}_wall_s_per_replica": float(per_run.loc[name].mean())}
+                    f"{role}_wall_s_per_replica": float(per_run.loc[name].mean())
+                    + _shared_cost(costs, points, topology, cells, role, name)}
         if sites is not None and names.get("charged") in sites.index:
             e = sites.loc[names["charged"]]
             row |= {"charged_n_sites": int(e["n_sites"]),
                     "charged_sites_force_err_max": float(e["force_rms_rel"]),
                     "charged_sites_torque_err_max": float(e["torque_rms_rel"])}
         if "uncharged" in names and "charged" in names:
-            own_settle = names["charged"] in settle.index
-            if not own_settle:  # it started from the uncharged replicas' settles
-                row["charged_wall_s_per_replica"] += float(settle.get(names["uncharged"], 0))
             ratio = stiffening_table(moduli, {topology: {"uncharged": names["uncharged"],
                                                          "charged": names["charged"]}},
                                      r2_min=r2_min).iloc[0]

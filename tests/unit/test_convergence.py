@@ -9,7 +9,7 @@ import yaml
 
 from pamflow.analysis.convergence import convergence_table, sites_errors, stage_costs
 from pamflow.convergence import convergence_points, convergence_scenes
-from pamflow.scene import shared_settles
+from pamflow.scene import shared_settles, shared_stages, stage_runs
 
 
 @pytest.fixture(scope="module")
@@ -71,3 +71,61 @@ def test_table_means_ratio_and_cost():
 def test_sites_errors_without_charged_runs_is_empty():
     runs = [{"scene": "u_r1", "stage": "equilibrate", "wall_time_s": 1.0, "steps": 1}]
     assert sites_errors(runs).empty
+
+
+def test_a_quasistatic_spec_adds_relaxed_twins_that_share_the_settle(config):
+    import copy
+
+    cfg = copy.deepcopy(config)
+    cfg["convergence"]["quasistatic"] = {"increments": 5, "residual_force": 0.01,
+                                         "check_every": 500, "max_steps": 100000}
+    points = convergence_points(cfg)
+    plain = convergence_points({**cfg, "convergence": config["convergence"] | {
+        "quasistatic": None}})
+    assert len(points) == 2 * len(plain)
+    assert {p["protocol"] for p in points} == {"rate", "quasistatic"}
+    scenes = convergence_scenes(cfg, planned=False)
+    qs = next(p["scene"] for p in points if p["protocol"] == "quasistatic"
+              and p["role"] == "charged")
+    assert qs.endswith("_charged_qs")
+    rate = qs.removesuffix("_qs")
+    spec = scenes[f"{qs}_r1"].protocols["compression"]
+    assert spec.quasistatic is not None and spec.quasistatic.increments == 5
+    assert scenes[f"{rate}_r1"].protocols["compression"].quasistatic is None
+    # the same lattice and settle: both start from the uncharged rate run's settle
+    donors = shared_settles(scenes)
+    settled = rate.replace("_charged", "_uncharged") + "_r1"
+    assert donors[f"{qs}_r1"] == donors[f"{rate}_r1"] == settled
+    assert donors[qs.replace("_charged", "_uncharged") + "_r1"] == donors[f"{rate}_r1"]
+    # and the charge relax of the rate twin: the quasi-static run starts from it
+    assert shared_stages(scenes)[f"{qs}_r1"]["charge"] == f"{rate}_r1"
+    assert stage_runs(scenes)[f"{qs}_r1"] == ["compression"]
+    assert stage_runs(scenes)[f"{rate}_r1"] == ["charge", "compression"]
+
+
+def test_table_has_a_row_per_protocol_and_shared_settles_are_charged_to_each():
+    points = [{"topology": "J4", "cells": [1, 1, 1], "role": r, "protocol": p,
+               "scene": f"c_{r}{'_qs' if p == 'quasistatic' else ''}"}
+              for p in ("rate", "quasistatic") for r in ("uncharged", "charged")]
+    rows, runs = [], []
+    for pt, mean in zip(points, (2.0, 8.0, 0.2, 0.1), strict=True):
+        for k in (1, 2, 3):
+            run = f"{pt['scene']}_r{k}"
+            rows.append({"scene": pt["scene"], "run": run, "replica": k,
+                         "protocol": "compression", "rings": 6,
+                         "modulus_MPa": mean * (1 + 0.01 * k), "modulus_r2": 0.9,
+                         "peak_stress_MPa": 1.0, "hysteresis_kJ_m3": 1.0, "max_strain": 0.1,
+                         "catenation_intact": True, "contacts_per_ring": 3.0,
+                         "paper_modulus_MPa": np.nan})
+            own = ["equilibrate"] if pt["scene"] == "c_uncharged" else []
+            own += ["charge"] if pt["scene"] == "c_charged" else []  # the qs twin shares it
+            runs += [{"scene": run, "ensemble": pt["scene"], "stage": st,
+                      "wall_time_s": 10.0, "steps": 100} for st in [*own, "compression"]]
+    table = convergence_table(pd.DataFrame(rows), points, stage_costs(runs))
+    assert list(table["protocol"]) == ["rate", "quasistatic"]
+    rate, qs = table.iloc[0], table.iloc[1]
+    assert rate["stiffening_ratio"] > 1 > qs["stiffening_ratio"]
+    assert rate["uncharged_wall_s_per_replica"] == pytest.approx(20.0)  # its own settle
+    assert qs["uncharged_wall_s_per_replica"] == pytest.approx(20.0)  # the shared one
+    assert qs["charged_wall_s_per_replica"] == pytest.approx(30.0)  # + the shared relax
+    assert rate["charged_wall_s_per_replica"] == pytest.approx(30.0)  # + the shared settle

@@ -163,3 +163,29 @@ def test_the_charged_relax_may_have_its_own_rest_threshold():
     assert scene_params(own.stage_view("equilibrate")) == \
         scene_params(same.stage_view("equilibrate"))
     assert scene_params(own.stage_view("charge")) != scene_params(same.stage_view("charge"))
+
+
+def test_a_charge_relax_is_shared_only_by_scenes_whose_charge_and_settle_are_the_same():
+    from pamflow.scene import shared_stages, stage_runs
+
+    config = make_config()
+    tiny = config["scenes"]["tiny"]
+    charged = {**tiny, "effects": {**tiny["effects"],
+                                   "charge": {"amount": "1 nC", "model": "sites"}}}
+    config["scenes"] |= {
+        "sites": charged,
+        # the same charge relax, another protocol: takes the relax of `sites`
+        "sites_slow": {**charged, "protocols": {"compression": {
+            **tiny["protocols"]["compression"], "rate": "1 cm/s"}}},
+        # another charge (amount), or another relax (charging): their own
+        "sites_2nC": {**charged, "effects": {**tiny["effects"], "charge": {
+            "amount": "2 nC", "model": "sites"}}},
+        "sites_long": {**charged, "charging": {"max_steps": 123456}},
+    }
+    scenes = load_scenes(config)
+    shared = shared_stages(scenes)
+    assert shared["sites_slow"] == {"equilibrate": "tiny", "charge": "sites"}
+    assert shared["sites_2nC"]["charge"] == "sites_2nC"
+    assert shared["sites_long"]["charge"] == "sites_long"
+    assert stage_runs(scenes)["sites_slow"] == ["compression"]
+    assert stage_runs(scenes)["sites"] == ["charge", *tiny["protocols"]]

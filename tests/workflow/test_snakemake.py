@@ -48,6 +48,14 @@ scenes:
     settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J}
     protocols:
       compression: {strain: 0.05, rate: 20 cm/s, output_every: 50}
+  tiny_rep_q_fast:  # tiny_rep_q at another rate: takes its charge relax (and settle)
+    replicas: 2
+    lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
+    effects: {contact: {}, gravity: {}, charge: {amount: 0.1 nC}}
+    dynamics: {timestep: 1 us, damping: 100 us}
+    settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J}
+    protocols:
+      compression: {strain: 0.05, rate: 40 cm/s, output_every: 50}
 figures:
   figure3:
     J4: {uncharged: tiny_rep, charged: tiny_rep_q}
@@ -114,6 +122,11 @@ def test_replicas_give_one_row_each_and_a_summary_with_ci(workflow_run):
     charge = json.loads((results / "tiny_rep_q_r1" / "charge" / "run.json").read_text())
     assert charge["source"] == "../../tiny_rep_r1/equilibrate/final.restart"
     assert charge["replica"] == 1 and charge["replica_seed"] is not None
+    # its twin at another rate started from its charge relax: no settle or relax of its own
+    fast = results / "tiny_rep_q_fast_r2"
+    assert not (fast / "equilibrate").exists() and not (fast / "charge").exists()
+    run = json.loads((fast / "compression" / "run.json").read_text())
+    assert run["source"] == "../../tiny_rep_q_r2/charge/final.restart"
     for name in ("tiny_rep_compression.png", "tiny_rep_compression_snapshots.png",
                  "figure3.png"):
         assert (results / "figures" / name).stat().st_size > 10_000

@@ -13,7 +13,7 @@ from pamflow.layout import (
     stage_file,
     stage_input_files,
 )
-from pamflow.scene import scene_params, shared_settles, stage_runs
+from pamflow.scene import scene_params, shared_stages, stage_runs
 from pamflow.stages.decks import DECK_FORMAT
 from pamflow.study import all_scenes, plan_study, study_scenes
 from pamflow.sweep import all_sweep_scenes
@@ -37,10 +37,11 @@ if set(SWEEPS) & set(ALL_SCENES):
 ALL_SCENES |= SWEEPS
 STUDY_RUNS = study_scenes(config, STUDY)  # the plan's own scenes, not built again
 RESULTS = config.get("results", "results")
-# A settle shared by scenes with the same lattice and settle (a points-charged scene and its
-# uncharged twin) runs once; the others start from it (pamflow.scene.shared_settles).
-# (Study runs keep their own settles: the study times each run's stages.)
-SETTLE_OF = shared_settles(SCENES | SWEEPS)
+# A settle (or charge relax) shared by scenes with the same lattice and settle (and charge)
+# runs once; the others start from it (pamflow.scene.shared_stages): a charged scene from
+# its uncharged twin's settle, a quasi-static twin from the rate twin's charge relax.
+# (Study runs keep their own: the study times each run's stages.)
+SHARED = shared_stages(SCENES | SWEEPS)
 STAGE_RUNS = stage_runs(SCENES | SWEEPS)
 # The config's scenes by name, each with its replicas (one scene without replicas).
 ENSEMBLES = ensembles(SCENES)
@@ -65,10 +66,8 @@ def stage_inputs(stage):
 
     def inputs(wildcards):
         previous = ALL_SCENES[wildcards.scene].previous_stage(stage)
-        source = SETTLE_OF.get(wildcards.scene, wildcards.scene)
-        return stage_input_files(
-            RESULTS, source if previous == "equilibrate" else wildcards.scene, previous
-        )
+        source = SHARED.get(wildcards.scene, {}).get(previous, wildcards.scene)
+        return stage_input_files(RESULTS, source, previous)
 
     return inputs
 

@@ -482,6 +482,11 @@ properties:
     properties:
       replicas: {type: integer, minimum: 2, default: 3}
       charge: {type: object, description: the charge effect of the charged runs}
+      quasistatic:
+        $ref: "#/$defs/quasistatic"
+        description: >
+          with it, every point also runs its compression quasi-statically (this spec), on the
+          same settle: the table gets a row per size and protocol
       topologies:
         type: object
         additionalProperties: false
