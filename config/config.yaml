@@ -327,15 +327,18 @@ x-conv-t6: &conv_t6
 convergence:
   replicas: 3
   charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm}
-  # every point also quasi-statically (on the same settle): at 5 cm/s and TDAMP 100 us a ring
-  # moving with the wall feels a drag of 50x its weight, so the rate modulus is mostly drag;
-  # each 1 % increment relaxes until the force left on a ring is below 1 % of its weight
-  quasistatic: {increments: 10, residual_force: 0.01, check_every: 1000, max_steps: 2000000}
   topologies:
     J4:
       scene: *conv_j4
       sizes: [[1, 1, 1], [2, 1, 1], [2, 2, 1]]          # 6, 12, 24 rings
       planned_sizes: [[2, 2, 2], [3, 3, 3]]             # 48, 162 (the paper's Fig. 3)
+      # every J4 point also quasi-statically, on the same settle and charge relax: at 5 cm/s
+      # and TDAMP 100 us a ring moving with the wall feels a drag of 50x its weight, so the
+      # rate modulus is mostly drag. A 2 % cycle (the modulus fit's window) in 0.5 % steps,
+      # each relaxed until the force left on a ring is below 1 % of its weight
+      quasistatic:
+        strain: 0.02
+        relax: {increments: 4, residual_force: 0.01, check_every: 1000, max_steps: 2000000}
     T6:
       scene: *conv_t6
       charge: {model: sites, amount: 0.3 nC, per: point, cutoff: 20 cm}

@@ -3,7 +3,7 @@
 Per topology one scene (the paper's Fig. 3 rings) is built at growing sizes, uncharged and
 charged, each with replicas; every run is an ordinary scene (conv_<topology>_<size>_<role>
 _r<k>) run by the ordinary rules, so the sizes run side by side locally and as separate jobs
-under SLURM. With a `quasistatic` spec every point also runs quasi-statically
+under SLURM. With a topology's `quasistatic` spec its points also run quasi-statically
 (conv_<topology>_<size>_<role>_qs_r<k>: the same lattice and settle, so it shares the settle
 of the rate run; the compression relaxed at each strain increment, so drag and inertia are
 out of the stress). `sizes` run with the `convergence` target; `planned_sizes` only with
@@ -39,9 +39,9 @@ def convergence_points(config: Mapping[str, Any], planned: bool = False
     section = config.get("convergence")
     if not section:
         return []
-    protocols = PROTOCOLS if section.get("quasistatic") else PROTOCOLS[:1]
     points = []
     for topology, spec in section["topologies"].items():
+        protocols = PROTOCOLS if spec.get("quasistatic") else PROTOCOLS[:1]
         sizes = list(spec["sizes"]) + (list(spec.get("planned_sizes", [])) if planned else [])
         for cells in sizes:
             for protocol in protocols:
@@ -63,7 +63,10 @@ def convergence_scenes(config: Mapping[str, Any], planned: bool = True) -> dict[
         charge = spec.get("charge", section["charge"]) if point["role"] == "charged" else None
         settings: dict[str, Any] = {"lattice.cells": point["cells"]}
         if point["protocol"] == "quasistatic":
-            settings["protocols.compression.quasistatic"] = section["quasistatic"]
+            qs = spec["quasistatic"]
+            settings["protocols.compression.quasistatic"] = qs["relax"]
+            if "strain" in qs:
+                settings["protocols.compression.strain"] = qs["strain"]
         raws[point["scene"]] = point_raw(
             spec["scene"], section.get("replicas", 3),
             f"convergence.topologies.{point['topology']}", settings, charge)

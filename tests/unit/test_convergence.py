@@ -77,12 +77,16 @@ def test_a_quasistatic_spec_adds_relaxed_twins_that_share_the_settle(config):
     import copy
 
     cfg = copy.deepcopy(config)
-    cfg["convergence"]["quasistatic"] = {"increments": 5, "residual_force": 0.01,
-                                         "check_every": 500, "max_steps": 100000}
+    for spec in cfg["convergence"]["topologies"].values():
+        spec["quasistatic"] = {"strain": 0.03, "relax": {
+            "increments": 5, "residual_force": 0.01, "check_every": 500, "max_steps": 100000}}
     points = convergence_points(cfg)
-    plain = convergence_points({**cfg, "convergence": config["convergence"] | {
-        "quasistatic": None}})
-    assert len(points) == 2 * len(plain)
+    for spec in cfg["convergence"]["topologies"].values():
+        spec.pop("quasistatic")
+    assert len(points) == 2 * len(convergence_points(cfg))
+    for spec in cfg["convergence"]["topologies"].values():
+        spec["quasistatic"] = {"strain": 0.03, "relax": {
+            "increments": 5, "residual_force": 0.01, "check_every": 500, "max_steps": 100000}}
     assert {p["protocol"] for p in points} == {"rate", "quasistatic"}
     scenes = convergence_scenes(cfg, planned=False)
     qs = next(p["scene"] for p in points if p["protocol"] == "quasistatic"
@@ -91,7 +95,9 @@ def test_a_quasistatic_spec_adds_relaxed_twins_that_share_the_settle(config):
     rate = qs.removesuffix("_qs")
     spec = scenes[f"{qs}_r1"].protocols["compression"]
     assert spec.quasistatic is not None and spec.quasistatic.increments == 5
+    assert spec.strain == 0.03
     assert scenes[f"{rate}_r1"].protocols["compression"].quasistatic is None
+    assert scenes[f"{rate}_r1"].protocols["compression"].strain == 0.1
     # the same lattice and settle: both start from the uncharged rate run's settle
     donors = shared_settles(scenes)
     settled = rate.replace("_charged", "_uncharged") + "_r1"

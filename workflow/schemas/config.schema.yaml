@@ -482,11 +482,6 @@ properties:
     properties:
       replicas: {type: integer, minimum: 2, default: 3}
       charge: {type: object, description: the charge effect of the charged runs}
-      quasistatic:
-        $ref: "#/$defs/quasistatic"
-        description: >
-          with it, every point also runs its compression quasi-statically (this spec), on the
-          same settle: the table gets a row per size and protocol
       topologies:
         type: object
         additionalProperties: false
@@ -509,6 +504,18 @@ properties:
                 items: {type: array, items: {type: integer, minimum: 1}, minItems: 3, maxItems: 3}
                 default: []
                 description: larger sizes only planned (convergence_planned), e.g. for SLURM
+              quasistatic:
+                type: object
+                additionalProperties: false
+                required: [relax]
+                description: >
+                  with it, every point of this topology also runs its compression
+                  quasi-statically, on the same settle and charge relax: the table gets a row
+                  per size and protocol
+                properties:
+                  strain: {type: number, exclusiveMinimum: 0,
+                           description: "amplitude of the relaxed cycle (default: the scene's)"}
+                  relax: {$ref: "#/$defs/quasistatic"}
   charge_map:
     type: object
     additionalProperties: false
