@@ -335,10 +335,12 @@ convergence:
       # every J4 point also quasi-statically, on the same settle and charge relax: at 5 cm/s
       # and TDAMP 100 us a ring moving with the wall feels a drag of 50x its weight, so the
       # rate modulus is mostly drag. A 2 % cycle (the modulus fit's window) in 0.5 % steps,
-      # each relaxed until the force left on a ring is below 1 % of its weight
+      # each relaxed like the settle (TDAMP 1 ms, force left on a ring below 1 % of its
+      # weight; at TDAMP 100 us one increment of the 6-ring cell took 6e5 steps)
       quasistatic:
         strain: 0.02
-        relax: {increments: 4, residual_force: 0.01, check_every: 1000, max_steps: 2000000}
+        relax: {increments: 4, residual_force: 0.01, damping: 1 ms, check_every: 1000,
+                max_steps: 2000000}
     T6:
       scene: *conv_t6
       charge: {model: sites, amount: 0.3 nC, per: point, cutoff: 20 cm}
