@@ -335,11 +335,11 @@ convergence:
       # every J4 point also quasi-statically, on the same settle and charge relax: at 5 cm/s
       # and TDAMP 100 us a ring moving with the wall feels a drag of 50x its weight, so the
       # rate modulus is mostly drag. A 2 % cycle (the modulus fit's window) in 0.5 % steps,
-      # each relaxed like the settle (TDAMP 1 ms, force left on a ring below 1 % of its
-      # weight; at TDAMP 100 us one increment of the 6-ring cell took 6e5 steps)
+      # each relaxed like the charge relax (TDAMP 1 ms, force left on a ring below 5 % of its
+      # weight; to 1 % one increment took 3e5 steps uncharged and > 1.5e6 charged)
       quasistatic:
         strain: 0.02
-        relax: {increments: 4, residual_force: 0.01, damping: 1 ms, check_every: 1000,
+        relax: {increments: 4, residual_force: 0.05, damping: 1 ms, check_every: 1000,
                 max_steps: 2000000}
     T6:
       scene: *conv_t6
