@@ -349,8 +349,8 @@ def _stiffening_row(table: _PairTable, topology: str, pair: Mapping[str, str], p
     ch_stats = _mean_stats(ch, confidence, n_resamples, min_n_ci,
                            _generator(seed, ch_scene, protocol, "modulus_MPa"))
     with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = float(ch_stats["mean"] / un_stats["mean"]) if un.size and ch.size \
-            else float("nan")
+        ratio = float(np.float64(ch_stats["mean"]) / np.float64(un_stats["mean"])) \
+            if un.size and ch.size else float("nan")  # an uncharged mean of 0 gives inf
     low, high, method, notes = _ratio_ci(
         un, ch, ratio, (un_scene, ch_scene), confidence, n_resamples, min_n_ci,
         _generator(seed, "ratio", topology, ch_scene, un_scene, protocol))

@@ -289,6 +289,17 @@ def test_negative_uncharged_modulus_is_not_a_stiffening_factor():
     assert "uncharged mean modulus <= 0" in row["note"]
 
 
+def test_an_uncharged_sample_that_carries_nothing_gives_no_ratio_and_no_crash():
+    # quasi-statically a 6-ring J4 cell carried no wall force at any relaxed state: every
+    # uncharged modulus is exactly 0, the charged ones are not
+    un = [0.0, 0.0, 0.0]
+    ch = [0.21, 0.08, 0.19]
+    row = stiffening_table(_table(_rows("u", un), _rows("c", ch)), PAIR,
+                           n_resamples=FAST).iloc[0]
+    assert row["stiffening_ratio"] == float("inf")
+    assert not row["resolved"] and "uncharged mean modulus <= 0" in row["note"]
+
+
 def test_charged_straddling_zero_is_noted_but_a_softening_can_be_resolved():
     un = [5.0, 5.2, 4.9, 5.1, 4.8]
     ch = [-0.5, 0.6, -0.4, 0.5, -0.3]
