@@ -86,8 +86,13 @@ def convergence_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
                     f"{role}_contacts_per_ring": float(sub["contacts_per_ring"].mean()),
                     f"{role}_wall_s_per_replica": float(per_run.loc[name].mean())
                     + _shared_cost(costs, points, topology, cells, role, name)}
-        if sites is not None and names.get("charged") in sites.index:
-            e = sites.loc[names["charged"]]
+        # the charge relax's check, of this point's charged runs or of the run it shares
+        checked = [p["scene"] for p in points if p["role"] == "charged"
+                   and p["topology"] == topology and tuple(p["cells"]) == cells
+                   and sites is not None and p["scene"] in sites.index]
+        if "charged" in names and checked:
+            assert sites is not None
+            e = sites.loc[names["charged"] if names["charged"] in checked else checked[0]]
             row |= {"charged_n_sites": int(e["n_sites"]),
                     "charged_sites_force_err_max": float(e["force_rms_rel"]),
                     "charged_sites_torque_err_max": float(e["torque_rms_rel"])}

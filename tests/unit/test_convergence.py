@@ -127,11 +127,17 @@ def test_table_has_a_row_per_protocol_and_shared_settles_are_charged_to_each():
             own += ["charge"] if pt["scene"] == "c_charged" else []  # the qs twin shares it
             runs += [{"scene": run, "ensemble": pt["scene"], "stage": st,
                       "wall_time_s": 10.0, "steps": 100} for st in [*own, "compression"]]
-    table = convergence_table(pd.DataFrame(rows), points, stage_costs(runs))
+            if "charge" in own:
+                runs[-2]["charge_model_error"] = {"n_sites": 14, "force_rms_rel": 1e-4,
+                                                  "torque_rms_rel": 2e-3}
+    table = convergence_table(pd.DataFrame(rows), points, stage_costs(runs),
+                              sites=sites_errors(runs))
     assert list(table["protocol"]) == ["rate", "quasistatic"]
     rate, qs = table.iloc[0], table.iloc[1]
     assert rate["stiffening_ratio"] > 1 > qs["stiffening_ratio"]
     assert rate["uncharged_wall_s_per_replica"] == pytest.approx(20.0)  # its own settle
     assert qs["uncharged_wall_s_per_replica"] == pytest.approx(20.0)  # the shared one
     assert qs["charged_wall_s_per_replica"] == pytest.approx(30.0)  # + the shared relax
+    # the shared relax's charge-model check is the quasi-static row's too
+    assert qs["charged_sites_torque_err_max"] == rate["charged_sites_torque_err_max"] == 2e-3
     assert rate["charged_wall_s_per_replica"] == pytest.approx(30.0)  # + the shared settle
