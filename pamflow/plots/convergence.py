@@ -63,6 +63,7 @@ def plot_convergence(table: pd.DataFrame, path: Path) -> None:
                title=f"compression modulus, {PROTOCOL_TEXT[protocol]}")
         ax.axhline(0, color="0.8", lw=0.8)
     ratio_ax.axhline(1, color="0.6", lw=0.8)
+    ratio_ax.set_yscale("symlog", linthresh=1.0)  # ratios span 0.1-100 and change sign
     ratio_ax.set(xlabel="rings", ylabel="charged / uncharged modulus",
                  title="stiffening ratio (95 % CI; resolved if it excludes 1)")
     cost_ax.set(xlabel="rings", ylabel="wall time per replica (s)", xscale="log",
