@@ -76,7 +76,7 @@ scenes:
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
-  fig3_J4_charged:
+  fig3_J4_charged: &fig3_J4_charged
     description: Fig. 3 J4, 162 rings x 100 points, 1 nC per point (100 nC per ring on 14 sites)
     paper: figure3
     replicas: 3  # independent realisations (README "Replicas and uncertainty"): mean and 95 % CI
@@ -172,6 +172,25 @@ scenes:
     effects:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
+    protocols:
+      compression:
+        strain: 0.1
+        rate: 1 cm/s
+        output_every: 200
+        dump_every: 10000
+        quasistatic: {increments: 10, ke_per_ring: 1e-9 J, check_every: 1000,
+                      max_steps: 3000000, damping: 100 us}
+
+  # the charged cube at rest: its settle and charge relax are fig3_J4_charged's (shared, the
+  # same stage views), its compression wca and quasi-static like fig3_J4_qs; at 24 rings the
+  # quasi-static stiffening is x43 [18, 242] (README "Convergence in sample size")
+  fig3_J4_charged_qs:
+    <<: *fig3_J4_charged
+    description: Fig. 3 J4, 162 rings x 100 points, 1 nC per point, wca contacts, quasi-static
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
+      gravity: {g: 9.81 m/s^2}
+      charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm, n_sites: 14}
     protocols:
       compression:
         strain: 0.1
