@@ -174,8 +174,9 @@ def test_a_charge_relax_is_shared_only_by_scenes_whose_charge_and_settle_are_the
                                    "charge": {"amount": "1 nC", "model": "sites"}}}
     config["scenes"] |= {
         "sites": charged,
-        # the same charge relax, another protocol: takes the relax of `sites`
-        "sites_slow": {**charged, "protocols": {"compression": {
+        # the same charge relax, another protocol and a paper figure (which no preparation
+        # stage reads): takes the relax of `sites`
+        "sites_slow": {**charged, "paper": "figure3", "protocols": {"compression": {
             **tiny["protocols"]["compression"], "rate": "1 cm/s"}}},
         # another charge (amount), or another relax (charging): their own
         "sites_2nC": {**charged, "effects": {**tiny["effects"], "charge": {

@@ -39,7 +39,7 @@ scenes:
     settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J}
     protocols:
       compression: {strain: 0.05, rate: 20 cm/s, output_every: 50}
-  tiny_rep_q:
+  tiny_rep_q: &tiny_rep_q
     replicas: 2
     paper: figure3
     lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
@@ -49,11 +49,7 @@ scenes:
     protocols:
       compression: {strain: 0.05, rate: 20 cm/s, output_every: 50}
   tiny_rep_q_fast:  # tiny_rep_q at another rate: takes its charge relax (and settle)
-    replicas: 2
-    lattice: {topology: J4, cells: [1, 1, 1], R: 2.68 mm, d: 0.80 mm, points: 40, mass: 10 g}
-    effects: {contact: {}, gravity: {}, charge: {amount: 0.1 nC}}
-    dynamics: {timestep: 1 us, damping: 100 us}
-    settle: {timestep: 5 us, check_every: 1000, ke_per_ring: 1e-9 J}
+    <<: *tiny_rep_q
     protocols:
       compression: {strain: 0.05, rate: 40 cm/s, output_every: 50}
 figures:
