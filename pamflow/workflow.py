@@ -229,7 +229,7 @@ def convergence_job(smk: Any) -> None:
     _setup_logging(smk.log[0] if smk.log else None)
     moduli = moduli_table([Path(f) for f in smk.input.summaries])
     runs = [json.loads(Path(f).read_text()) for f in smk.input.runs]
-    table = convergence_table(moduli, smk.params.points, stage_costs(runs),
+    table = convergence_table(moduli, smk.params.points, stage_costs(runs), smk.params.shared,
                               r2_min=smk.params.r2_min, sites=sites_errors(runs))
     table.to_csv(smk.output.table, index=False)
     plot_convergence(table, Path(smk.output.plot))

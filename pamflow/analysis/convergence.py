@@ -3,7 +3,7 @@ each point cost (measured wall time of its LAMMPS stages)."""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -20,46 +20,46 @@ def stage_costs(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
 
 
 def sites_errors(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
-    """Per ensemble, the sites per ring and the largest RMS per-ring force and torque errors
-    against every point charged over its replicas (the charge stage's own check, measured on
-    the state the charges came on in): the charge model's numerics error beside its result."""
-    rows = [{"ensemble": r.get("ensemble", r["scene"]), "n_sites": e["n_sites"],
-             "force_rms_rel": e["force_rms_rel"], "torque_rms_rel": e["torque_rms_rel"]}
+    """Per run that ran a charge relax, its sites per ring and the RMS per-ring force and
+    torque errors against every point charged (the charge stage's own check, measured on the
+    state the charges came on in): the charge model's numerics error beside its result."""
+    rows = [{"run": r["scene"], "n_sites": e["n_sites"], "force_rms_rel": e["force_rms_rel"],
+             "torque_rms_rel": e["torque_rms_rel"]}
             for r in runs if (e := r.get("charge_model_error"))]
     if not rows:
         return pd.DataFrame(columns=["n_sites", "force_rms_rel", "torque_rms_rel"])
-    return pd.DataFrame(rows).groupby("ensemble").max()
+    return pd.DataFrame(rows).set_index("run")
 
 
-def _shared_cost(costs: pd.DataFrame, points: Sequence[dict[str, Any]], topology: str,
-                 cells: tuple[int, ...], role: str, name: str) -> float:
-    """Mean wall time per replica of the preparation stages `name` takes from another
-    ensemble of its size (pamflow.scene.shared_stages): the settle from whichever ran it,
-    the charge relax from the same role's run of it."""
-    size = [p for p in points if p["topology"] == topology and tuple(p["cells"]) == cells]
-    mine = set(costs.loc[costs["ensemble"] == name, "stage"])
-    total = 0.0
-    for stage, donors in (("equilibrate", {p["scene"] for p in size}),
-                          ("charge", {p["scene"] for p in size if p["role"] == role})):
-        if stage in mine or (stage == "charge" and role != "charged"):
-            continue
-        ran = costs[(costs["stage"] == stage) & costs["ensemble"].isin(donors)]
-        if len(ran):
-            total += float(ran.groupby("ensemble")["wall_time_s"].mean().iloc[0])
-    return total
+def replica_walls(costs: pd.DataFrame, shared: Mapping[str, Mapping[str, str]]) -> pd.Series:
+    """Wall time (s) per run: its own stages plus, for each stage it takes from another run
+    (`shared`: run -> stage -> donor run, pamflow.scene.shared_stages), that run's wall time
+    of it, so that a replica's cost is what it would take alone."""
+    own = costs.groupby(["run", "stage"])["wall_time_s"].sum()
+    walls = {}
+    for run in costs["run"].unique():
+        donors = {st: d for st, d in shared.get(run, {}).items() if d != run}
+        missing = [f"{st} of {d}" for st, d in donors.items() if (d, st) not in own.index]
+        if missing:
+            raise ValueError(f"run {run} shares {', '.join(missing)}, which has no run.json "
+                             "record among the sweep's runs")
+        walls[run] = own.loc[run].sum() + sum(own.loc[(d, st)] for st, d in donors.items())
+    return pd.Series(walls, name="wall_time_s", dtype=float)
 
 
 def convergence_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
-                      costs: pd.DataFrame, r2_min: float = 0.5,
+                      costs: pd.DataFrame, shared: Mapping[str, Mapping[str, str]],
+                      r2_min: float = 0.5,
                       sites: pd.DataFrame | None = None) -> pd.DataFrame:
     """One row per topology, size and protocol (rate, quasistatic): rings, the uncharged
     and charged modulus (n, mean, relative spread std/mean, 95 % CI, resolved), <Z>, the
     stiffening ratio with its CI and verdict, the mean wall time per replica of each role
-    (its own stages; a replica that starts from another's settle is charged for that settle
-    too) and, with `sites` (sites_errors), the charged runs' sites per ring and largest
-    charge-model error."""
+    (replica_walls: a replica that starts from another run's settle or charge relax is
+    charged for it) and, with `sites` (sites_errors), the charged runs' sites per ring and
+    largest charge-model error over the charge relaxes they start from."""
     stats = summary_table(moduli, r2_min=r2_min).set_index(["scene", "protocol"])
-    per_run = costs.groupby(["ensemble", "run"])["wall_time_s"].sum()
+    walls = replica_walls(costs, shared)
+    runs_of = costs.groupby("ensemble")["run"].unique()
     rows = []
     order = {"rate": 0, "quasistatic": 1}
     sizes = sorted({(p["topology"], tuple(p["cells"]), p.get("protocol", "rate"))
@@ -84,15 +84,13 @@ def convergence_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
                     f"{role}_resolved": bool(s["modulus_MPa_resolved"]),
                     f"{role}_n_poor_fit": int(s["n_poor_fit"]),
                     f"{role}_contacts_per_ring": float(sub["contacts_per_ring"].mean()),
-                    f"{role}_wall_s_per_replica": float(per_run.loc[name].mean())
-                    + _shared_cost(costs, points, topology, cells, role, name)}
-        # the charge relax's check, of this point's charged runs or of the run it shares
-        checked = [p["scene"] for p in points if p["role"] == "charged"
-                   and p["topology"] == topology and tuple(p["cells"]) == cells
-                   and sites is not None and p["scene"] in sites.index]
-        if "charged" in names and checked:
-            assert sites is not None
-            e = sites.loc[names["charged"] if names["charged"] in checked else checked[0]]
+                    f"{role}_wall_s_per_replica": float(walls[runs_of[name]].mean())}
+        # the checks of the charge relaxes this point's charged replicas start from
+        charged = runs_of.get(names.get("charged"), [])
+        relaxes = [shared.get(r, {}).get("charge", r) for r in charged]
+        checked = sites.loc[sites.index.intersection(relaxes)] if sites is not None else None
+        if checked is not None and len(checked):
+            e = checked.max()
             row |= {"charged_n_sites": int(e["n_sites"]),
                     "charged_sites_force_err_max": float(e["force_rms_rel"]),
                     "charged_sites_torque_err_max": float(e["torque_rms_rel"])}

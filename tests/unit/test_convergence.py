@@ -54,7 +54,8 @@ def test_table_means_ratio_and_cost():
             if role == "charged":  # the charge stage's own check of the sites model
                 runs[-2]["charge_model_error"] = {"n_sites": 14, "force_rms_rel": 1e-4 * k,
                                                   "torque_rms_rel": 1e-3 * k}
-    table = convergence_table(pd.DataFrame(rows), points, stage_costs(runs),
+    shared = {f"c_charged_r{k}": {"equilibrate": f"c_uncharged_r{k}"} for k in range(1, 5)}
+    table = convergence_table(pd.DataFrame(rows), points, stage_costs(runs), shared,
                               sites=sites_errors(runs))
     row = table.iloc[0]
     assert row["rings"] == 6 and row["uncharged_n"] == 4
@@ -130,7 +131,12 @@ def test_table_has_a_row_per_protocol_and_shared_settles_are_charged_to_each():
             if "charge" in own:
                 runs[-2]["charge_model_error"] = {"n_sites": 14, "force_rms_rel": 1e-4,
                                                   "torque_rms_rel": 2e-3}
-    table = convergence_table(pd.DataFrame(rows), points, stage_costs(runs),
+    shared = {}
+    for k in (1, 2, 3):
+        settle = {"equilibrate": f"c_uncharged_r{k}"}
+        shared |= {f"c_charged_r{k}": settle, f"c_uncharged_qs_r{k}": settle,
+                   f"c_charged_qs_r{k}": settle | {"charge": f"c_charged_r{k}"}}
+    table = convergence_table(pd.DataFrame(rows), points, stage_costs(runs), shared,
                               sites=sites_errors(runs))
     assert list(table["protocol"]) == ["rate", "quasistatic"]
     rate, qs = table.iloc[0], table.iloc[1]
@@ -141,3 +147,32 @@ def test_table_has_a_row_per_protocol_and_shared_settles_are_charged_to_each():
     # the shared relax's charge-model check is the quasi-static row's too
     assert qs["charged_sites_torque_err_max"] == rate["charged_sites_torque_err_max"] == 2e-3
     assert rate["charged_wall_s_per_replica"] == pytest.approx(30.0)  # + the shared settle
+
+
+def test_replica_walls_charge_each_replica_its_own_donors_run(config):
+    """With the config's own sharing (pamflow.scene.shared_stages) and a different wall time
+    for every run and stage, each replica's cost is the sum over all the stages it needs of
+    whichever run ran them: here, stage walls are chosen so that the sum says which ran."""
+    from pamflow.analysis.convergence import replica_walls
+    from pamflow.convergence import convergence_scenes
+
+    scenes = convergence_scenes(config)
+    donors, own = shared_stages(scenes), stage_runs(scenes)
+    names = sorted(scenes)
+    # a run's stage costs 1000^(stage index) * (1 + run index): the sum identifies each term
+    stages = ["equilibrate", "charge", "compression"]
+    runs = [{"scene": n, "ensemble": scenes[n].ensemble_name, "stage": st,
+             "wall_time_s": float(1000 ** stages.index(st) * (1 + names.index(n))), "steps": 1}
+            for n in names for st in own[n]]
+    shared = {n: {st: d for st, d in donors[n].items() if d != n} for n in names}
+    walls = replica_walls(stage_costs(runs), shared)
+    qs = next(n for n in names if n.endswith("_charged_qs_r2"))
+    rate = qs.replace("_qs", "")
+    settle = rate.replace("_charged", "_uncharged")
+    assert walls[qs] == (1 + names.index(settle)) + 1000 * (1 + names.index(rate)) \
+        + 1e6 * (1 + names.index(qs))
+    assert walls[settle] == (1 + names.index(settle)) + 1e6 * (1 + names.index(settle))
+    # a donor whose record is missing is an error, not a silently cheaper replica
+    with pytest.raises(ValueError, match=f"{qs} shares charge of {rate}"):
+        replica_walls(stage_costs([r for r in runs if not (r["scene"] == rate
+                                                          and r["stage"] == "charge")]), shared)

@@ -26,6 +26,7 @@ rule convergence:
         mem_mb=2000,
     params:
         points=convergence_points(config, planned=False),
+        shared=sweep_shared(convergence_points(config, planned=False)),
         r2_min=config["analysis"]["poor_fit_r2"],
     script:
         "../../scripts/convergence.py"
@@ -46,6 +47,7 @@ rule convergence_planned:
         mem_mb=2000,
     params:
         points=convergence_points(config, planned=True),
+        shared=sweep_shared(convergence_points(config, planned=True)),
         r2_min=config["analysis"]["poor_fit_r2"],
     script:
         "../../scripts/convergence.py"
