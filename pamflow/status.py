@@ -56,13 +56,15 @@ class Summary:
 
 @dataclass(frozen=True)
 class StageStatus:
-    """One row of the table: a scene's stage, its state, wall seconds and detail."""
+    """One row of the table: a scene's stage, its state, wall seconds and detail; `donor` the
+    scene whose run of the stage this scene uses (a shared stage: its state is the donor's)."""
 
     scene: str
     stage: str
     state: str
     wall_s: float | None = None
     detail: str = ""
+    donor: str | None = None
 
 
 # The sweep targets whose runs are not config scenes: target -> (config section, planned).
@@ -249,14 +251,15 @@ def run_status(scenes: Mapping[str, Scene], workdir: Path, results: str,
                              if (r.scene, r.stage) == (donors[name][stage], stage))
                 what = "settle" if stage == "equilibrate" else f"{stage} stage"
                 row = StageStatus(name, stage, donor.state, donor.wall_s,
-                                  f"shared: the {what} of {donor.scene}")
+                                  f"shared: the {what} of {donor.scene}", donor.scene)
             rows.append(row)
             previous = row.state if previous in (None, "done") else previous
     return rows
 
 
 def format_table(rows: list[StageStatus]) -> str:
-    """A plain-text table, one line per scene and stage, and a count per state."""
+    """A plain-text table, one line per scene and stage, and a count per state of the stage
+    runs (a shared stage is counted once, in its donor's row)."""
     head = ("scene", "stage", "state", "wall", "detail")
     body = [(r.scene, r.stage, r.state,
              duration_text(r.wall_s) if r.wall_s is not None else "-", r.detail) for r in rows]
@@ -265,8 +268,11 @@ def format_table(rows: list[StageStatus]) -> str:
     for row in [head, *body]:
         out.append("  ".join(str(v).ljust(w) for v, w in zip(row[:4], widths, strict=True))
                    + "  " + row[4])
-    counts = {s: sum(r.state == s for r in rows) for s in STATES}
-    out.append(", ".join(f"{n} {s}" for s, n in counts.items() if n))
+    counts = {s: sum(r.state == s and r.donor is None for r in rows) for s in STATES}
+    shared = sum(r.donor is not None for r in rows)
+    out.append(", ".join(f"{n} {s}" for s, n in counts.items() if n)
+               + (f"; {shared} more {'row is a stage' if shared == 1 else 'rows are stages'}"
+                  " shared with another scene" if shared else ""))
     return "\n".join(line.rstrip() for line in out)
 
 

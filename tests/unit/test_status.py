@@ -75,6 +75,11 @@ def test_not_started_and_the_table(tmp_path):
     text = format_table([row, StageStatus("a", "lattice", "done", 3.0)])
     assert text.splitlines()[0].split() == ["scene", "stage", "state", "wall", "detail"]
     assert text.splitlines()[-1] == "1 done, 1 not started"
+    # a stage shared with another scene is one run: counted once, in its donor's row
+    running = StageStatus("a", "equilibrate", "running", 3.0)
+    twin = StageStatus("b", "equilibrate", "running", 3.0, "shared: the settle of a", "a")
+    assert format_table([running, twin]).splitlines()[-1] == \
+        "1 running; 1 more row is a stage shared with another scene"
 
 
 def test_a_sweep_target_shows_its_runs_and_asks_snakemake_about_that_target(monkeypatch):
