@@ -59,7 +59,7 @@ def convergence_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
     largest charge-model error over the charge relaxes they start from."""
     stats = summary_table(moduli, r2_min=r2_min).set_index(["scene", "protocol"])
     walls = replica_walls(costs, shared)
-    runs_of = costs.groupby("ensemble")["run"].unique()
+    runs_of = moduli[moduli["protocol"] == "compression"].groupby("scene")["run"].unique()
     rows = []
     order = {"rate": 0, "quasistatic": 1}
     sizes = sorted({(p["topology"], tuple(p["cells"]), p.get("protocol", "rate"))
