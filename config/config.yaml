@@ -330,8 +330,8 @@ convergence:
   topologies:
     J4:
       scene: *conv_j4
-      sizes: [[1, 1, 1], [2, 1, 1], [2, 2, 1]]          # 6, 12, 24 rings
-      planned_sizes: [[2, 2, 2], [3, 3, 3]]             # 48, 162 (the paper's Fig. 3)
+      sizes: [[1, 1, 1], [2, 1, 1], [2, 2, 1], [2, 2, 2]]  # 6, 12, 24, 48 rings
+      planned_sizes: [[3, 3, 3]]                        # 162 (the paper's Fig. 3)
       # every J4 point also quasi-statically, on the same settle and charge relax: at 5 cm/s
       # and TDAMP 100 us a ring moving with the wall feels a drag of 50x its weight, so the
       # rate modulus is mostly drag. A 2 % cycle (the modulus fit's window) in 0.5 % steps,
