@@ -251,7 +251,8 @@ def charge_map_job(smk: Any) -> None:
     _setup_logging(smk.log[0] if smk.log else None)
     moduli = moduli_table([Path(f) for f in smk.input.summaries])
     runs = [json.loads(Path(f).read_text()) for f in smk.input.runs]
-    table = charge_map_table(moduli, smk.params.points, runs, r2_min=smk.params.r2_min)
+    table = charge_map_table(moduli, smk.params.points, runs, smk.params.shared,
+                             r2_min=smk.params.r2_min)
     table.to_csv(smk.output.table, index=False)
     plot_charge_map(table, Path(smk.output.plot))
     for _, row in table.iterrows():

@@ -9,13 +9,13 @@ means what a figure-3 pair means; the uncharged row's `resolved` is its modulus 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 import pandas as pd
 
-from pamflow.analysis.convergence import stage_costs
+from pamflow.analysis.convergence import replica_walls, stage_costs
 from pamflow.analysis.ensemble import mean_ci, stiffening_table, summary_table
 
 PROTOCOL = "compression"
@@ -48,19 +48,22 @@ def start_heights(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
 
 
 def charge_map_table(moduli: pd.DataFrame, points: Sequence[dict[str, Any]],
-                     runs: Sequence[dict[str, Any]], r2_min: float = 0.5) -> pd.DataFrame:
+                     runs: Sequence[dict[str, Any]], shared: Mapping[str, Mapping[str, str]],
+                     r2_min: float = 0.5) -> pd.DataFrame:
     """One row per map point (columns CHARGE_MAP_COLUMNS), ordered by topology, d/R, group.
 
     `moduli` is the moduli table of the points' replicas, `points` the plan's point dicts
-    (pamflow.charge_map.charge_map_points), `runs` the run.json records of their stages.
-    A charged wall time per replica does not include a settle it shares (sites runs settle
-    on their own)."""
+    (pamflow.charge_map.charge_map_points), `runs` the run.json records of their stages and
+    `shared` the stages each run takes from another (pamflow.scene.shared_stages): a charged
+    replica's wall time includes the uncharged twin's settle it starts from (replica_walls),
+    as in the convergence table."""
     sub = moduli[moduli["protocol"] == PROTOCOL]
     stats = summary_table(sub, r2_min=r2_min).set_index("scene")
     heights = start_heights(runs)
-    # wall time per replica: its own stages (a shared settle counts for the run that owns it)
-    wall = stage_costs(runs).groupby(["ensemble", "run"])["wall_time_s"].sum() \
-        .groupby("ensemble").mean()
+    costs = stage_costs(runs)
+    ensemble_of = costs.groupby("run")["ensemble"].first()
+    walls = replica_walls(costs, shared)
+    wall = walls.groupby(ensemble_of.reindex(walls.index)).mean()
     rows = []
     for p in sorted(points, key=lambda p: (p["topology"], p["d_over_R"], p["group"])):
         name = p["scene"]

@@ -33,8 +33,9 @@ def sites_errors(runs: Sequence[dict[str, Any]]) -> pd.DataFrame:
 
 def replica_walls(costs: pd.DataFrame, shared: Mapping[str, Mapping[str, str]]) -> pd.Series:
     """Wall time (s) per run: its own stages plus, for each stage it takes from another run
-    (`shared`: run -> stage -> donor run, pamflow.scene.shared_stages), that run's wall time
-    of it, so that a replica's cost is what it would take alone."""
+    (`shared`: run -> stage -> donor run as pamflow.scene.shared_stages gives it, a run being
+    its own donor for the stages it runs), that run's wall time of it, so that a replica's
+    cost is what it would take alone."""
     own = costs.groupby(["run", "stage"])["wall_time_s"].sum()
     walls = {}
     for run in costs["run"].unique():

@@ -200,7 +200,9 @@ def _table_inputs(n_charged: int = 4):
     points = [{"topology": "J4", "d_over_R": 0.3, "group": g, "role": r, "scene": s,
                "uncharged_scene": "u", "charge_C": q, "points": 60, "sigma_m": 1.12e-3}
               for g, r, s, q in ((0.0, "uncharged", "u", 0.0), (2.0, "charged", "c", 2e-8))]
-    rows, runs = [], []
+    # charged replica k starts from uncharged replica k's settle (as shared_stages pairs
+    # them); that settle's wall time, 10 k s, tells whose settle a replica was charged for
+    rows, runs, shared = [], [], {}
     for scene, mean, n in (("u", 2.0, 4), ("c", 6.0, n_charged)):
         for k in range(1, n + 1):
             run = f"{scene}_r{k}"
@@ -209,19 +211,22 @@ def _table_inputs(n_charged: int = 4):
                          "modulus_r2": 0.9, "peak_stress_MPa": 1.0, "hysteresis_kJ_m3": 1.0,
                          "max_strain": 0.05, "catenation_intact": True,
                          "contacts_per_ring": 3.0 if scene == "u" else 2.0})
-            runs.append({"scene": run, "ensemble": scene, "stage": "equilibrate",
-                         "height_m": 0.007, "wall_time_s": 10.0, "steps": 100})
-            if scene == "c":
+            if scene == "u":
+                shared[run] = {"equilibrate": run}
+                runs.append({"scene": run, "ensemble": scene, "stage": "equilibrate",
+                             "height_m": 0.007, "wall_time_s": 10.0 * k, "steps": 100})
+            else:
+                shared[run] = {"equilibrate": f"u_r{k}", "charge": run}
                 runs.append({"scene": run, "ensemble": scene, "stage": "charge",
                              "height_m": 0.009 + 1e-4 * k, "wall_time_s": 5.0, "steps": 100})
             runs.append({"scene": run, "ensemble": scene, "stage": "compression",
                          "wall_time_s": 1.0, "steps": 100})
-    return pd.DataFrame(rows), points, runs
+    return pd.DataFrame(rows), points, runs, shared
 
 
 def test_table_ratio_height_and_verdict_against_direct_numbers():
-    moduli, points, runs = _table_inputs()
-    table = charge_map_table(moduli, points, runs).set_index("scene")
+    moduli, points, runs, shared = _table_inputs()
+    table = charge_map_table(moduli, points, runs, shared).set_index("scene")
     un, ch = moduli[moduli["scene"] == "u"], moduli[moduli["scene"] == "c"]
     ratio = ch["modulus_MPa"].mean() / un["modulus_MPa"].mean()
     assert table.loc["c", "stiffening_ratio"] == pytest.approx(ratio, rel=1e-12)
@@ -233,23 +238,25 @@ def test_table_ratio_height_and_verdict_against_direct_numbers():
     assert table.loc["u", "settled_height_mm"] == pytest.approx(7.0)
     assert table.loc["u", "contacts_per_ring"] == 3.0 and np.isnan(table.loc["u",
                                                                            "stiffening_ratio"])
-    assert table.loc["c", "wall_s_per_replica"] == pytest.approx(16.0)
+    # per replica: its own relax and compression plus its uncharged twin's settle
+    assert table.loc["c", "wall_s_per_replica"] == pytest.approx(25.0 + 5.0 + 1.0)
+    assert table.loc["u", "wall_s_per_replica"] == pytest.approx(25.0 + 1.0)
 
 
 def test_the_uncharged_note_says_whether_its_modulus_is_resolved():
-    moduli, points, runs = _table_inputs()
-    assert "excludes 0 (resolved)" in charge_map_table(moduli, points, runs).set_index(
+    moduli, points, runs, shared = _table_inputs()
+    assert "excludes 0 (resolved)" in charge_map_table(moduli, points, runs, shared).set_index(
         "scene").loc["u", "note"]
     noisy = moduli.assign(modulus_MPa=np.where(moduli["scene"] == "u",
                                                [-3.0, 3.0, -2.0, 2.5] + [0] * 4,
                                                moduli["modulus_MPa"]))
-    row = charge_map_table(noisy, points, runs).set_index("scene").loc["u"]
+    row = charge_map_table(noisy, points, runs, shared).set_index("scene").loc["u"]
     assert not row["resolved"] and "includes 0 (not resolved)" in row["note"]
 
 
 def test_two_replicas_give_no_ci_and_no_verdict():
-    moduli, points, runs = _table_inputs(n_charged=2)
-    row = charge_map_table(moduli, points, runs).set_index("scene").loc["c"]
+    moduli, points, runs, shared = _table_inputs(n_charged=2)
+    row = charge_map_table(moduli, points, runs, shared).set_index("scene").loc["c"]
     assert np.isnan(row["ratio_ci_low"]) and not row["resolved"] and row["note"]
 
 
@@ -263,9 +270,9 @@ def test_start_heights_prefer_the_charge_stage_whatever_the_order():
 def test_the_map_figure_is_drawn(tmp_path):
     from pamflow.plots.charge_map import plot_charge_map
 
-    moduli, points, runs = _table_inputs()
+    moduli, points, runs, shared = _table_inputs()
     path = tmp_path / "map.png"
-    plot_charge_map(charge_map_table(moduli, points, runs), path)
+    plot_charge_map(charge_map_table(moduli, points, runs, shared), path)
     assert path.stat().st_size > 10_000
 
 

@@ -26,6 +26,7 @@ rule charge_map:
         mem_mb=2000,
     params:
         points=charge_map_points(config, planned=False),
+        shared=sweep_shared(charge_map_points(config, planned=False)),
         r2_min=config["analysis"]["poor_fit_r2"],
     script:
         "../../scripts/charge_map.py"
@@ -46,6 +47,7 @@ rule charge_map_planned:
         mem_mb=2000,
     params:
         points=charge_map_points(config, planned=True),
+        shared=sweep_shared(charge_map_points(config, planned=True)),
         r2_min=config["analysis"]["poor_fit_r2"],
     script:
         "../../scripts/charge_map.py"

@@ -204,14 +204,10 @@ def sweep_inputs(points):
 
 
 def sweep_shared(points):
-    """Per run of a sweep's points, the stages it takes from another run and whose (SHARED),
-    so that its tables can charge each replica for the settle and relax it starts from."""
+    """Per run of a sweep's points, whose run of each shareable stage it uses (SHARED), so
+    that its tables can charge each replica for the settle and relax it starts from."""
     names = {p["scene"] for p in points}
-    return {
-        sc.name: {st: donor for st, donor in SHARED[sc.name].items() if donor != sc.name}
-        for sc in SWEEPS.values()
-        if sc.ensemble_name in names
-    }
+    return {sc.name: SHARED[sc.name] for sc in SWEEPS.values() if sc.ensemble_name in names}
 
 
 def convergence_inputs(planned):
