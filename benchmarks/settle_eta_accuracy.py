@@ -1,6 +1,6 @@
 """How good the settle ETA is: replays finished settles (equilibrate and charge stages that
 settled) and compares the steps left that the progress line would have estimated
-(pamflow.stages.progress.settle_estimate on what the watcher reads: the second half of the
+(pamflow.stages.progress.settle_estimate on what the watcher reads: settle_history of the
 series' last TAIL_BYTES) with the steps that were actually left, at 10, 25, 50, 75 and 90 % of
 each run. The step rate is left out: it is measured, not estimated. Also replays three
 alternatives (the whole history, the running minimum of KE over the whole history and over its
@@ -18,34 +18,32 @@ from pathlib import Path
 
 import numpy as np
 
-from pamflow.stages.progress import TAIL_BYTES, settle_estimate
+from pamflow.stages.progress import TAIL_BYTES, settle_estimate, settle_history, tail_rows
 
 FRACTIONS = (0.1, 0.25, 0.5, 0.75, 0.9)
 
 
-def _rows(series: Path) -> tuple[list[str], list[tuple[int, list[float]]]]:
-    """Column names and (bytes of the line, values) per data row."""
+def _rows(series: Path) -> tuple[list[str], bytes, list[tuple[int, list[float]]]]:
+    """Column names, the file's bytes and (byte offset of the line's end, values) per row."""
+    data = series.read_bytes()
     names: list[str] = []
     rows = []
-    for line in series.read_text(errors="replace").splitlines(keepends=True):
-        if line.startswith("# TimeStep"):
-            names = line[2:].split()
-        elif line.strip() and not line.startswith("#"):
-            rows.append((len(line.encode()), [float(v) for v in line.split()]))
-    return names, rows
+    end = 0
+    for line in data.splitlines(keepends=True):
+        end += len(line)
+        text = line.decode(errors="replace")
+        if text.startswith("# TimeStep"):
+            names = text[2:].split()
+        elif text.strip() and not text.startswith("#"):
+            rows.append((end, [float(v) for v in text.split()]))
+    return names, data, rows
 
 
-def _watcher_history(rows: list[tuple[int, list[float]]], ke: int) -> list[tuple[int, float]]:
-    """What the watcher's estimate sees at the last of `rows`: the rows in the last
-    TAIL_BYTES of the file, second half."""
-    tail, size = [], 0
-    for nbytes, vals in reversed(rows):
-        size += nbytes
-        if size > TAIL_BYTES:
-            break
-        tail.append((int(vals[0]), vals[ke]))
-    tail.reverse()
-    return tail[len(tail) // 2:]
+def _watcher_history(names: list[str], data: bytes, end: int) -> list[tuple[int, float]]:
+    """What the watcher's estimate sees when the file ends at byte `end`: its last TAIL_BYTES,
+    read and cut as pamflow.stages.progress.read_tail does."""
+    chunk = data[max(0, end - TAIL_BYTES):end]
+    return settle_history(names, tail_rows(names, chunk, cut=end > TAIL_BYTES))
 
 
 def _envelope(history: list[tuple[int, float]]) -> list[tuple[int, float]]:
@@ -76,7 +74,7 @@ def main() -> None:
             if rec.get("stage") not in ("equilibrate", "charge") or not rec.get("settled") \
                     or not series.exists():
                 continue
-            names, rows = _rows(series)
+            names, data, rows = _rows(series)
             if "v_ke_ring" not in names or len(rows) < 40:
                 continue
             ke = names.index("v_ke_ring")
@@ -86,7 +84,7 @@ def main() -> None:
                 at = first + frac * (end - first)
                 upto = [r for r in rows if r[1][0] <= at]
                 full = [(int(v[0]), v[ke]) for _, v in upto]
-                watcher = _watcher_history(upto, ke)
+                watcher = _watcher_history(names, data, upto[-1][0])
                 left = end - full[-1][0]
                 for name, est in ESTIMATORS.items():
                     e = est(watcher, full, thr)

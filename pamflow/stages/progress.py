@@ -226,10 +226,16 @@ def read_tail(series: Path, nbytes: int = TAIL_BYTES) -> tuple[list[str], list[l
         f.seek(0, os.SEEK_END)
         size = f.tell()
         f.seek(max(0, size - nbytes))
-        text = f.read().decode(errors="replace")
-    lines = text.split("\n")
-    if size > nbytes:
-        lines = lines[1:]  # the first may be cut
+        data = f.read()
+    return names, tail_rows(names, data, cut=size > nbytes)
+
+
+def tail_rows(names: list[str], data: bytes, cut: bool) -> list[list[float]]:
+    """The complete rows of `names` in `data`, the end of a series file; `cut`: `data` starts
+    inside the file, so its first line may be a fragment."""
+    lines = data.decode(errors="replace").split("\n")
+    if cut:
+        lines = lines[1:]
     lines = lines[:-1]  # the last may be unfinished (no newline yet)
     rows = []
     for ln in lines:
@@ -240,7 +246,17 @@ def read_tail(series: Path, nbytes: int = TAIL_BYTES) -> tuple[list[str], list[l
             rows.append([float(p) for p in parts])
         except ValueError:
             continue
-    return names, rows
+    return rows
+
+
+def settle_history(names: list[str], rows: Sequence[Sequence[float]]) -> list[tuple[int, float]]:
+    """The (step, KE per ring) rows a settle's estimate fits: the second half of the tail
+    `rows`, the recent decay rather than the transient of the tail's start."""
+    if "v_ke_ring" not in names:
+        return []
+    k = names.index("v_ke_ring")
+    history = [(int(r[0]), r[k]) for r in rows]
+    return history[len(history) // 2:]
 
 
 def _sample(names: list[str], row: list[float]) -> Sample:
@@ -285,8 +301,6 @@ class Watcher:
             first = self._first_rows()
             if first is not None:
                 start = max(0, 2 * first[0] - first[1])
-        history = [(int(r[0]), r[names.index("v_ke_ring")]) for r in rows
-                   if "v_ke_ring" in names]
         target = self._target()
         gained = None
         if sample is not None:
@@ -296,7 +310,7 @@ class Watcher:
                     self.first = (elapsed, f)
                 gained = (elapsed - self.first[0], f - self.first[1])
         return progress_line(self.label, sample, target, elapsed, start,
-                             history[len(history) // 2:], self._recent(elapsed, sample),
+                             settle_history(names, rows), self._recent(elapsed, sample),
                              gained)
 
     def _recent(self, elapsed: float, sample: Sample | None) -> tuple[float, int] | None:

@@ -17,6 +17,8 @@ from pamflow.stages.progress import (
     progress_line,
     read_tail,
     settle_estimate,
+    settle_history,
+    tail_rows,
     target_for,
 )
 from tests.conftest import make_config
@@ -145,6 +147,20 @@ def test_the_watcher_reads_complete_rows_and_the_cycle_length(tmp_path, caplog):
         w(60.0)
     assert "step 5000" in caplog.text and "25.0% done" in caplog.text
     assert "ETA 3.0 min" in caplog.text
+
+
+def test_a_cut_tail_drops_its_first_fragment_and_the_settle_fits_its_second_half():
+    names = SERIES.splitlines()[1][2:].split()
+    full = "".join(f"{s} 0 0 0 0 0 0 0 {1e-6 * 0.9 ** (s / 100)}\n"
+                   for s in range(100, 1001, 100)).encode()
+    cut = full[1:]  # starts inside the first row, whose fragment "00 0 ... 9e-07" parses
+    assert tail_rows(names, full, cut=False)[0][0] == 100
+    assert tail_rows(names, cut, cut=False)[0][0] == 0  # what keeping the fragment reads
+    assert tail_rows(names, cut, cut=True)[0][0] == 200
+    history = settle_history(names, tail_rows(names, full, cut=False))
+    assert [s for s, _ in history] == [600, 700, 800, 900, 1000]
+    assert history[0][1] == pytest.approx(1e-6 * 0.9 ** 6)
+    assert settle_history(names[:-1], [[1.0] * 8]) == []  # no KE column: not a settle
 
 
 def test_run_deck_calls_the_watcher_while_lammps_runs_and_survives_a_failing_one(
