@@ -36,6 +36,7 @@ from pamflow.electrostatics import (
     ring_major,
 )
 from pamflow.lammps.data_file import read_data_atoms
+from pamflow.lammps.effects import neighbour_lines
 from pamflow.lammps.run import run_deck
 
 
@@ -66,8 +67,8 @@ def deck(sites: str, centre: np.ndarray, qtot: float, msm: tuple[float, int, int
         for ax in "xyz":  # minus the field of the neutraliser: + k Q (r - c) / |r - c|^3
             lines.append(f"variable e{ax} atom {LAMMPS_SI_COULOMB_K}*{qtot}*v_d{ax}/v_r3")
         lines.append("fix unneutralise sites efield v_ex v_ey v_ez")
-    lines += ["neighbor 0.0002 bin", "neigh_modify exclude molecule/intra all one 20000 "
-              "page 400000", "comm_modify cutoff 0.21" if msm is None else "", "run 0",
+    # the decks' neighbour settings; all pairs need ghosts out past the 0.2 m cutoff
+    lines += [*neighbour_lines(0.0002, 0.21 if msm is None else None, many_pairs=True), "run 0",
               "write_dump sites custom forces.txt id mol x y z fx fy fz q modify sort id "
               "format float %.17g",
               f"run {steps} pre no post no", "print PAMFLOW_DONE"]

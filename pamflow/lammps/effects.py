@@ -150,11 +150,21 @@ def _neighbours(deck: Deck, scene: Scene, ring_extent: float, charge: ChargeSpec
         return
     deck.add(
         "Neighbours: points of one ring never interact (the ring is rigid)",
-        f"neighbor        {num(skin)} bin",
-        "neigh_modify    exclude molecule/intra all every 1 delay 0 check yes"
-        + (" one 20000 page 400000" if charge else ""),
-        f"comm_modify     cutoff {num(ghost)}",
+        *neighbour_lines(skin, ghost, many_pairs=charge is not None),
     )
+
+
+def neighbour_lines(skin: float, ghost: float | None, many_pairs: bool) -> list[str]:
+    """Binned neighbour lists of rigid rings: no pairs within one ring, rebuilt when an atom
+    has moved half the `skin`; larger pages where every charged pair is listed
+    (`many_pairs`: the Coulomb cutoff spans the sample); ghosts out to `ghost` metres
+    (None: LAMMPS' default, the largest pair cutoff plus the skin)."""
+    lines = [f"neighbor        {num(skin)} bin",
+             "neigh_modify    exclude molecule/intra all every 1 delay 0 check yes"
+             + (" one 20000 page 400000" if many_pairs else "")]
+    if ghost is not None:
+        lines.append(f"comm_modify     cutoff {num(ghost)}")
+    return lines
 
 
 def gravity_block(deck: Deck, scene: Scene, group: str = "all") -> None:
