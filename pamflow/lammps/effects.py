@@ -125,6 +125,11 @@ def contact_block(deck: Deck, scene: Scene, ring_extent: float, coulomb: bool,
     _neighbours(deck, scene, ring_extent, charge, site_type)
 
 
+# Neighbour pages large enough for a point's pairs when the Coulomb cutoff spans the
+# sample (LAMMPS' defaults, one 2000 page 100000, are too small there)
+MANY_PAIRS_PAGES = "one 20000 page 400000"
+
+
 def _neighbours(deck: Deck, scene: Scene, ring_extent: float, charge: ChargeSpec | None,
                 site_type: int) -> None:
     """Neighbour lists without intra-ring pairs, and ghosts out to the full ring extent."""
@@ -144,7 +149,7 @@ def _neighbours(deck: Deck, scene: Scene, ring_extent: float, charge: ChargeSpec
             f"neigh_modify    binsize {num(2.5 * (c.sigma + skin))}",
             "neigh_modify    exclude molecule/intra all "
             + " ".join(f"exclude type {t} {site_type}" for t in range(1, site_type))
-            + " every 1 delay 0 check yes one 20000 page 400000",
+            + f" every 1 delay 0 check yes {MANY_PAIRS_PAGES}",
             f"comm_modify     cutoff {num(ghost)}",
         )
         return
@@ -161,7 +166,7 @@ def neighbour_lines(skin: float, ghost: float | None, many_pairs: bool) -> list[
     (None: LAMMPS' default, the largest pair cutoff plus the skin)."""
     lines = [f"neighbor        {num(skin)} bin",
              "neigh_modify    exclude molecule/intra all every 1 delay 0 check yes"
-             + (" one 20000 page 400000" if many_pairs else "")]
+             + (f" {MANY_PAIRS_PAGES}" if many_pairs else "")]
     if ghost is not None:
         lines.append(f"comm_modify     cutoff {num(ghost)}")
     return lines
