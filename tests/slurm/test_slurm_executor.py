@@ -1,8 +1,12 @@
-"""config/ci.yaml through `snakemake --executor slurm` on a real one-node SLURM cluster.
+"""Scenes of config/ci.yaml through `snakemake --executor slurm` on a real one-node SLURM
+cluster.
 
 The cluster (slurmctld, slurmd, munge; tests/slurm/localcluster.py) is stood up for this
 module and stopped after it. Every LAMMPS stage runs as a SLURM job; the moduli must equal a
-local run's bit for bit (threads: 1) and the committed reference. Where no cluster can be stood
+local run's bit for bit (threads: 1) and the committed reference. The scenes are those of
+config/ci.yaml that run every stage kind (lattice, settle, charge relax, compression, shear);
+the rest (the ensemble and the all-points charged relaxes, ~9 of the ~11 min a full run takes
+on 2 cores) add nothing the executor does differently. Where no cluster can be stood
 up the test skips with the reason; with PAMFLOW_REQUIRE_SLURM=1 (set by .ci/run once the
 packages are installed) it fails instead, so CI cannot pass without running it.
 """
@@ -17,8 +21,11 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+import yaml
 
-from pamflow.regression import CI_CONFIG, REFERENCE, compare
+from pamflow.config import load_scenes, load_yaml
+from pamflow.regression import CI_CONFIG, KEYS, REFERENCE, compare
+from pamflow.scene import stage_runs
 
 from .localcluster import ClusterError, LocalSlurm
 
@@ -27,19 +34,28 @@ pytestmark = [pytest.mark.workflow, pytest.mark.slurm]
 REQUIRED = os.environ.get("PAMFLOW_REQUIRE_SLURM") == "1"
 
 
-def _cluster_jobs() -> dict[str, int]:
-    """SLURM jobs config/ci.yaml asks for, by rule: a lattice and every stage each scene runs
-    (a shared settle once)."""
+SLURM_SCENES = ("ci_j4", "ci_j4_sites")  # every stage kind: settle, charge, compression, shear
+
+
+def _slurm_config() -> dict:
+    """config/ci.yaml cut to SLURM_SCENES (its composite figures name scenes left out)."""
+    data = load_yaml(CI_CONFIG)
+    data["scenes"] = {name: data["scenes"][name] for name in SLURM_SCENES}
+    data.pop("figures", None)
+    return data
+
+
+def _cluster_jobs(config: dict) -> dict[str, int]:
+    """SLURM jobs a config asks for, by rule: a lattice and every stage each scene runs (a
+    shared settle once)."""
     from collections import Counter
 
-    from pamflow.config import load_config_file
-    from pamflow.scene import stage_runs
-
-    runs = stage_runs(load_config_file(CI_CONFIG))
+    runs = stage_runs(load_scenes(config))
     return dict(Counter(["lattice"] * len(runs) + [st for sts in runs.values() for st in sts]))
 
 
-CI_CLUSTER_JOBS = _cluster_jobs()
+SLURM_CONFIG = _slurm_config()
+CI_CLUSTER_JOBS = _cluster_jobs(SLURM_CONFIG)
 
 
 def _no_cluster(reason: str):  # type: ignore[no-untyped-def]
@@ -67,8 +83,10 @@ def cluster():
 @pytest.fixture(scope="module")
 def slurm_run(cluster, tmp_path_factory):
     wd = tmp_path_factory.mktemp("slurm")
+    config = wd / "ci_slurm.yaml"
+    config.write_text(yaml.safe_dump(SLURM_CONFIG, sort_keys=False))
     cmd = [sys.executable, "-m", "snakemake", "-s", str(REPO / "workflow" / "Snakefile"),
-           "--directory", str(wd), "--configfile", str(CI_CONFIG),
+           "--directory", str(wd), "--configfile", str(config),
            "--executor", "slurm", "--profile", str(REPO / "profiles" / "slurm"),
            # this cluster has no accounts and no accounting database (no sacct)
            "--slurm-no-account", "--slurm-status-command", "squeue",
@@ -81,8 +99,13 @@ def slurm_run(cluster, tmp_path_factory):
     assert proc.returncode == 0, (proc.stderr[-4000:] + "\n" + cluster.logs())
     jobs = subprocess.run(["squeue", "--states=all", "--noheader", "--format=%j|%T|%C|%m"],
                           capture_output=True, text=True, env=cluster.env, check=True).stdout
-    print(f"SLURM run of config/ci.yaml: {wall:.0f} s")
+    print(f"SLURM run of {', '.join(SLURM_SCENES)} (config/ci.yaml): {wall:.0f} s")
     return wd, proc, jobs.split()
+
+
+def test_the_slurm_scenes_run_every_stage_kind():
+    stages = {st for sts in stage_runs(load_scenes(SLURM_CONFIG)).values() for st in sts}
+    assert stages == {"equilibrate", "charge", "compression", "shear"}
 
 
 def test_every_lammps_stage_ran_as_a_completed_slurm_job(slurm_run):
@@ -101,10 +124,14 @@ def test_every_lammps_stage_ran_as_a_completed_slurm_job(slurm_run):
 def test_slurm_moduli_equal_the_local_run_and_the_reference(slurm_run, ci_moduli):
     wd, _, _ = slurm_run
     got = pd.read_csv(wd / "results" / "tables" / "moduli.csv")
-    assert not compare(got, pd.read_csv(REFERENCE)), compare(got, pd.read_csv(REFERENCE))
-    key = ["run", "protocol"]
+    assert set(got["scene"]) == set(SLURM_SCENES)
+    reference = pd.read_csv(REFERENCE)
+    reference = reference[reference["run"].isin(got["run"])]
+    assert not compare(got, reference), compare(got, reference)
+    local = ci_moduli[ci_moduli["run"].isin(got["run"])]
     # every column bit for bit, but the LAMMPS wall time of the run
-    a, b = (t.drop(columns="wall_time_s").sort_values(key).reset_index(drop=True)
-            for t in (got, ci_moduli))
+    a, b = (t.drop(columns="wall_time_s").sort_values(KEYS).reset_index(drop=True)
+            for t in (got, local))
+    assert len(a) == 3, a  # ci_j4 compression and shear, ci_j4_sites compression
     assert len(a.columns) > 10
     pd.testing.assert_frame_equal(a, b, check_exact=True)
