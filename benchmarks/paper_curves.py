@@ -4,10 +4,12 @@ Plots each named run's compression curve (stress_strain.csv of rule analyse; a q
 run's relaxed states as markers) and, dashed, the line of slope E_paper from the origin, with
 the fitted modulus in the legend; a quasi-static run still going, its relaxed states so far
 (benchmarks/paper_runs_table.py fits those); a continuous cycle still going, its loading so
-far. Nothing is asserted; n = 1 per curve.
+far. With --contacts, a third panel gives each continuous cycle's contacts per ring <Z> along
+it (benchmarks/paper_runs_table.py's cycle_contacts): at a rate where the stress is
+collisional, how many rings touch is what carries it. Nothing is asserted; n = 1 per curve.
 
     python benchmarks/paper_curves.py --config config/paper.yaml fig3_J4_r1 fig3_J4_qs_r1 \
-        --title "Fig. 3 J4, 162 rings" --out docs/figures/paper_fig3_J4.png
+        --title "Fig. 3 J4, 162 rings" --out docs/figures/paper_fig3_J4.png [--contacts]
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from paper_runs_table import (  # noqa: E402
+    cycle_contacts,
     cycle_curve,
     partial_cycle,
     partial_quasistatic,
@@ -45,10 +48,14 @@ def main() -> None:
     ap.add_argument("--results", default="results")
     ap.add_argument("--title", default="")
     ap.add_argument("--out", required=True)
+    ap.add_argument("--contacts", action="store_true",
+                    help="add a panel of each continuous cycle's contacts per ring")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
     scenes = load_config_file(Path(args.config))
-    fig, (ax, zoom) = plt.subplots(1, 2, figsize=(11, 4.4))
+    fig, axes = plt.subplots(1, 3 if args.contacts else 2,
+                             figsize=(16.5 if args.contacts else 11, 4.4))
+    ax, zoom = axes[:2]
     paper = None
     for i, run in enumerate(args.runs):
         out = stage_dir(args.results, run, "compression")
@@ -65,7 +72,7 @@ def main() -> None:
             label = (f"{run}: quasi-static so far, "
                      f"E = {row['modulus_MPa']:.2g} MPa{fit_quality(row)}")
         else:  # a continuous cycle still running: its loading so far
-            row = partial_cycle(args.results, run)
+            row = partial_cycle(args.results, run, scenes[run].contact.sigma)
             _, curve = cycle_curve(args.results, run)
             label = (f"{run}: paper protocol so far, "
                      f"E = {row['modulus_MPa']:.3g} MPa{fit_quality(row)}")
@@ -75,6 +82,12 @@ def main() -> None:
                 a.plot(part["strain"], part["stress_Pa"] / 1e6, ("o" if qs else "") + style,
                        color=f"C{i}", ms=4, lw=1,
                        label=label if branch == "loading" else None)
+        if args.contacts and not qs:
+            frames = cycle_contacts(args.results, run, scenes[run].contact.sigma)
+            for branch, style in (("loading", "-"), ("unloading", ":")):
+                part = frames[frames["branch"] == branch]
+                axes[2].plot(part["strain"], part["contacts_per_ring"], "." + style,
+                             color=f"C{i}", lw=1, label=run if branch == "loading" else None)
     if paper is not None and np.isfinite(paper):
         e = np.linspace(0, 0.1, 2)
         for a in (ax, zoom):
@@ -83,11 +96,21 @@ def main() -> None:
         a.set_xlabel("strain (solid: loading, dotted: unloading)")
         a.set_ylabel("stress on the top wall (MPa)")
         a.grid(alpha=0.3)
-    ax.set_title(args.title or ", ".join(args.runs))
+    title = args.title or ", ".join(args.runs)
+    if args.contacts:  # three panels: the title spans them
+        fig.suptitle(title)
+    else:
+        ax.set_title(title)
     ax.legend(fontsize=8)
     zoom.set_xlim(0, 0.025)
     zoom.set_ylim(-0.05, 0.8)
     zoom.set_title("the modulus fit range (strain <= 0.02)")
+    if args.contacts:
+        axes[2].set_xlabel("strain (solid: loading, dotted: unloading)")
+        axes[2].set_ylabel("contacts per ring <Z> (points closer than sigma)")
+        axes[2].set_title("ring contacts in the trajectory frames")
+        axes[2].grid(alpha=0.3)
+        axes[2].legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(args.out, dpi=110)
     print(f"wrote {args.out}")

@@ -24,11 +24,14 @@ rest it is 0; what is left is the net drag on rings still drifting within the re
 criterion (settle.ke_per_ring), i.e. how well a relaxed wall force is known.
 
 With --stress-at e1 e2 ..., each continuous cycle's loading stress near those strains: the
-mean and standard deviation of its curve's loading rows within +-0.25 % of each strain.
+mean and standard deviation of its curve's loading rows within +-0.25 % of each strain, and
+its contacts per ring <Z> (pamflow.analysis.contacts) in the loading frame nearest each
+strain: a finished run's shape.csv, a running one's trajectory so far. With --contacts DIR,
+each continuous cycle's <Z> in every frame goes to DIR/<run>_contacts.csv.
 
     python benchmarks/paper_runs_table.py --config config/paper.yaml \
         fig3_J4_r1 fig3_J4_qs_r1 [--out docs/tables/paper_runs.csv] [--ensemble summary.csv] \
-        [--relaxed docs/tables] [--stress-at 0.02 0.04 0.06 0.08]
+        [--relaxed docs/tables] [--stress-at 0.02 0.04 0.06 0.08] [--contacts docs/tables]
 """
 
 from __future__ import annotations
@@ -42,6 +45,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
+from pamflow.analysis.contacts import RingContacts
 from pamflow.analysis.curves import (
     FIT_STRAIN_MAX,
     AnalysisError,
@@ -51,9 +55,10 @@ from pamflow.analysis.curves import (
     stress_strain,
 )
 from pamflow.analysis.ensemble import summary_table
+from pamflow.analysis.structure import load_universe
 from pamflow.config import load_config_file
-from pamflow.layout import stage_dir
-from pamflow.stages.resume import spliced_series
+from pamflow.layout import STAGE_FILES, stage_dir
+from pamflow.stages.resume import PART_TRAJ, RESUME_TRAJ, spliced_series
 from pamflow.stages.series import parse_series
 
 
@@ -135,17 +140,55 @@ def cycle_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
     return series, stress_strain(series)
 
 
-def partial_cycle(results: str, run: str) -> dict:
+def cycle_contacts(results: str, run: str, sigma: float) -> pd.DataFrame:
+    """<Z> in every frame of a continuous compression, with the frame's strain and branch: the
+    analysis' shape.csv once it has run, else the trajectory so far (a resumed run's frames
+    replace the first part's from its first step on)."""
+    out = stage_dir(results, run, "compression")
+    if (out / "shape.csv").exists():
+        frames = pd.read_csv(out / "shape.csv")[["step", "contacts_per_ring"]]
+    else:
+        data = stage_dir(results, run, "lattice") / "lattice.data"
+        whole = out / STAGE_FILES["traj"]  # a finished stage not yet analysed
+        trajs = [whole] if whole.exists() else [t for t in (out / PART_TRAJ, out / RESUME_TRAJ)
+                                                if t.exists() and t.stat().st_size]
+        parts = [RingContacts(load_universe(data, t), sigma=sigma).run().to_frame()
+                 for t in trajs]
+        if not parts:  # no frame written yet
+            return pd.DataFrame(columns=["step", "contacts_per_ring", "strain", "leg", "branch"])
+        if len(parts) > 1:
+            parts[0] = parts[0][parts[0]["step"] < parts[-1]["step"].min()]
+        frames = pd.concat(parts)[["step", "contacts_per_ring"]]
+    series, _ = cycle_curve(results, run)
+    legs = series[["step", "strain", "leg"]]
+    frames = pd.merge_asof(frames.sort_values("step"), legs, on="step", direction="nearest")
+    return frames.assign(branch=np.where(frames["leg"] > 0, "loading", "unloading"))
+
+
+def contacts_at(frames: pd.DataFrame, strains: list[float]) -> list[tuple[float, float, float]]:
+    """(strain, the loading frame's strain, its <Z>) of the loading frame nearest each strain."""
+    loading = frames[frames["branch"] == "loading"].reset_index(drop=True)
+    out = []
+    for e in strains:
+        i = int((loading["strain"] - e).abs().idxmin())
+        out.append((e, float(loading["strain"][i]), float(loading["contacts_per_ring"][i])))
+    return out
+
+
+def partial_cycle(results: str, run: str, sigma: float) -> dict:
     """The modulus a running continuous compression has reached: the analysis' own curve and
-    fit (pamflow.analysis.curves) on its loading rows so far, once they pass the fit range."""
+    fit (pamflow.analysis.curves) on its loading rows so far, once they pass the fit range;
+    <Z> at its start, as a finished row has it."""
     series, curve = cycle_curve(results, run)
+    start = cycle_contacts(results, run, sigma)["contacts_per_ring"]
     top = float(curve["strain"].max())
     fit = fit_modulus(curve) if top >= FIT_STRAIN_MAX else None
     return {"run": run, "modulus_MPa": fit.modulus_Pa / 1e6 if fit else float("nan"),
             "modulus_stderr_MPa": fit.stderr_Pa / 1e6 if fit else float("nan"),
             "modulus_r2": fit.r2 if fit else float("nan"),
             "peak_stress_MPa": float("nan"), "hysteresis_kJ_m3": float("nan"),
-            "contacts_per_ring": float("nan"), "paper_modulus_MPa": float("nan"),
+            "contacts_per_ring": float(start.iloc[0]) if len(start) else float("nan"),
+            "paper_modulus_MPa": float("nan"),
             "partial": f"loading to strain {top:.3g} so far",
             "compression_steps": int(series["step"].iloc[-1]),
             "ke_per_ring_median_J": float(series["ke_per_ring_J"].median()),
@@ -161,6 +204,7 @@ def main() -> None:
     ap.add_argument("--relaxed", help="write each quasi-static run's relaxed states here")
     ap.add_argument("--stress-at", nargs="*", type=float, default=[],
                     help="print each continuous cycle's loading stress near these strains")
+    ap.add_argument("--contacts", help="write each continuous cycle's <Z> per frame here")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
     scenes = load_config_file(Path(args.config))
@@ -173,6 +217,14 @@ def main() -> None:
             near = loading_stress_at(cycle_curve(args.results, run)[1], args.stress_at)
             print(f"{run}: loading stress (MPa, mean +- sd within 0.25 % of the strain) "
                   + ", ".join(f"{e:g}: {m / 1e6:.3g} +- {sd / 1e6:.2g}" for e, m, sd in near))
+        if (args.stress_at or args.contacts) and spec.quasistatic is None:
+            frames = cycle_contacts(args.results, run, scene.contact.sigma)
+            if args.contacts:
+                frames.to_csv(Path(args.contacts) / f"{run}_contacts.csv", index=False)
+            if args.stress_at:
+                print(f"{run}: <Z> in the loading frame nearest the strain "
+                      + ", ".join(f"{e:g} ({got:.4f}): {z:.2f}"
+                                  for e, got, z in contacts_at(frames, args.stress_at)))
         if args.relaxed and spec.quasistatic is not None:
             rings = len(pd.read_csv(stage_dir(args.results, run, "lattice") / "rings.csv"))
             balance = relaxed_balance(args.results, run,
@@ -186,7 +238,7 @@ def main() -> None:
             rows.append(row)
             continue
         if not summary.exists():  # a continuous cycle still running
-            row = partial_cycle(args.results, run)
+            row = partial_cycle(args.results, run, scene.contact.sigma)
             row["protocol_detail"] = (f"{spec.rate * 100:g} cm/s, TDAMP "
                                       f"{scene.damping('compression') * 1e6:g} us, partial: "
                                       f"{row['partial']}")
