@@ -166,7 +166,7 @@ scenes:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
 
-  fig3_J4_qs:
+  fig3_J4_qs: &fig3_J4_qs
     <<: *fig3_J4
     description: Fig. 3 J4, 162 rings x 100 points, uncharged, wca contacts, quasi-static
     effects:
@@ -184,7 +184,7 @@ scenes:
   # the charged cube at rest: its settle and charge relax are fig3_J4_charged's (shared, the
   # same stage views), its compression wca and quasi-static like fig3_J4_qs; at 24 rings the
   # quasi-static stiffening is x43 [18, 242] (README "Convergence in sample size")
-  fig3_J4_charged_qs:
+  fig3_J4_charged_qs: &fig3_J4_charged_qs
     <<: *fig3_J4_charged
     description: Fig. 3 J4, 162 rings x 100 points, 1 nC per point, wca contacts, quasi-static
     effects:
@@ -198,6 +198,34 @@ scenes:
         output_every: 200
         dump_every: 10000
         quasistatic: {increments: 10, ke_per_ring: 1e-9 J, check_every: 1000,
+                      max_steps: 3000000, damping: 100 us}
+
+  # The modulus at rest needs only its fit range (analysis.fit_strain_max, 2 %): the first two
+  # 1 % increments of fig3_J4_charged_qs, then back, in a fifth of its cycle's steps (a charged
+  # step is ~16x an uncharged one). Strain 0.02 in 2 increments moves the wall by the same 1 %
+  # per increment, so the loading states are those of the whole cycle's first 2 %.
+  fig3_J4_charged_qs_fit:
+    <<: *fig3_J4_charged_qs
+    description: Fig. 3 J4, 1 nC per point, wca, quasi-static to the modulus' fit range (2 %)
+    protocols:
+      compression:
+        strain: 0.02
+        rate: 1 cm/s
+        output_every: 200
+        dump_every: 10000
+        quasistatic: {increments: 2, ke_per_ring: 1e-9 J, check_every: 1000,
+                      max_steps: 3000000, damping: 100 us}
+
+  fig3_J4_qs_fit:  # its uncharged twin, the same two increments
+    <<: *fig3_J4_qs
+    description: Fig. 3 J4, uncharged, wca, quasi-static to the modulus' fit range (2 %)
+    protocols:
+      compression:
+        strain: 0.02
+        rate: 1 cm/s
+        output_every: 200
+        dump_every: 10000
+        quasistatic: {increments: 2, ke_per_ring: 1e-9 J, check_every: 1000,
                       max_steps: 3000000, damping: 100 us}
 
   fig3_T6_wca:

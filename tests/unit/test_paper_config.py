@@ -10,6 +10,7 @@ import yaml
 
 from pamflow.config import load_scenes
 from pamflow.geometry import lattice_from_spec
+from pamflow.scene import SHAREABLE_STAGES, stage_key
 
 PAPER = Path(__file__).resolve().parents[2] / "config" / "paper.yaml"
 # The paper's counts; T6 Fig. 3 reports 198 rings, the 3a x 3a x 3.5a trim of the net gives 195
@@ -36,3 +37,23 @@ def test_paper_trims_are_not_on_a_lattice_plane(scenes, name):
     for factor in (0.998, 1.002):
         moved = dataclasses.replace(spec, trim=(lo, tuple(h * factor for h in hi)))
         assert len(lattice_from_spec(moved).centres) == EXPECTED_RINGS[name], factor
+
+
+@pytest.mark.parametrize("fit,full", [("fig3_J4_qs_fit", "fig3_J4_qs"),
+                                      ("fig3_J4_charged_qs_fit", "fig3_J4_charged_qs")])
+def test_quasistatic_fit_twins_are_the_first_increments_of_the_whole_cycle(scenes, fit, full):
+    """A `_fit` twin runs only the modulus' fit range quasi-statically: the same settle and
+    charge relax as its whole-cycle twin (simulated once), the same strain per increment and
+    relax criterion, and its amplitude is the analysis' fit range."""
+    config = yaml.safe_load(PAPER.read_text())
+    for k in (1, 2, 3):
+        a, b = scenes[f"{fit}_r{k}"], scenes[f"{full}_r{k}"]
+        for stage in SHAREABLE_STAGES:
+            if stage in b.stages:
+                assert stage_key(a, stage) == stage_key(b, stage), (k, stage)
+        qa, qb = a.protocols["compression"], b.protocols["compression"]
+        assert qa.strain / qa.quasistatic.increments == qb.strain / qb.quasistatic.increments
+        assert dataclasses.replace(qa.quasistatic, increments=0) == \
+            dataclasses.replace(qb.quasistatic, increments=0)
+        assert (qa.rate, qa.output_every) == (qb.rate, qb.output_every)
+        assert qa.strain == config["analysis"]["fit_strain_max"]
