@@ -37,6 +37,7 @@ each continuous cycle's <Z> in every frame goes to DIR/<run>_contacts.csv.
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import sys
 from pathlib import Path
@@ -57,7 +58,7 @@ from pamflow.analysis.curves import (
 from pamflow.analysis.ensemble import summary_table
 from pamflow.analysis.structure import load_universe
 from pamflow.config import load_config_file
-from pamflow.layout import STAGE_FILES, stage_dir
+from pamflow.layout import LATTICE_FILES, STAGE_FILES, stage_dir
 from pamflow.stages.resume import PART_TRAJ, RESUME_TRAJ, spliced_series
 from pamflow.stages.series import parse_series
 
@@ -140,6 +141,7 @@ def cycle_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
     return series, stress_strain(series)
 
 
+@functools.cache  # a running run's frames are read once per call of main
 def cycle_contacts(results: str, run: str, sigma: float) -> pd.DataFrame:
     """<Z> in every frame of a continuous compression, with the frame's strain and branch: the
     analysis' shape.csv once it has run, else the trajectory so far (a resumed run's frames
@@ -148,7 +150,7 @@ def cycle_contacts(results: str, run: str, sigma: float) -> pd.DataFrame:
     if (out / "shape.csv").exists():
         frames = pd.read_csv(out / "shape.csv")[["step", "contacts_per_ring"]]
     else:
-        data = stage_dir(results, run, "lattice") / "lattice.data"
+        data = stage_dir(results, run, "lattice") / LATTICE_FILES["data"]
         whole = out / STAGE_FILES["traj"]  # a finished stage not yet analysed
         trajs = [whole] if whole.exists() else [t for t in (out / PART_TRAJ, out / RESUME_TRAJ)
                                                 if t.exists() and t.stat().st_size]
