@@ -33,7 +33,7 @@ from paper_runs_table import (  # noqa: E402
 )
 
 from pamflow.config import load_config_file  # noqa: E402
-from pamflow.layout import stage_dir  # noqa: E402
+from pamflow.layout import ProtocolFiles  # noqa: E402
 
 
 def fit_quality(row: dict) -> str:
@@ -58,11 +58,11 @@ def main() -> None:
     ax, zoom = axes[:2]
     paper = None
     for i, run in enumerate(args.runs):
-        out = stage_dir(args.results, run, "compression")
+        files = ProtocolFiles.in_layout(args.results, run, "compression")
         qs = scenes[run].protocols["compression"].quasistatic is not None
-        if (out / "summary.json").exists():
-            curve = pd.read_csv(out / "stress_strain.csv")
-            row = json.loads((out / "summary.json").read_text())["row"]
+        if files.summary.exists():
+            curve = pd.read_csv(files.curve)
+            row = json.loads(files.summary.read_text())["row"]
             paper = row["paper_modulus_MPa"]
             label = (f"{run}: {'quasi-static' if qs else 'paper protocol'}, "
                      f"E = {row['modulus_MPa']:.3g} MPa{fit_quality(row)}")

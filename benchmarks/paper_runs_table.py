@@ -58,7 +58,7 @@ from pamflow.analysis.curves import (
 from pamflow.analysis.ensemble import summary_table
 from pamflow.analysis.structure import load_universe
 from pamflow.config import load_config_file
-from pamflow.layout import LATTICE_FILES, STAGE_FILES, stage_dir
+from pamflow.layout import STAGE_FILES, ProtocolFiles, stage_dir
 from pamflow.stages.resume import PART_TRAJ, RESUME_TRAJ, spliced_series
 from pamflow.stages.series import parse_series
 
@@ -67,7 +67,7 @@ def stage_costs(results: str, run: str, stages: list[str]) -> dict[str, float]:
     """Steps, simulated time (s) and wall time (s) of each stage's last LAMMPS run."""
     out: dict[str, float] = {}
     for stage in stages:
-        path = stage_dir(results, run, stage) / "run.json"
+        path = stage_dir(results, run, stage) / STAGE_FILES["run"]
         if not path.exists():  # a shared settle lives under the uncharged twin's name
             continue
         info = json.loads(path.read_text())
@@ -146,12 +146,12 @@ def cycle_contacts(results: str, run: str, sigma: float) -> pd.DataFrame:
     """<Z> in every frame of a continuous compression, with the frame's strain and branch: the
     analysis' shape.csv once it has run, else the trajectory so far (a resumed run's frames
     replace the first part's from its first step on)."""
-    out = stage_dir(results, run, "compression")
-    if (out / "shape.csv").exists():
-        frames = pd.read_csv(out / "shape.csv")[["step", "contacts_per_ring"]]
+    files = ProtocolFiles.in_layout(results, run, "compression")
+    out = files.traj.parent
+    if files.shape.exists():
+        frames = pd.read_csv(files.shape)[["step", "contacts_per_ring"]]
     else:
-        data = stage_dir(results, run, "lattice") / LATTICE_FILES["data"]
-        whole = out / STAGE_FILES["traj"]  # a finished stage not yet analysed
+        data, whole = files.data, files.traj  # whole: a finished stage not yet analysed
         trajs = [whole] if whole.exists() else [t for t in (out / PART_TRAJ, out / RESUME_TRAJ)
                                                 if t.exists() and t.stat().st_size]
         parts = [RingContacts(load_universe(data, t), sigma=sigma).run().to_frame()
@@ -213,7 +213,8 @@ def main() -> None:
     rows = []
     for run in args.runs:
         scene = scenes[run]
-        summary = stage_dir(args.results, run, "compression") / "summary.json"
+        files = ProtocolFiles.in_layout(args.results, run, "compression")
+        summary = files.summary
         spec = scene.protocols["compression"]
         if args.stress_at and spec.quasistatic is None:
             near = loading_stress_at(cycle_curve(args.results, run)[1], args.stress_at)
@@ -228,7 +229,7 @@ def main() -> None:
                       + ", ".join(f"{e:g} ({got:.4f}): {z:.2f}"
                                   for e, got, z in contacts_at(frames, args.stress_at)))
         if args.relaxed and spec.quasistatic is not None:
-            rings = len(pd.read_csv(stage_dir(args.results, run, "lattice") / "rings.csv"))
+            rings = len(pd.read_csv(files.rings))
             balance = relaxed_balance(args.results, run,
                                       rings * scene.lattice.mass * scene.gravity.g)
             balance.to_csv(Path(args.relaxed) / f"{run}_relaxed.csv", index=False)
@@ -251,7 +252,7 @@ def main() -> None:
                                   f"{spec.rate * 100:g} cm/s, TDAMP "
                                   f"{scene.damping('compression') * 1e6:g} us")
         row |= stage_costs(args.results, run, scene.stages)
-        thermo = pd.read_csv(stage_dir(args.results, run, "compression") / "thermo.csv")
+        thermo = pd.read_csv(files.thermo)
         row["ke_per_ring_median_J"] = float(thermo["ke_per_ring_J"].median())
         rows.append(row)
     table = pd.DataFrame(rows)

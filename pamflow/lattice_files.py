@@ -16,6 +16,7 @@ import pandas as pd
 from pamflow.geometry import lattice_from_spec, ring_points, verify_lattice
 from pamflow.geometry.lattice import Lattice, realise
 from pamflow.lammps.data_file import write_data_file
+from pamflow.layout import LATTICE_FILES
 from pamflow.plots.lattice import plot_lattice
 from pamflow.scene import Scene
 
@@ -48,7 +49,7 @@ def write_lattice(
         report["contact_sigma_m"] = sigma
         report["initial_contacts"] = bool(report["min_point_distance_m"] < sigma)
     write_data_file(
-        out / "lattice.data",
+        out / LATTICE_FILES["data"],
         points,
         points_per_ring,
         np.full(len(lattice.centres), ring_mass),
@@ -69,14 +70,14 @@ def write_lattice(
                 "neighbours": " ".join(str(j + 1) for j in sorted(lattice.neighbours(i))),
             }
         )
-    pd.DataFrame(rows).to_csv(out / "rings.csv", index=False)
-    (out / "topology.json").write_text(json.dumps(report, indent=2) + "\n")
+    pd.DataFrame(rows).to_csv(out / LATTICE_FILES["rings"], index=False)
+    (out / LATTICE_FILES["topology"]).write_text(json.dumps(report, indent=2) + "\n")
     plot_lattice(
         lattice.centres,
         lattice.normals,
         lattice.R,
         lattice.d,
-        out / "lattice.png",
+        out / LATTICE_FILES["picture"],
         f"{title}: {report['rings']} rings, {report['edges']} links",
     )
     return report

@@ -31,6 +31,20 @@ STAGE_FILES = {
     "run": "run.json",
 }
 
+# What the analysis of a compression or shear stage writes into the stage folder.
+PROTOCOL_ANALYSIS_FILES = {
+    "curve": "stress_strain.csv",
+    "shape": "shape.csv",
+    "summary": "summary.json",
+}
+
+# What the analysis of an actuation stage writes into the stage folder.
+ACTUATION_ANALYSIS_FILES = {
+    "metrics": "metrics.csv",
+    "times": "actuation_times.csv",
+    "summary": "summary.json",
+}
+
 
 def stage_dir(results: str | Path, scene: str, stage: str) -> Path:
     """The folder of one stage (or 'lattice') of one scene."""
@@ -81,6 +95,22 @@ class StagePaths:
                    state=Path(files["state"]) if files.get("state") else None)
 
 
+def analysis_input_files(results: str | Path, scene: str, stage: str) -> dict[str, str]:
+    """What the analysis of a stage reads: the stage's series, run.json and trajectory, and
+    the lattice's data file and ring table."""
+    files = {key: stage_file(results, scene, stage, STAGE_FILES[key])
+             for key in ("thermo", "run", "traj")}
+    files |= {key: stage_file(results, scene, "lattice", LATTICE_FILES[key])
+              for key in ("data", "rings")}
+    return files
+
+
+def _analysis_files(results: str | Path, scene: str, stage: str,
+                    written: dict[str, str]) -> dict[str, str]:
+    return analysis_input_files(results, scene, stage) | {
+        key: stage_file(results, scene, stage, name) for key, name in written.items()}
+
+
 def _paths(cls, files: dict[str, str | Path]):  # type: ignore[no-untyped-def]
     return cls(**{k: Path(v) for k, v in files.items() if k in cls.__dataclass_fields__})
 
@@ -106,12 +136,7 @@ class ProtocolFiles:
     @classmethod
     def in_layout(cls, results: str | Path, scene: str, protocol: str) -> ProtocolFiles:
         """The files under `results` in the standard layout (for tests and benchmarks)."""
-        stage = stage_dir(results, scene, protocol)
-        lattice = stage_dir(results, scene, "lattice")
-        return cls(thermo=stage / STAGE_FILES["thermo"], run=stage / STAGE_FILES["run"],
-                   traj=stage / STAGE_FILES["traj"], data=lattice / LATTICE_FILES["data"],
-                   rings=lattice / LATTICE_FILES["rings"], curve=stage / "stress_strain.csv",
-                   shape=stage / "shape.csv", summary=stage / "summary.json")
+        return cls.of(_analysis_files(results, scene, protocol, PROTOCOL_ANALYSIS_FILES))
 
 
 @dataclass(frozen=True)
@@ -133,9 +158,4 @@ class ActuationFiles:
 
     @classmethod
     def in_layout(cls, results: str | Path, scene: str) -> ActuationFiles:
-        stage = stage_dir(results, scene, "actuation")
-        lattice = stage_dir(results, scene, "lattice")
-        return cls(thermo=stage / STAGE_FILES["thermo"], run=stage / STAGE_FILES["run"],
-                   traj=stage / STAGE_FILES["traj"], data=lattice / LATTICE_FILES["data"],
-                   rings=lattice / LATTICE_FILES["rings"], metrics=stage / "metrics.csv",
-                   times=stage / "actuation_times.csv", summary=stage / "summary.json")
+        return cls.of(_analysis_files(results, scene, "actuation", ACTUATION_ANALYSIS_FILES))

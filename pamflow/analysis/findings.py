@@ -24,7 +24,7 @@ import pandas as pd
 import yaml
 
 from pamflow.analysis.ensemble import mean_ci, ratio_ci
-from pamflow.layout import stage_file
+from pamflow.layout import STAGE_FILES, stage_file
 
 
 def _fmt(x: float) -> str:
@@ -84,7 +84,7 @@ def _settle_collapse(results: Path, moduli: pd.DataFrame, scene: str) -> list[fl
     """1 - settled / built height of every replica's own settle (from run.json)."""
     out = []
     for run in moduli.loc[moduli["scene"] == scene, "run"].unique():
-        path = Path(stage_file(results, run, "equilibrate", "run.json"))
+        path = Path(stage_file(results, run, "equilibrate", STAGE_FILES["run"]))
         if path.exists():
             r = json.loads(path.read_text())
             out.append(1.0 - r["height_m"] / r["initial_height_m"])

@@ -19,7 +19,7 @@ import MDAnalysis as mda
 import pandas as pd
 
 from pamflow.analysis.structure import load_universe
-from pamflow.layout import LATTICE_FILES, STAGE_FILES
+from pamflow.layout import LATTICE_FILES, PROTOCOL_ANALYSIS_FILES, STAGE_FILES
 
 __all__ = ["Stage", "open_stage"]
 
@@ -71,7 +71,7 @@ def open_stage(path: str | Path) -> Stage:
     rings = lattice / LATTICE_FILES["rings"]
     if rings.is_file():
         tables.setdefault("rings", pd.read_csv(rings))
-    summary_file = path / "summary.json"
+    summary_file = path / PROTOCOL_ANALYSIS_FILES["summary"]
     return Stage(
         path=path,
         universe=load_universe(lattice / LATTICE_FILES["data"], path / STAGE_FILES["traj"]),

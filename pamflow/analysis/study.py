@@ -17,6 +17,8 @@ import pandas as pd
 
 from pamflow.lammps.data_file import surface_point_positions
 from pamflow.lammps.run import loop_times
+from pamflow.layout import LATTICE_FILES, STAGE_FILES
+from pamflow.layout import PROTOCOL_ANALYSIS_FILES as ANALYSIS
 from pamflow.study import PRESET_KNOB
 from pamflow.units import to_si
 
@@ -40,13 +42,14 @@ def read_benchmark(path: Path) -> dict[str, float]:
 
 
 def _stages(run_dir: Path, protocol: str) -> list[str]:
-    return [s for s in ("equilibrate", "charge", protocol) if (run_dir / s / "run.json").exists()]
+    return [s for s in ("equilibrate", "charge", protocol)
+            if (run_dir / s / STAGE_FILES["run"]).exists()]
 
 
 def points_mean_z(run_dir: Path, stage: str) -> float:
     """Mean height of the surface points in a stage's final state (equal point masses: the
     centre of mass), or NaN without a final.data."""
-    data = run_dir / stage / "final.data"
+    data = run_dir / stage / STAGE_FILES["state"]
     if not data.exists():
         return float("nan")
     return float(surface_point_positions(data, run_dir / "lattice",
@@ -55,19 +58,21 @@ def points_mean_z(run_dir: Path, stage: str) -> float:
 
 def _points_per_ring(run_dir: Path) -> int:
     """Surface points per ring, from the lattice's topology.json."""
-    return int(json.loads((run_dir / "lattice" / "topology.json").read_text())["points_per_ring"])
+    topology = json.loads((run_dir / "lattice" / LATTICE_FILES["topology"]).read_text())
+    return int(topology["points_per_ring"])
 
 
 def run_row(results: Path, run: str, protocol: str) -> dict[str, Any]:
     """What one study run measured: the protocol's summary row, the settle's final state,
     steps and benchmark times per stage."""
     run_dir = Path(results) / run
-    summary = json.loads((run_dir / protocol / "summary.json").read_text())["row"]
+    summary = json.loads((run_dir / protocol / ANALYSIS["summary"]).read_text())["row"]
     row: dict[str, Any] = {k: summary[k] for k in (*COMPARED, "modulus_r2", "loss_ratio",
                                                    "catenation_intact")}
     for stage, prefix in (("equilibrate", "settle"), ("charge", "charged")):
-        if (run_dir / stage / "thermo.csv").exists():
-            last = pd.read_csv(run_dir / stage / "thermo.csv").iloc[-1]
+        thermo = run_dir / stage / STAGE_FILES["thermo"]
+        if thermo.exists():
+            last = pd.read_csv(thermo).iloc[-1]
             row[f"{prefix}_height_m"] = float(last["zmax_m"] - last["zmin_m"])
             row[f"{prefix}_pe_J"] = float(last["pe_J"])
             row[f"{prefix}_com_z_m"] = points_mean_z(run_dir, stage)
@@ -76,15 +81,15 @@ def run_row(results: Path, run: str, protocol: str) -> dict[str, Any]:
             row[f"{prefix}_com_z_m"] = float("nan")
     total_wall = total_cpu = 0.0
     for stage in _stages(run_dir, protocol):
-        info = json.loads((run_dir / stage / "run.json").read_text())
+        info = json.loads((run_dir / stage / STAGE_FILES["run"]).read_text())
         bench = read_benchmark(run_dir / stage / "benchmark.tsv")
         key = "protocol" if stage == protocol else stage
         row[f"{key}_steps"] = int(info["steps"])
         row[f"{key}_timestep_s"] = float(info["timestep_s"])
         row[f"{key}_wall_s"] = bench["wall_s"]
         row[f"{key}_cpu_s"] = bench["cpu_s"]
-        row[f"{key}_loop_s"] = sum(t for t, _ in loop_times((run_dir / stage / "log.lammps")
-                                                           .read_text()))
+        log = (run_dir / stage / STAGE_FILES["lammps_log"]).read_text()
+        row[f"{key}_loop_s"] = sum(t for t, _ in loop_times(log))
         total_wall += bench["wall_s"]
         total_cpu += bench["cpu_s"]
     row["total_wall_s"] = total_wall

@@ -10,6 +10,7 @@ from collections.abc import Sequence
 
 from pamflow.lammps.deck import Deck, count, num
 from pamflow.lammps.tables import WALL_TABLE_POINTS
+from pamflow.layout import STAGE_FILES
 from pamflow.scene import ChargeSpec, ContactSpec, Scene
 
 WALL_TABLE = "walls.table"
@@ -349,7 +350,7 @@ def speed_halt(scene: Scene, every: int, dt: float) -> str:
 def finish_block(deck: Deck) -> None:
     deck.add(
         "Final state: restart for the next stage, data file for analysis",
-        "write_restart   final.restart",
-        "write_data      final.data nocoeff",
+        f"write_restart   {STAGE_FILES['restart']}",
+        f"write_data      {STAGE_FILES['state']} nocoeff",
         'print           "PAMFLOW_DONE"',
     )

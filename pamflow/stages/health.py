@@ -21,6 +21,7 @@ from pamflow.geometry.poses import edges_from_rings_csv
 from pamflow.geometry.torus import centreline_radius
 from pamflow.lammps.data_file import state_ring_poses
 from pamflow.lammps.restart_file import restart_timestep
+from pamflow.layout import LATTICE_FILES
 from pamflow.scene import Scene
 
 HEALTH_FILE = "health.json"
@@ -58,7 +59,7 @@ def last_checkpoint(out: Path) -> str | None:
 def final_catenation(scene: Scene, lattice_dir: Path, state: Path) -> dict:
     """Linking number of every lattice edge (and of every other near pair) in a final state."""
     centres, normals = state_ring_poses(state, lattice_dir, scene.lattice.points)
-    edges = edges_from_rings_csv(lattice_dir / "rings.csv")
+    edges = edges_from_rings_csv(lattice_dir / LATTICE_FILES["rings"])
     Rm = centreline_radius(scene.lattice.R, scene.lattice.d)
     rep = linking_matrix_check(centres, normals, Rm, edges, 2.0 * Rm)
     return {"intact": bool(rep["ok"]), "edges_total": int(len(edges)),

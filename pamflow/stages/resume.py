@@ -36,6 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
+from pamflow.layout import STAGE_FILES
 from pamflow.stages.health import CHECKPOINTS, last_checkpoint, newest_restart
 
 FINGERPRINT = "checkpoint.json"
@@ -181,7 +182,7 @@ def splice(out: Path) -> int | None:
     if (out / RESUME_TRAJ).exists():
         _splice_dcd(out / PART_TRAJ, out / RESUME_TRAJ, first)
         (out / RESUME_TRAJ).unlink()
-    start = _first_logged_step(out / "log.lammps")
+    start = _first_logged_step(out / STAGE_FILES["lammps_log"])
     return start if start is not None and start <= first else first
 
 
@@ -242,7 +243,7 @@ def _splice_dcd(part: Path, resumed: Path, first_step: int) -> None:
 def finish(out: Path) -> None:
     """A completed stage: the trajectory takes its final name, the checkpoints go."""
     if (out / PART_TRAJ).exists():
-        shutil.move(out / PART_TRAJ, out / "traj.dcd")
+        shutil.move(out / PART_TRAJ, out / STAGE_FILES["traj"])
     for path in _leftover_restarts(out):
         path.unlink(missing_ok=True)
     (out / FINGERPRINT).unlink(missing_ok=True)

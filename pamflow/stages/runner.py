@@ -27,7 +27,7 @@ from pamflow.lammps.effects import SOFT_WALL_TABLE, WALL_TABLE, eq1_hint
 from pamflow.lammps.run import RunResult, lammps_version, run_deck, tripped
 from pamflow.lammps.sites import SITES_DATA, site_mass, site_type, write_sites_data
 from pamflow.lammps.tables import write_wall_table
-from pamflow.layout import StagePaths, stage_dir, stage_input_files
+from pamflow.layout import STAGE_FILES, StagePaths, stage_dir, stage_input_files
 from pamflow.scene import Scene, ShearSpec
 from pamflow.stages import charge_model_check, health, progress, resume
 from pamflow.stages.decks import DECK_BUILDERS, StageInputs
@@ -111,7 +111,7 @@ def write_stage_files(scene: Scene, stage: str, files: StagePaths, inputs: Stage
 def _log_text(out: Path) -> str:
     """What LAMMPS wrote in a stage folder (log and screen), for the diagnosis."""
     return "".join((out / n).read_text(errors="replace")
-                   for n in ("log.lammps", "lammps.out") if (out / n).exists())
+                   for n in (STAGE_FILES["lammps_log"], "lammps.out") if (out / n).exists())
 
 
 def _fail(scene: Scene, stage: str, out: Path, record: dict, cause: str,
@@ -285,18 +285,18 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
     """One LAMMPS run of a stage (fresh or resumed), its checks and its run.json."""
     out = files.out
     deck = DECK_BUILDERS[stage](scene, inputs).render()
-    (out / "deck.lmp").write_text(deck)
+    (out / STAGE_FILES["deck"]).write_text(deck)
     started = time.time()
     record: dict = {"scene": scene.name, "stage": stage,
                     "limits": health.limits(scene, scene.timestep(stage))}
     fp = resume.fingerprint(deck, out / inputs.source)
     result, resumed_from = _launch(scene, stage, inputs, out, fp, threads, ranks, record)
     series = read_series(out / "series.txt")
-    series.to_csv(out / "thermo.csv", index=False)
+    series.to_csv(out / STAGE_FILES["thermo"], index=False)
     resume.finish(out)
     record |= health.series_extremes(series)
     record["catenation"] = health.final_catenation(
-        scene, files.lattice_dir, out / "final.data")
+        scene, files.lattice_dir, out / STAGE_FILES["state"])
     _check_catenation(scene, stage, out, record)
     record["status"] = "ok"
     health.write_health(out, record)
@@ -310,7 +310,7 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
     if stage == "shear":
         info["top_rings"] = list(inputs.top_rings)
         info["bottom_rings"] = list(inputs.bottom_rings)
-    (out / "run.json").write_text(json.dumps(info, indent=2) + "\n")
+    (out / STAGE_FILES["run"]).write_text(json.dumps(info, indent=2) + "\n")
     return info
 
 

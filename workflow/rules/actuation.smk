@@ -24,20 +24,16 @@ rule actuation:
 
 rule analyse_actuation:
     input:
-        thermo=f"{RESULTS}/{{scene}}/actuation/thermo.csv",
-        run=f"{RESULTS}/{{scene}}/actuation/run.json",
-        traj=f"{RESULTS}/{{scene}}/actuation/traj.dcd",
-        data=f"{RESULTS}/{{scene}}/lattice/lattice.data",
-        rings=f"{RESULTS}/{{scene}}/lattice/rings.csv",
+        **analysis_inputs("actuation"),
     output:
-        metrics=f"{RESULTS}/{{scene}}/actuation/metrics.csv",
+        metrics=analysis_output("actuation", "metrics"),
         times=report(
-            f"{RESULTS}/{{scene}}/actuation/actuation_times.csv",
+            analysis_output("actuation", "times"),
             caption="../report/actuation_times.rst",
             category="Actuation",
             subcategory="{scene}",
         ),
-        summary=f"{RESULTS}/{{scene}}/actuation/summary.json",
+        summary=analysis_output("actuation", "summary"),
     log:
         "logs/{scene}/actuation_analysis.log",
     conda:
@@ -53,11 +49,11 @@ rule analyse_actuation:
 
 rule actuation_figures:
     input:
-        metrics=f"{RESULTS}/{{scene}}/actuation/metrics.csv",
-        times=f"{RESULTS}/{{scene}}/actuation/actuation_times.csv",
-        summary=f"{RESULTS}/{{scene}}/actuation/summary.json",
-        traj=f"{RESULTS}/{{scene}}/actuation/traj.dcd",
-        data=f"{RESULTS}/{{scene}}/lattice/lattice.data",
+        metrics=analysis_output("actuation", "metrics"),
+        times=analysis_output("actuation", "times"),
+        summary=analysis_output("actuation", "summary"),
+        traj=stage_path("{scene}", "actuation", STAGE_FILES["traj"]),
+        data=stage_path("{scene}", "lattice", LATTICE_FILES["data"]),
     output:
         plot=report(
             f"{RESULTS}/figures/{{scene}}_actuation.png",

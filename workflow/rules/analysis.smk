@@ -1,14 +1,10 @@
 rule analyse:
     input:
-        thermo=f"{RESULTS}/{{scene}}/{{protocol}}/thermo.csv",
-        run=f"{RESULTS}/{{scene}}/{{protocol}}/run.json",
-        traj=f"{RESULTS}/{{scene}}/{{protocol}}/traj.dcd",
-        data=f"{RESULTS}/{{scene}}/lattice/lattice.data",
-        rings=f"{RESULTS}/{{scene}}/lattice/rings.csv",
+        **analysis_inputs("{protocol}"),
     output:
-        curve=f"{RESULTS}/{{scene}}/{{protocol}}/stress_strain.csv",
-        shape=f"{RESULTS}/{{scene}}/{{protocol}}/shape.csv",
-        summary=f"{RESULTS}/{{scene}}/{{protocol}}/summary.json",
+        curve=analysis_output("{protocol}", "curve"),
+        shape=analysis_output("{protocol}", "shape"),
+        summary=analysis_output("{protocol}", "summary"),
     log:
         "logs/{scene}/{protocol}_analysis.log",
     wildcard_constraints:

@@ -7,8 +7,11 @@ from pamflow.charge_map import charge_map_points
 from pamflow.convergence import convergence_points
 from pamflow.scene import MECHANICAL
 from pamflow.layout import (
+    ACTUATION_ANALYSIS_FILES,
     LATTICE_FILES,
+    PROTOCOL_ANALYSIS_FILES,
     STAGE_FILES,
+    analysis_input_files,
     rule_log,
     stage_file,
     stage_input_files,
@@ -54,6 +57,17 @@ wildcard_constraints:
 
 def stage_path(scene, stage, name):
     return stage_file(RESULTS, scene, stage, name)
+
+
+def analysis_inputs(stage):
+    """What the analysis of a stage reads (with the {scene} wildcard)."""
+    return analysis_input_files(RESULTS, "{scene}", stage)
+
+
+def analysis_output(stage, key):
+    """One file the analysis of a stage writes (with the {scene} wildcard)."""
+    names = ACTUATION_ANALYSIS_FILES if stage == "actuation" else PROTOCOL_ANALYSIS_FILES
+    return stage_path("{scene}", stage, names[key])
 
 
 def stage_outputs(stage):
@@ -111,7 +125,7 @@ def stage_runtime(stage):
 def all_summaries():
     """summary.json of every protocol of every scene (the rows of moduli.csv)."""
     return [
-        stage_path(name, protocol, "summary.json")
+        stage_path(name, protocol, PROTOCOL_ANALYSIS_FILES["summary"])
         for name, scene in SCENES.items()
         for protocol in scene.protocols
         if protocol in MECHANICAL
@@ -122,8 +136,8 @@ def ensemble_curves(wildcards):
     """The stress-strain tables and summaries of every replica of a (config) scene."""
     runs = [sc.name for sc in ENSEMBLES[wildcards.ensemble]]
     return {
-        "curves": [stage_path(r, wildcards.protocol, "stress_strain.csv") for r in runs],
-        "summaries": [stage_path(r, wildcards.protocol, "summary.json") for r in runs],
+        "curves": [stage_path(r, wildcards.protocol, PROTOCOL_ANALYSIS_FILES["curve"]) for r in runs],
+        "summaries": [stage_path(r, wildcards.protocol, PROTOCOL_ANALYSIS_FILES["summary"]) for r in runs],
     }
 
 
@@ -131,8 +145,8 @@ def first_replica_files(wildcards):
     """What a snapshot figure is drawn from: the first replica's trajectory and series."""
     run = ENSEMBLES[wildcards.ensemble][0].name
     return {
-        "traj": stage_path(run, wildcards.protocol, "traj.dcd"),
-        "thermo": stage_path(run, wildcards.protocol, "thermo.csv"),
+        "traj": stage_path(run, wildcards.protocol, STAGE_FILES["traj"]),
+        "thermo": stage_path(run, wildcards.protocol, STAGE_FILES["thermo"]),
         "data": stage_path(run, "lattice", LATTICE_FILES["data"]),
     }
 
@@ -148,9 +162,9 @@ def composite_inputs(wildcards):
     runs = [(sc.name, p) for n in names for p in protocols for sc in ENSEMBLES[n]]
     firsts = [ENSEMBLES[n][0].name for n in names]  # their insets: the sample before loading
     return {
-        "curves": [stage_path(r, p, "stress_strain.csv") for r, p in runs],
-        "summaries": [stage_path(r, p, "summary.json") for r, p in runs],
-        "trajs": [stage_path(r, "compression", "traj.dcd") for r in firsts],
+        "curves": [stage_path(r, p, PROTOCOL_ANALYSIS_FILES["curve"]) for r, p in runs],
+        "summaries": [stage_path(r, p, PROTOCOL_ANALYSIS_FILES["summary"]) for r, p in runs],
+        "trajs": [stage_path(r, "compression", STAGE_FILES["traj"]) for r in firsts],
         "datas": [stage_path(r, "lattice", LATTICE_FILES["data"]) for r in firsts],
     }
 
@@ -159,8 +173,8 @@ def get_final_output():
     """Every stage folder, the lattice pictures, the tables and every figure."""
     out = [f"{RESULTS}/tables/{t}.csv" for t in ("moduli", "summary", "stiffening")]
     for name, scene in SCENES.items():
-        out.append(stage_path(name, "lattice", "lattice.png"))
-        out += [stage_path(name, stage, "run.json") for stage in STAGE_RUNS[name]]
+        out.append(stage_path(name, "lattice", LATTICE_FILES["picture"]))
+        out += [stage_path(name, stage, STAGE_FILES["run"]) for stage in STAGE_RUNS[name]]
         for protocol in scene.protocols:
             if protocol == "actuation":
                 out.append(f"{RESULTS}/figures/{name}_actuation.png")
@@ -182,12 +196,13 @@ def study_inputs(wildcards):
     files = []
     for name in sorted(STUDY.runs):
         scene = STUDY_RUNS[name]
-        files.append(stage_path(name, STUDY.protocol, "summary.json"))
-        files += [stage_path(name, "lattice", f) for f in ("rings.csv", "topology.json")]
+        files.append(stage_path(name, STUDY.protocol, PROTOCOL_ANALYSIS_FILES["summary"]))
+        files += [stage_path(name, "lattice", LATTICE_FILES[k]) for k in ("rings", "topology")]
         for stage in scene.preparation_stages + [STUDY.protocol]:
             files += [
                 stage_path(name, stage, f)
-                for f in ("run.json", "benchmark.tsv", "thermo.csv", "log.lammps", "final.data")
+                for f in (*(STAGE_FILES[k] for k in ("run", "thermo", "lammps_log", "state")),
+                          "benchmark.tsv")
             ]
     return files
 
@@ -198,8 +213,8 @@ def sweep_inputs(points):
     names = {p["scene"] for p in points}
     runs = [sc for sc in SWEEPS.values() if sc.ensemble_name in names]
     return {
-        "summaries": [stage_path(sc.name, "compression", "summary.json") for sc in runs],
-        "runs": [stage_path(sc.name, st, "run.json") for sc in runs for st in STAGE_RUNS[sc.name]],
+        "summaries": [stage_path(sc.name, "compression", PROTOCOL_ANALYSIS_FILES["summary"]) for sc in runs],
+        "runs": [stage_path(sc.name, st, STAGE_FILES["run"]) for sc in runs for st in STAGE_RUNS[sc.name]],
     }
 
 
