@@ -35,6 +35,8 @@ from paper_runs_table import (  # noqa: E402
 from pamflow.config import load_config_file  # noqa: E402
 from pamflow.layout import ProtocolFiles  # noqa: E402
 
+ZOOM_STRAIN = 0.025  # the middle panel: the modulus' fit range (2 %) and a little more
+
 
 def fit_quality(row: dict) -> str:
     """The fit's R^2 for the legend: a modulus fitted to spikes (R^2 ~ 0) is no modulus."""
@@ -57,6 +59,7 @@ def main() -> None:
                              figsize=(16.5 if args.contacts else 11, 4.4))
     ax, zoom = axes[:2]
     paper = None
+    zoom_top = 0.0  # the largest stress (MPa) any curve reaches in the zoomed strain range
     for i, run in enumerate(args.runs):
         files = ProtocolFiles.in_layout(args.results, run, "compression")
         qs = scenes[run].protocols["compression"].quasistatic is not None
@@ -76,6 +79,8 @@ def main() -> None:
             _, curve = cycle_curve(args.results, run)
             label = (f"{run}: paper protocol so far, "
                      f"E = {row['modulus_MPa']:.3g} MPa{fit_quality(row)}")
+        in_zoom = curve[curve["strain"] <= ZOOM_STRAIN]["stress_Pa"]
+        zoom_top = max(zoom_top, float(in_zoom.max()) / 1e6 if len(in_zoom) else 0.0)
         for branch, style in (("loading", "-"), ("unloading", ":")):
             part = curve[curve["branch"] == branch]
             for a in (ax, zoom):
@@ -102,8 +107,8 @@ def main() -> None:
     else:
         ax.set_title(title)
     ax.legend(fontsize=8)
-    zoom.set_xlim(0, 0.025)
-    zoom.set_ylim(-0.05, 0.8)
+    zoom.set_xlim(0, ZOOM_STRAIN)
+    zoom.set_ylim(-0.05 * zoom_top, 1.05 * zoom_top if zoom_top > 0 else 1.0)
     zoom.set_title("the modulus fit range (strain <= 0.02)")
     if args.contacts:
         axes[2].set_xlabel("strain (solid: loading, dotted: unloading)")

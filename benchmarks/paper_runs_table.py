@@ -26,8 +26,10 @@ criterion (settle.ke_per_ring), i.e. how well a relaxed wall force is known.
 With --stress-at e1 e2 ..., each continuous cycle's loading stress near those strains: the
 mean and standard deviation of its curve's loading rows within +-0.25 % of each strain, and
 its contacts per ring <Z> (pamflow.analysis.contacts) in the loading frame nearest each
-strain: a finished run's shape.csv, a running one's trajectory so far. With --contacts DIR,
-each continuous cycle's <Z> in every frame goes to DIR/<run>_contacts.csv.
+strain: a finished run's shape.csv, a running one's trajectory so far. A finished cycle also
+gets its unloading stress near the same strains, and the strain where the wall lets go on
+unloading: the largest unloading strain below which the stress stays under 1 % of the peak.
+With --contacts DIR, each continuous cycle's <Z> in every frame goes to DIR/<run>_contacts.csv.
 
     python benchmarks/paper_runs_table.py --config config/paper.yaml \
         fig3_J4_r1 fig3_J4_qs_r1 [--out docs/tables/paper_runs.csv] [--ensemble summary.csv] \
@@ -124,15 +126,24 @@ def relaxed_balance(results: str, run: str, weight: float) -> pd.DataFrame:
         imbalance_over_wall=balance.abs() / curve["force_N"].abs())
 
 
-def loading_stress_at(curve: pd.DataFrame, strains: list[float], half_width: float = 0.0025
-                      ) -> list[tuple[float, float, float]]:
-    """(strain, mean, sd) of a curve's loading stress (Pa) within half_width of each strain."""
-    loading = curve[curve["branch"] == "loading"]
+def loading_stress_at(curve: pd.DataFrame, strains: list[float], half_width: float = 0.0025,
+                      branch: str = "loading") -> list[tuple[float, float, float]]:
+    """(strain, mean, sd) of a curve's stress (Pa) on one branch within half_width of each
+    strain."""
+    rows = curve[curve["branch"] == branch]
     out = []
     for e in strains:
-        near = loading[(loading["strain"] - e).abs() < half_width]["stress_Pa"]
+        near = rows[(rows["strain"] - e).abs() < half_width]["stress_Pa"]
         out.append((e, float(near.mean()), float(near.std())))
     return out
+
+
+def release_strain(curve: pd.DataFrame, fraction: float = 0.01) -> float:
+    """The largest unloading strain below which the stress stays under `fraction` of the
+    peak: where the wall lets go of the sample on the way back (0 if it never does)."""
+    unloading = curve[curve["branch"] == "unloading"].sort_values("strain")
+    loaded = unloading["stress_Pa"] >= fraction * curve["stress_Pa"].max()
+    return float(unloading["strain"][loaded].min()) if loaded.any() else float("nan")
 
 
 def cycle_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
@@ -220,6 +231,13 @@ def main() -> None:
             near = loading_stress_at(cycle_curve(args.results, run)[1], args.stress_at)
             print(f"{run}: loading stress (MPa, mean +- sd within 0.25 % of the strain) "
                   + ", ".join(f"{e:g}: {m / 1e6:.3g} +- {sd / 1e6:.2g}" for e, m, sd in near))
+            if summary.exists():
+                curve = pd.read_csv(files.curve)
+                back = loading_stress_at(curve, args.stress_at, branch="unloading")
+                print(f"{run}: unloading stress (MPa, the same) "
+                      + ", ".join(f"{e:g}: {m / 1e6:.3g} +- {sd / 1e6:.2g}"
+                                  for e, m, sd in back)
+                      + f"; the wall lets go at strain {release_strain(curve):.4f}")
         if (args.stress_at or args.contacts) and spec.quasistatic is None:
             frames = cycle_contacts(args.results, run, scene.contact.sigma)
             if args.contacts:
