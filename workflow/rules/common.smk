@@ -136,8 +136,12 @@ def ensemble_curves(wildcards):
     """The stress-strain tables and summaries of every replica of a (config) scene."""
     runs = [sc.name for sc in ENSEMBLES[wildcards.ensemble]]
     return {
-        "curves": [stage_path(r, wildcards.protocol, PROTOCOL_ANALYSIS_FILES["curve"]) for r in runs],
-        "summaries": [stage_path(r, wildcards.protocol, PROTOCOL_ANALYSIS_FILES["summary"]) for r in runs],
+        "curves": [
+            stage_path(r, wildcards.protocol, PROTOCOL_ANALYSIS_FILES["curve"]) for r in runs
+        ],
+        "summaries": [
+            stage_path(r, wildcards.protocol, PROTOCOL_ANALYSIS_FILES["summary"]) for r in runs
+        ],
     }
 
 
@@ -201,8 +205,10 @@ def study_inputs(wildcards):
         for stage in scene.preparation_stages + [STUDY.protocol]:
             files += [
                 stage_path(name, stage, f)
-                for f in (*(STAGE_FILES[k] for k in ("run", "thermo", "lammps_log", "state")),
-                          "benchmark.tsv")
+                for f in (
+                    *(STAGE_FILES[k] for k in ("run", "thermo", "lammps_log", "state")),
+                    "benchmark.tsv",
+                )
             ]
     return files
 
@@ -213,8 +219,12 @@ def sweep_inputs(points):
     names = {p["scene"] for p in points}
     runs = [sc for sc in SWEEPS.values() if sc.ensemble_name in names]
     return {
-        "summaries": [stage_path(sc.name, "compression", PROTOCOL_ANALYSIS_FILES["summary"]) for sc in runs],
-        "runs": [stage_path(sc.name, st, STAGE_FILES["run"]) for sc in runs for st in STAGE_RUNS[sc.name]],
+        "summaries": [
+            stage_path(sc.name, "compression", PROTOCOL_ANALYSIS_FILES["summary"]) for sc in runs
+        ],
+        "runs": [
+            stage_path(sc.name, st, STAGE_FILES["run"]) for sc in runs for st in STAGE_RUNS[sc.name]
+        ],
     }
 
 
