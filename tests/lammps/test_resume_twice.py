@@ -28,6 +28,7 @@ import pytest
 
 from pamflow.config import load_scenes
 from pamflow.lammps.data_file import read_data_atoms
+from pamflow.lammps.restart_file import restart_timestep
 from pamflow.lattice_files import build_lattice_files
 from pamflow.stages import resume
 from pamflow.stages.runner import run_stage
@@ -42,6 +43,17 @@ def _rows(path: Path) -> int:
     if not path.exists():
         return 0
     return sum(1 for ln in path.read_text().splitlines() if ln and not ln.startswith("#"))
+
+
+def _steps(path: Path) -> list[int]:
+    """The steps of a series file's whole rows (the last one may be cut short while written)."""
+    text = path.read_text()
+    lines = text.splitlines() if text.endswith("\n") else text.splitlines()[:-1]
+    return [int(ln.split()[0]) for ln in lines if ln and not ln.startswith("#")]
+
+
+def _first_step(path: Path) -> int:
+    return _steps(path)[0]
 
 
 def run_child_until(results: Path, until: Callable[[float], bool]) -> None:
@@ -69,21 +81,34 @@ def twice(tmp_path_factory):
     out = killed / "tiny" / STAGE
     run_child_until(killed, lambda _: killable(STAGE, out))  # the first part
 
-    def resumed_wrote(started: float) -> bool:  # rows and a checkpoint of its own
-        own = [out / f"checkpoint.{k}.restart" for k in "ab"]
-        return (_rows(out / resume.RESUME_SERIES) > 0
-                and any(c.exists() and c.stat().st_mtime > started + 0.5 for c in own))
+    def resumed_wrote(started: float) -> bool:
+        """Rows and a whole checkpoint of its own: one written after its start, with rows
+        after its step (LAMMPS writes a restart before it steps on, so it is complete)."""
+        series = out / resume.RESUME_SERIES
+        steps = _steps(series) if series.exists() else []
+        if not steps:
+            return False
+        for c in (out / f"checkpoint.{k}.restart" for k in "ab"):
+            step = restart_timestep(c) if c.exists() else None
+            if (step is not None and c.stat().st_mtime > started + 0.5
+                    and steps[0] <= step < steps[-1]):
+                return True
+        return False
 
     run_child_until(killed, resumed_wrote)  # the second part, killed in turn
     assert _rows(out / resume.RESUME_SERIES) > 0  # its rows, never spliced by it
-    return scene, straight, killed, run_stage(scene, STAGE, straight), run_stage(scene, STAGE,
-                                                                                killed)
+    second_from = _first_step(out / resume.RESUME_SERIES)  # one row after its resume step
+    return (scene, straight, killed, run_stage(scene, STAGE, straight),
+            run_stage(scene, STAGE, killed), second_from)
 
 
 def test_a_stage_killed_twice_keeps_every_row_of_both_killed_parts(twice):
-    scene, straight_dir, killed_dir, straight, resumed = twice
+    scene, straight_dir, killed_dir, straight, resumed, second_from = twice
     out = killed_dir / "tiny" / STAGE
-    assert resumed["resumed_from_step"] > 2 * CHANGES["health.checkpoint_every"]
+    # the last part starts from a checkpoint the second part wrote (which of the first part's
+    # two it resumed from depends on whether the kill tore the newer one), so the second
+    # part's rows before it had to be kept
+    assert resumed["resumed_from_step"] >= second_from
     steps = pd.read_csv(out / "thermo.csv")["step"].to_numpy()
     every = scene.settle.check_every // 10
     assert steps[0] == every and (np.diff(steps) == every).all()  # no gap, no repeat
