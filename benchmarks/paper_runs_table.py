@@ -61,6 +61,7 @@ from pamflow.analysis.ensemble import summary_table
 from pamflow.analysis.structure import load_universe
 from pamflow.config import load_config_file
 from pamflow.layout import STAGE_FILES, ProtocolFiles, stage_dir
+from pamflow.scene import shared_settles
 from pamflow.stages.resume import PART_TRAJ, RESUME_TRAJ, spliced_series
 from pamflow.stages.series import parse_series
 
@@ -247,7 +248,9 @@ def main() -> None:
                       + ", ".join(f"{e:g} ({got:.4f}): {z:.2f}"
                                   for e, got, z in contacts_at(frames, args.stress_at)))
         if args.relaxed and spec.quasistatic is not None:
-            rings = len(pd.read_csv(files.rings))
+            own = files.rings  # not built yet when the lattice is the shared settle's
+            rings = len(pd.read_csv(own if own.exists() else ProtocolFiles.in_layout(
+                args.results, shared_settles(scenes)[run], "compression").rings))
             balance = relaxed_balance(args.results, run,
                                       rings * scene.lattice.mass * scene.gravity.g)
             balance.to_csv(Path(args.relaxed) / f"{run}_relaxed.csv", index=False)
