@@ -39,14 +39,10 @@ pytestmark = pytest.mark.lammps
 STAGE = "equilibrate"
 
 
-def _rows(path: Path) -> int:
-    if not path.exists():
-        return 0
-    return sum(1 for ln in path.read_text().splitlines() if ln and not ln.startswith("#"))
-
-
 def _steps(path: Path) -> list[int]:
     """The steps of a series file's whole rows (the last one may be cut short while written)."""
+    if not path.exists():
+        return []
     text = path.read_text()
     lines = text.splitlines() if text.endswith("\n") else text.splitlines()[:-1]
     return [int(ln.split()[0]) for ln in lines if ln and not ln.startswith("#")]
@@ -85,7 +81,7 @@ def twice(tmp_path_factory):
         """Rows and a whole checkpoint of its own: one written after its start, with rows
         after its step (LAMMPS writes a restart before it steps on, so it is complete)."""
         series = out / resume.RESUME_SERIES
-        steps = _steps(series) if series.exists() else []
+        steps = _steps(series)
         if not steps:
             return False
         for c in (out / f"checkpoint.{k}.restart" for k in "ab"):
@@ -96,7 +92,7 @@ def twice(tmp_path_factory):
         return False
 
     run_child_until(killed, resumed_wrote)  # the second part, killed in turn
-    assert _rows(out / resume.RESUME_SERIES) > 0  # its rows, never spliced by it
+    assert _steps(out / resume.RESUME_SERIES)  # its rows, never spliced by it
     second_from = _first_step(out / resume.RESUME_SERIES)  # one row after its resume step
     return (scene, straight, killed, run_stage(scene, STAGE, straight),
             run_stage(scene, STAGE, killed), second_from)
