@@ -18,6 +18,7 @@ from pamflow.stages.resume import (
     SOFT_FLOOR_PARTIAL,
     SOFT_FLOOR_RESTART,
     ResumeFrom,
+    qs_relax_name,
     qs_restart_name,
 )
 
@@ -438,7 +439,8 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     return deck
 
 
-def _qs_leg_comment(spec: CompressionSpec, qs: QuasistaticSpec, loading: bool) -> str:
+def _qs_leg_comment(spec: CompressionSpec, qs: QuasistaticSpec, loading: bool,
+                    keep_every: int | None) -> str:
     """What one quasi-static leg does, step by step, for the reader of the deck."""
     n, every, calm = int(count(qs.increments)), count(qs.check_every), count(qs.calm_checks)
     max_steps, out_every = count(qs.max_steps), count(spec.output_every)
@@ -454,6 +456,11 @@ def _qs_leg_comment(spec: CompressionSpec, qs: QuasistaticSpec, loading: bool) -
         f"{every} steps until KE per ring < {thr} J\n"
         f"     for {calm} checks in a row; fail after {max_steps} steps "
         "(an unrelaxed state is never reported as quasi-static),\n"
+        + ("" if keep_every is None else
+           f"     every {count(keep_every)} steps, after a check that found the rings moving, "
+           f"keep the state in\n     {qs_relax_name(name, '<k>', '<chunk>')} (a killed run "
+           "continues there),\n")
+        +
         f"  3. sample: with v_sample = 1 up to the end of the next whole {out_every}-"
         "step output interval;\n     that interval's series row (its mean) is the relaxed "
         "state\n"
@@ -466,15 +473,19 @@ def _qs_leg_comment(spec: CompressionSpec, qs: QuasistaticSpec, loading: bool) -
 
 
 def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: bool,
-            relaxed: int, first: int = 1) -> None:
+            relaxed: int, first: int = 1, chunk: int | None = None,
+            keep_every: int | None = None) -> None:
     """One leg of a quasi-static compression: `increments` x (move, hold, relax, sample,
-    keep), from increment `first` on (a resumed run: after the last one kept).
+    keep), from increment `first` on (a resumed run: after the last one kept, or, with
+    `chunk`, in increment `first`'s relaxation after that many chunks). Every `keep_every`
+    steps (None: never) a relaxation keeps its state between two chunks.
 
     LAMMPS loops: the increment loop `k<leg>` holds the relaxation loop `chunk`, which either
     jumps out when calm or runs out (then FAIL_MARK and exit code 3)."""
     name = QS_LEGS[0] if loading else QS_LEGS[1]
     k = f"k{name}"
     kept = qs_restart_name(name, f"${{{k}}}")
+    relaxing = qs_relax_name(name, f"${{{k}}}", "${chunk}")
     n, every, calm = int(count(qs.increments)), count(qs.check_every), count(qs.calm_checks)
     max_steps, out_every = count(qs.max_steps), count(spec.output_every)
     thr = num(qs.ke_per_ring)
@@ -488,9 +499,26 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
     sign = "-" if loading else "+"
     what = "Loading" if loading else "Unloading"
     deck.add(
-        _qs_leg_comment(spec, qs, loading),
+        _qs_leg_comment(spec, qs, loading, keep_every),
         f"variable        leg equal {1 if loading else -1}",
         f"variable        {k} loop {first} {n}" if first > 1 else f"variable        {k} loop {n}",
+    )
+    if chunk is not None:
+        deck.add(
+            f"Resumed in increment {first}'s relaxation after chunk {chunk}: the wall is held "
+            "at its target, the chunk loop\ncontinues with no calm checks counted (the state "
+            "was kept after a check that found the rings moving)",
+            "variable        calm equal 0",
+            f"variable        chunk loop {chunk + 1} {chunks}",
+            f"jump            SELF qs_{name}_relax",
+        )
+    keep = [] if keep_every is None else [
+        f'  if "${{calm}} == 0 && $(step) >= ${{qsnext}} && ${{chunk}} < {chunks}" then '
+        f'"jump SELF qs_{name}_keep_relaxing"',
+        f"  label         qs_{name}_relax_next",
+    ]
+    deck.add(
+        f"{what} increment ${{{k}}}: move the wall, hold it, relax in chunks",
         f"label           qs_{name}_step",
         f"variable        zstart equal $({start})",
         f"variable        ztarget equal $({target})",
@@ -506,12 +534,28 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
         f'  if "${{ke_ring}} < {thr}" then '
         '"variable calm equal $(v_calm+1)" else "variable calm equal 0"',
         f'  if "${{calm}} >= {calm}" then "jump SELF qs_{name}_calm"',
+        *keep,
         "next            chunk",
         f"jump            SELF qs_{name}_relax",
         f'print           "{FAIL_MARK} quasi-static compression did not relax: {what.lower()} '
         f'increment ${{{k}}} of {n} still has KE per ring ${{ke_ring}} J > {thr} J after '
         f'{max_steps} steps (step $(step)); raise quasistatic.max_steps or ke_per_ring"',
         "quit            3",
+    )
+    if keep_every is not None:
+        deck.add(
+            "Keep the relaxing state (written, then renamed: never torn); the previous one goes",
+            f"label           qs_{name}_keep_relaxing",
+            "write_restart   qs.partial.restart",
+            f"shell           mv qs.partial.restart {relaxing}",
+            'if "${qsrelaxing} > 0" then "shell rm ${qsrelax}"',
+            f"variable        qsrelax string {relaxing}",
+            "variable        qsrelaxing equal 1",
+            f"variable        qsnext equal $(step+{count(keep_every)})",
+            f"jump            SELF qs_{name}_relax_next",
+        )
+    deck.add(
+        f"Relaxed: sample the state, keep it in {qs_restart_name(name, '<k>')}",
         f"label           qs_{name}_calm",
         "variable        sample equal 1",
         f"run             $({out_every}*ceil(step/{out_every})+{out_every}) upto post no",
@@ -523,6 +567,8 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
         "write_restart   qs.partial.restart",
         f"shell           mv qs.partial.restart {kept}",
         'if "${qskept} > 0" then "shell rm ${qsprev}"',
+        'if "${qsrelaxing} > 0" then "shell rm ${qsrelax}"',
+        "variable        qsrelaxing equal 0",
         f"variable        qsprev string {kept}",
         "variable        qskept equal 1",
         "variable        chunk delete",
@@ -546,7 +592,8 @@ def _qs_wall(deck: Deck, spec: CompressionSpec, wall_sigma: float, n: int,
         m, (leg, k) = resume.measured, resume.increment or ("", 0)
         ztop0, dz, nmove = repr(m["ztop0"]), repr(m["dz"]), count(m["steps_per_move"])
         held = f"$(v_ztop0-{k if leg == QS_LEGS[0] else n - k}*v_dz)"
-        where = (f"\nResumed after {leg}ing increment {k} of {n}: the wall is held where "
+        when = "in" if resume.chunk is not None else "after"
+        where = (f"\nResumed {when} {leg}ing increment {k} of {n}: the wall is held where "
                  "it left it, start values as the interrupted run measured them "
                  "(protocol.json)")
     deck.add(
@@ -579,6 +626,9 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     qs = spec.quasistatic
     dt = scene.timestep("compression")
     n = int(count(qs.increments))
+    relaxing = r is not None and r.chunk is not None
+    prev = (r.kept if relaxing else r.checkpoint) if r else None  # the last relaxed state
+    keep_every = scene.health.checkpoint_every if scene.health else None
     deck = _protocol_deck(
         scene, inp, "compression",
         f"Quasi-static loading-unloading cycle to strain {spec.strain:g} in {n} increments "
@@ -595,13 +645,20 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     deck.add(
         "Relaxed states: while the wall moves, or the rings still move, the wall force holds\n"
         "drag and inertia; only the sample taken after an increment relaxed is the structure's\n"
-        "quasi-static stress. v_relaxed = 1 marks that row (the analysis keeps only those).\n"
-        "qsprev: the last relaxed increment's state file, if qskept = 1 (removed once the "
-        "next is kept)",
+        "quasi-static stress. v_relaxed = 1 marks that row (the analysis keeps only those).",
         "variable        sample equal 0",
         f"variable        relaxed equal v_sample*(v_ke_ring<{num(qs.ke_per_ring)})",
-        f"variable        qsprev string {r.checkpoint if r else 'none'}",
-        f"variable        qskept equal {1 if r else 0}",
+    )
+    deck.add(
+        "qsprev: the last relaxed increment's state file, if qskept = 1 (removed once the "
+        "next is kept);\nqsrelax: the relaxing increment's kept state, if qsrelaxing = 1 "
+        "(removed once the next is kept\nor the increment relaxed); qsnext: the step after "
+        "which the next relaxing state is kept",
+        f"variable        qsprev string {prev or 'none'}",
+        f"variable        qskept equal {1 if prev else 0}",
+        f"variable        qsrelax string {r.checkpoint if relaxing else 'none'}",
+        f"variable        qsrelaxing equal {1 if relaxing else 0}",
+        f"variable        qsnext equal $(step+{count(keep_every or 0)})",
     )
     series, traj = _outputs(inp)
     names = ["v_t", "v_leg", "v_ztop", "v_strain", "v_fwall", "v_stress", f"f_{wall}[1]",
@@ -623,12 +680,16 @@ def quasistatic_compression_deck(scene: Scene, inp: StageInputs) -> Deck:
             "(strain 0, the mean\nover those steps) is the curve's first point",
             f"run             {spec.output_every} post no",
         )
-    leg, done = r.increment if r and r.increment else (QS_LEGS[0], 0)
-    if leg == QS_LEGS[0] and done < n:
-        _qs_leg(deck, spec, qs, loading=True, relaxed=relaxed, first=done + 1)
-    unload_first = done + 1 if leg == QS_LEGS[1] else 1
-    if unload_first <= n:
-        _qs_leg(deck, spec, qs, loading=False, relaxed=relaxed, first=unload_first)
+    leg, k = r.increment if r and r.increment else (QS_LEGS[0], 0)
+    chunk = r.chunk if r else None
+    first = k if chunk is not None else k + 1  # relaxing k, or k relaxed
+    if leg == QS_LEGS[0] and first <= n:
+        _qs_leg(deck, spec, qs, loading=True, relaxed=relaxed, first=first, chunk=chunk,
+                keep_every=keep_every)
+    on_unload = leg == QS_LEGS[1]
+    if (unload_first := first if on_unload else 1) <= n:
+        _qs_leg(deck, spec, qs, loading=False, relaxed=relaxed, first=unload_first,
+                chunk=chunk if on_unload else None, keep_every=keep_every)
     fx.finish_block(deck)
     return deck
 

@@ -16,10 +16,14 @@ stage killed any number of times keeps every row it computed.
 Resumable: the settles (equilibrate, charge: the settle loop continues at the checkpoint's
 step, see `pamflow.stages.decks._settle_loop`), the continuous loading cycles (compression,
 shear) and the actuation (its run continues up to its last step). A quasi-static
-compression resumes at its last relaxed increment: after each one the deck writes that state
-to `qs.<leg>.<k>.restart` (written under a temporary name, then renamed, so a kill never
-leaves a torn one), and the resumed deck continues its increment loops after it; a kill
-costs at most the increment that was running. A settle on a soft floor first
+compression resumes where its increment loops can pick up: after each relaxed increment the
+deck writes that state to `qs.<leg>.<k>.restart`, and while an increment relaxes it keeps the
+state at the end of a relaxation chunk every checkpoint interval in
+`qs.<leg>.<k>.relax.<chunk>.restart` (only between chunks whose check found the rings moving,
+so the resumed loop starts with no calm checks counted, as the straight run did); each is
+written under a temporary name, then renamed, so a kill never leaves a torn one. The resumed
+deck continues after the relaxed increment, or in the relaxation loop after that chunk; a kill
+costs at most one checkpoint interval plus a wall move. A settle on a soft floor first
 (`settle.soft_floor`) keeps its soft-floor rest state in `soft_floor.restart` (also written,
 then renamed); once that exists, only checkpoints written after it belong to the second part,
 and a resumed run continues that part from the newest of them (or from the soft-floor state).
@@ -49,6 +53,7 @@ RESUMABLE = ("equilibrate", "charge", "compression", "shear", "actuation")
 UNMEASURED = ("equilibrate", "charge", "actuation")
 QS_LEGS = ("load", "unload")  # the legs of a quasi-static compression, in order
 QS_RESTART = re.compile(r"qs\.(load|unload)\.(\d+)\.restart")  # a relaxed increment's end
+QS_RELAX = re.compile(r"qs\.(load|unload)\.(\d+)\.relax\.(\d+)\.restart")  # ... mid-relaxation
 SOFT_FLOOR_RESTART = "soft_floor.restart"  # a settle's state at the end of its soft floor
 SOFT_FLOOR_PARTIAL = "soft_floor.partial.restart"  # ... while being written
 
@@ -56,12 +61,16 @@ SOFT_FLOOR_PARTIAL = "soft_floor.partial.restart"  # ... while being written
 @dataclass(frozen=True)
 class ResumeFrom:
     """Where a resumed deck starts: a checkpoint file and the protocol's start values; for
-    a quasi-static compression also the relaxed increment the checkpoint ends (leg, k)."""
+    a quasi-static compression also the increment (leg, k) the checkpoint is in: relaxed
+    (chunk None), or relaxing after `chunk` relaxation chunks, and then `kept`, the last
+    relaxed increment's state file (None before the first)."""
 
     checkpoint: str
     measured: dict
     increment: tuple[str, int] | None = None
     soft_floor_done: bool = False  # a settle past its soft floor (settle.soft_floor)
+    chunk: int | None = None
+    kept: str | None = None
 
 
 def qs_restart_name(leg: str, k: int | str) -> str:
@@ -69,11 +78,40 @@ def qs_restart_name(leg: str, k: int | str) -> str:
     return f"qs.{leg}.{k}.restart"
 
 
+def qs_relax_name(leg: str, k: int | str, chunk: int | str) -> str:
+    """The file a quasi-static compression keeps its k-th increment's relaxing state in."""
+    return f"qs.{leg}.{k}.relax.{chunk}.restart"
+
+
+def _qs_order(leg: str, k: int) -> tuple[int, int]:
+    return QS_LEGS.index(leg), k
+
+
 def last_relaxed_increment(out: Path) -> tuple[str, int] | None:
     """The latest relaxed increment (leg, k) whose state a quasi-static run kept, or None."""
     found = [(m.group(1), int(m.group(2))) for p in out.glob("qs.*.restart")
              if (m := QS_RESTART.fullmatch(p.name))]
-    return max(found, key=lambda lk: (QS_LEGS.index(lk[0]), lk[1])) if found else None
+    return max(found, key=lambda lk: _qs_order(*lk)) if found else None
+
+
+def last_relaxing_state(out: Path) -> tuple[str, int, int] | None:
+    """The latest mid-relaxation state (leg, k, chunk) a quasi-static run kept, or None."""
+    found = [(m.group(1), int(m.group(2)), int(m.group(3))) for p in out.glob("qs.*.restart")
+             if (m := QS_RELAX.fullmatch(p.name))]
+    return max(found, key=lambda s: (*_qs_order(s[0], s[1]), s[2])) if found else None
+
+
+def _qs_point(out: Path) -> tuple[str | None, dict]:
+    """A quasi-static compression's resume file and the ResumeFrom fields it implies: the
+    relaxing state if it is in a later increment than the last relaxed one (one in the same
+    increment is a leftover of a kill between keeping the relaxed state and removing it)."""
+    done = last_relaxed_increment(out)
+    kept = qs_restart_name(*done) if done else None
+    relaxing = last_relaxing_state(out)
+    if relaxing and (done is None or _qs_order(*relaxing[:2]) > _qs_order(*done)):
+        return qs_relax_name(*relaxing), {"increment": relaxing[:2], "chunk": relaxing[2],
+                                          "kept": kept}
+    return kept, {"increment": done}
 
 
 def fingerprint(deck_text: str, source: Path) -> str:
@@ -88,8 +126,9 @@ def fingerprint(deck_text: str, source: Path) -> str:
 def resume_point(out: Path, stage: str, fp: str,
                  quasistatic: bool = False) -> ResumeFrom | None:
     """The checkpoint to continue from, or None (start fresh). A quasi-static compression
-    continues from its last relaxed increment only (its periodic checkpoints are mid-way
-    through an increment, where its loops cannot pick up)."""
+    continues from the states its increment loops kept, never from a periodic checkpoint
+    (written at any step of a wall move or a relaxation chunk, where its loops cannot pick
+    up)."""
     if stage not in RESUMABLE:
         return None
     try:
@@ -98,18 +137,17 @@ def resume_point(out: Path, stage: str, fp: str,
                     json.loads((out / "protocol.json").read_text()))
     except (OSError, ValueError, KeyError):
         return None
-    increment = last_relaxed_increment(out) if quasistatic else None
+    qs: dict = {}
     soft_done = (out / SOFT_FLOOR_RESTART).exists()
     if quasistatic:
-        ckpt = qs_restart_name(*increment) if increment else None
+        ckpt, qs = _qs_point(out)
     elif soft_done:
         ckpt = _after_soft_floor(out, [n for n in CHECKPOINTS if (out / n).exists()])
     else:
         ckpt = last_checkpoint(out)
     if saved != fp or ckpt is None or not (out / SERIES).exists():
         return None
-    return ResumeFrom(checkpoint=ckpt, measured=measured, increment=increment,
-                      soft_floor_done=soft_done)
+    return ResumeFrom(checkpoint=ckpt, measured=measured, soft_floor_done=soft_done, **qs)
 
 
 def _after_soft_floor(out: Path, names: list[str]) -> str:

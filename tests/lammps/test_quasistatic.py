@@ -12,6 +12,7 @@ import pytest
 from pamflow.analysis.curves import stress_strain, summarize
 from pamflow.config import load_scenes
 from pamflow.errors import StageError
+from pamflow.lammps.restart_file import restart_timestep
 from pamflow.stages.runner import run_stage
 from tests.conftest import make_config, run_chain
 
@@ -21,9 +22,11 @@ INCREMENTS = 4
 KE = 1e-9  # J: loose (the tiny scene settles to 1e-9 J too)
 
 
-def qs_config(**qs):
+def qs_config(changes: dict | None = None, **qs):
+    """The tiny scene, quasi-static (`qs`: quasistatic keys), with make_config `changes`."""
     return make_config(**{"protocols.shear": None, "protocols.compression.quasistatic":
-                          {"increments": INCREMENTS, "ke_per_ring": f"{KE} J", **qs}})
+                          {"increments": INCREMENTS, "ke_per_ring": f"{KE} J", **qs},
+                          **(changes or {})})
 
 
 @pytest.fixture(scope="module")
@@ -95,14 +98,16 @@ sys.path.insert(0, {repo!r})
 from pamflow.config import load_scenes
 from pamflow.stages.runner import run_stage
 from tests.lammps.test_quasistatic import qs_config
-run_stage(load_scenes(qs_config())["tiny"], "compression", {results!r}, threads=1)
+run_stage(load_scenes(qs_config({changes!r}))["tiny"], "compression", {results!r}, threads=1)
 """
+# relaxing states kept every 500 steps: loading increment 2 relaxes for ~2.6e4 steps
+KEEP_RELAXING = {"health.checkpoint_every": 500}
 
 
-@pytest.fixture(scope="module")
-def killed_qs(qs_run, tmp_path_factory):
+def _kill_and_rerun(qs_run, tmp_path_factory, name: str, until, changes: dict | None = None):
     """The qs_run's compression again from the same settle, SIGKILLed (runner and LAMMPS,
-    like a lost node) once the second loading increment has relaxed, then run again."""
+    like a lost node) once `until(out)` holds, then run again; the states kept at the kill
+    (name: step)."""
     import os
     import shutil
     import signal
@@ -112,30 +117,46 @@ def killed_qs(qs_run, tmp_path_factory):
     from pathlib import Path
 
     results = qs_run[0]
-    killed = tmp_path_factory.mktemp("killed")
+    killed = tmp_path_factory.mktemp(name)
     for stage in ("lattice", "equilibrate"):
         shutil.copytree(results / "tiny" / stage, killed / "tiny" / stage)
     repo = Path(__file__).resolve().parents[2]
-    code = CHILD.format(repo=str(repo), results=str(killed))
+    code = CHILD.format(repo=str(repo), results=str(killed), changes=changes or {})
     child = subprocess.Popen([sys.executable, "-c", code], start_new_session=True,
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     out = killed / "tiny" / "compression"
     deadline = time.time() + 300
-    while (not (out / "qs.load.2.restart").exists() and child.poll() is None
-           and time.time() < deadline):
+    while not until(out) and child.poll() is None and time.time() < deadline:
         time.sleep(0.01)
     assert child.poll() is None, "the stage ended before it could be killed"
     os.killpg(child.pid, signal.SIGKILL)
     child.wait()
-    kept = sorted(p.name for p in out.glob("qs.*.restart"))
-    info = run_stage(qs_run[1], "compression", killed, threads=1)
+    kept = {p.name: restart_timestep(p) for p in sorted(out.glob("qs.*.restart"))
+            if p.name != "qs.partial.restart"}  # a torn one, being written at the kill
+    scene = load_scenes(qs_config(changes))["tiny"]
+    info = run_stage(scene, "compression", killed, threads=1)
     return out, kept, info
+
+
+@pytest.fixture(scope="module")
+def killed_qs(qs_run, tmp_path_factory):
+    """Killed once the second loading increment has relaxed."""
+    return _kill_and_rerun(qs_run, tmp_path_factory, "killed",
+                           lambda out: (out / "qs.load.2.restart").exists())
+
+
+@pytest.fixture(scope="module")
+def killed_relaxing(qs_run, tmp_path_factory):
+    """Killed while the second loading increment relaxes, once it kept a relaxing state."""
+    return _kill_and_rerun(qs_run, tmp_path_factory, "killed_relaxing",
+                           lambda out: any(out.glob("qs.load.2.relax.*.restart")),
+                           changes=KEEP_RELAXING)
 
 
 def test_killed_quasistatic_stage_resumes_after_its_last_relaxed_increment(qs_run, killed_qs):
     _, _, infos, thermo = qs_run
     out, kept, info = killed_qs
-    assert kept == ["qs.load.2.restart"]  # the previous increment's file went when it came
+    assert list(kept) == ["qs.load.2.restart"]  # the previous increment's file went when it came
     relaxed = thermo[thermo["relaxed"] == 1]
     second = int(relaxed[relaxed["leg"] == 1]["step"].iloc[1])  # end of loading increment 2
     assert info["resumed_from_step"] == second
@@ -155,3 +176,31 @@ def test_resumed_quasistatic_stage_gives_the_same_series(qs_run, killed_qs):
     assert info["resumed_from_step"] < again["step"].iloc[-1]
     assert (again["relaxed"] == 1).sum() == 2 * INCREMENTS
     pd.testing.assert_frame_equal(thermo, again, check_exact=True)
+
+
+def test_killed_while_relaxing_resumes_in_the_relaxation(qs_run, killed_relaxing):
+    """Killed mid-increment: the run continues from the relaxing state it kept, not from the
+    last relaxed increment, and computes the same series bit for bit (the state is kept
+    between two `run`s of the relaxation loop, after a check that reset the calm count, so
+    the resumed loop is where the straight one was; the series rows end at the chunk ends)."""
+    _, _, infos, thermo = qs_run
+    out, kept, info = killed_relaxing
+    names = list(kept)
+    assert names[0] == "qs.load.1.restart" and len(names) == 2, names  # one relaxing state
+    assert resume_qs_relax(names[1])[:2] == ("load", 2), names
+    relaxed = thermo[thermo["relaxed"] == 1]
+    first, second = (int(s) for s in relaxed[relaxed["leg"] == 1]["step"].iloc[:2])
+    assert first < kept[names[1]] < second
+    assert info["resumed_from_step"] == kept[names[1]]
+    assert "Resumed in loading increment 2" in (out / "deck.resume.lmp").read_text()
+    pd.testing.assert_frame_equal(thermo, pd.read_csv(out / "thermo.csv"), check_exact=True)
+    assert info["steps"] == infos["compression"]["steps"]
+    assert not list(out.glob("qs.*.restart")) and not (out / "checkpoint.json").exists()
+
+
+def resume_qs_relax(name: str) -> tuple[str, int, int]:
+    from pamflow.stages.resume import QS_RELAX
+
+    m = QS_RELAX.fullmatch(name)
+    assert m is not None, name
+    return m.group(1), int(m.group(2)), int(m.group(3))

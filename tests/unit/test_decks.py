@@ -376,6 +376,40 @@ def test_quasistatic_deck_resumes_only_after_a_relaxed_increment():
     assert "write_restart final.restart" in cmds
 
 
+def test_quasistatic_deck_resumes_in_a_relaxing_increment():
+    from pamflow.stages.resume import ResumeFrom
+
+    scene = load_scenes(make_config(**{"protocols.compression.quasistatic": QS}))["tiny"]
+    build = DECK_BUILDERS["compression"]
+    measured = {"h0": 0.01, "zmin0": 0.0, "zmax0": 0.01, "area0": 1e-4, "ztop0": 0.0109,
+                "dz": 2.5e-5, "steps_per_move": 500}
+    chunks = -(-scene.protocols["compression"].quasistatic.max_steps
+               // scene.protocols["compression"].quasistatic.check_every)
+
+    def resumed(leg: str, k: int, chunk: int, kept: str | None) -> list[str]:
+        r = ResumeFrom(f"qs.{leg}.{k}.relax.{chunk}.restart", measured, (leg, k), chunk=chunk,
+                       kept=kept)
+        return lines(build(scene, inputs(scene, resume=r)).commands())
+
+    cmds = resumed("load", 2, 7, "qs.load.1.restart")
+    assert "read_restart qs.load.2.relax.7.restart" in cmds
+    assert "variable kload loop 2 4" in cmds  # increment 2 again: it has not relaxed yet
+    assert "variable ztop equal $(v_ztop0-2*v_dz)" in cmds  # at increment 2's target
+    i = cmds.index(f"variable chunk loop 8 {chunks}")  # the chunks after the kept one
+    assert cmds[i - 1] == "variable calm equal 0" and cmds[i + 1] == "jump SELF qs_load_relax"
+    assert cmds.index("variable kload loop 2 4") < i < cmds.index("label qs_load_step")
+    assert "variable qsprev string qs.load.1.restart" in cmds and "variable qskept equal 1" in cmds
+    assert "variable qsrelax string qs.load.2.relax.7.restart" in cmds  # removed when replaced
+    assert "variable kunload loop 4" in cmds and not any(
+        c.startswith("variable chunk loop ") and "qs_unload" in c for c in cmds)
+    cmds = resumed("load", 1, 3, None)  # the first increment: no relaxed state yet
+    assert "variable qskept equal 0" in cmds and "variable kload loop 1 4" not in cmds
+    cmds = resumed("unload", 2, 5, "qs.unload.1.restart")  # unloading: loading is done
+    assert not any(c.startswith("variable kload") for c in cmds)
+    assert "variable kunload loop 2 4" in cmds and "variable ztop equal $(v_ztop0-2*v_dz)" in cmds
+    assert cmds.index(f"variable chunk loop 6 {chunks}") < cmds.index("label qs_unload_step")
+
+
 def test_quasistatic_deck_keeps_each_relaxed_increment_under_a_new_name():
     scene = load_scenes(make_config(**{"protocols.compression.quasistatic": QS}))["tiny"]
     cmds = lines(DECK_BUILDERS["compression"](scene, inputs(scene)).commands())

@@ -44,3 +44,23 @@ def test_fresh_start_and_finish_remove_the_increment_states(tmp_path):
     _attempt(tmp_path, "qs.unload.2.restart", "final.restart")
     resume.finish(tmp_path)
     assert [p.name for p in tmp_path.glob("*.restart")] == ["final.restart"]
+
+
+def test_a_relaxing_state_after_the_last_relaxed_increment_is_resumed_from(tmp_path):
+    _attempt(tmp_path, "qs.load.1.relax.40.restart")  # killed in the first increment
+    point = resume.resume_point(tmp_path, "compression", "fp", quasistatic=True)
+    assert point is not None and point.checkpoint == "qs.load.1.relax.40.restart"
+    assert point.increment == ("load", 1) and point.chunk == 40 and point.kept is None
+    _attempt(tmp_path, "qs.load.1.restart", "qs.load.2.relax.3.restart",
+             "qs.load.2.relax.12.restart")  # 12 chunks after 3, not "1..."
+    point = resume.resume_point(tmp_path, "compression", "fp", quasistatic=True)
+    assert point.checkpoint == "qs.load.2.relax.12.restart" and point.chunk == 12
+    assert point.kept == "qs.load.1.restart"
+    _attempt(tmp_path, "qs.load.2.restart")  # killed before the relaxing states were removed
+    point = resume.resume_point(tmp_path, "compression", "fp", quasistatic=True)
+    assert point.checkpoint == "qs.load.2.restart" and point.chunk is None
+    _attempt(tmp_path, "qs.unload.1.relax.2.restart")  # a later leg
+    point = resume.resume_point(tmp_path, "compression", "fp", quasistatic=True)
+    assert point.increment == ("unload", 1) and point.kept == "qs.load.2.restart"
+    resume.finish(tmp_path)
+    assert not list(tmp_path.glob("*.restart"))
