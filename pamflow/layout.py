@@ -31,6 +31,9 @@ STAGE_FILES = {
     "run": "run.json",
 }
 
+# Snakemake's benchmark of a stage job (wall and CPU time, memory), in the stage folder.
+BENCHMARK_FILE = "benchmark.tsv"
+
 # What the analysis of a compression or shear stage writes into the stage folder.
 PROTOCOL_ANALYSIS_FILES = {
     "curve": "stress_strain.csv",

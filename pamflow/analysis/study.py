@@ -17,8 +17,7 @@ import pandas as pd
 
 from pamflow.lammps.data_file import surface_point_positions
 from pamflow.lammps.run import loop_times
-from pamflow.layout import LATTICE_FILES, STAGE_FILES
-from pamflow.layout import PROTOCOL_ANALYSIS_FILES as ANALYSIS
+from pamflow.layout import BENCHMARK_FILE, LATTICE_FILES, PROTOCOL_ANALYSIS_FILES, STAGE_FILES
 from pamflow.study import PRESET_KNOB
 from pamflow.units import to_si
 
@@ -66,7 +65,8 @@ def run_row(results: Path, run: str, protocol: str) -> dict[str, Any]:
     """What one study run measured: the protocol's summary row, the settle's final state,
     steps and benchmark times per stage."""
     run_dir = Path(results) / run
-    summary = json.loads((run_dir / protocol / ANALYSIS["summary"]).read_text())["row"]
+    summary_file = run_dir / protocol / PROTOCOL_ANALYSIS_FILES["summary"]
+    summary = json.loads(summary_file.read_text())["row"]
     row: dict[str, Any] = {k: summary[k] for k in (*COMPARED, "modulus_r2", "loss_ratio",
                                                    "catenation_intact")}
     for stage, prefix in (("equilibrate", "settle"), ("charge", "charged")):
@@ -82,7 +82,7 @@ def run_row(results: Path, run: str, protocol: str) -> dict[str, Any]:
     total_wall = total_cpu = 0.0
     for stage in _stages(run_dir, protocol):
         info = json.loads((run_dir / stage / STAGE_FILES["run"]).read_text())
-        bench = read_benchmark(run_dir / stage / "benchmark.tsv")
+        bench = read_benchmark(run_dir / stage / BENCHMARK_FILE)
         key = "protocol" if stage == protocol else stage
         row[f"{key}_steps"] = int(info["steps"])
         row[f"{key}_timestep_s"] = float(info["timestep_s"])

@@ -8,6 +8,7 @@ from pamflow.convergence import convergence_points
 from pamflow.scene import MECHANICAL
 from pamflow.layout import (
     ACTUATION_ANALYSIS_FILES,
+    BENCHMARK_FILE,
     LATTICE_FILES,
     PROTOCOL_ANALYSIS_FILES,
     STAGE_FILES,
@@ -107,7 +108,7 @@ def stage_threads(stage):
 
 def stage_benchmark(stage):
     """Snakemake's benchmark file of a stage job (wall and CPU time, memory)."""
-    return f"{RESULTS}/{{scene}}/{stage}/benchmark.tsv"
+    return f"{RESULTS}/{{scene}}/{stage}/{BENCHMARK_FILE}"
 
 
 def stage_mem_mb(stage):
@@ -207,7 +208,7 @@ def study_inputs(wildcards):
                 stage_path(name, stage, f)
                 for f in (
                     *(STAGE_FILES[k] for k in ("run", "thermo", "lammps_log", "state")),
-                    "benchmark.tsv",
+                    BENCHMARK_FILE,
                 )
             ]
     return files
