@@ -8,7 +8,9 @@ of the stage's series file (`fix ave/time ... file`, flushed every row) every
 - a loading stage (compression, shear): step, simulated time, strain and leg, and the
   fraction of the cycle's steps (2 x steps per leg, from protocol.json) with an ETA; a shear
   to failure probe (one leg, where it stops is not known) and a quasi-static compression
-  (relaxation loops of unknown length) use the strain along the legs instead. A shear to
+  (relaxation loops of unknown length) use the strain along the legs instead, the latter
+  with its KE per ring against the increment's relax threshold and, while KE falls steadily,
+  an estimate of the time until the increment is relaxed. A shear to
   failure is two runs, the probe's one leg, then the cycle's two legs at the amplitude the
   probe found: each reports its own fraction and ETA;
 - an actuation: simulated time against the duration, ETA from the step rate;
@@ -65,6 +67,7 @@ class Target:
     max_steps: int | None = None  # settle: fails past this step
     min_steps: int = 0  # settle: runs at least this many steps
     calm_steps: int = 0  # settle: steps of calm checks after KE is below the threshold
+    relax_ke: float | None = None  # quasi-static protocol: an increment's KE-per-ring threshold
 
 
 @dataclass(frozen=True)
@@ -188,6 +191,8 @@ def progress_line(label: str, sample: Sample | None, target: Target, elapsed: fl
                      + (f" (amplitude {target.strain:g})" if target.strain else ""))
     if target.kind == "duration" and target.duration and sample.time_s is not None:
         parts.append(f"of {target.duration:.4g} s")
+    if target.relax_ke and sample.ke is not None:
+        parts.append(_relax_text(sample.ke, target.relax_ke, history, per_step))
     f = fraction_done(sample, target)
     if f is None:
         return head + ", " + ", ".join(parts) + ", no ETA"
@@ -206,6 +211,19 @@ def progress_line(label: str, sample: Sample | None, target: Target, elapsed: fl
     else:
         parts.append("no ETA yet")
     return head + ", " + ", ".join(parts)
+
+
+def _relax_text(ke: float, threshold: float, history: Sequence[tuple[int, float]],
+                per_step: float | None) -> str:
+    """A quasi-static increment's relaxation: KE per ring against its threshold and, while it
+    falls steadily, an estimate of the wall time until it is below."""
+    text = f"KE/ring {ke:.3g} J = {ke / threshold:.3g} x the relax threshold"
+    if ke < threshold:
+        return text
+    left = settle_estimate(history, threshold)
+    if left is None or per_step is None:
+        return text
+    return text + f" (below it in ~{duration_text(left * per_step)}, from the KE decrease rate)"
 
 
 def _columns(series: Path) -> list[str] | None:
@@ -358,5 +376,7 @@ def target_for(scene: Scene, stage: str, probe: bool = False) -> Target:
         return Target("duration", total_steps=steps,
                       duration=steps * scene.timestep("actuation"))
     spec = scene.protocols[stage]
+    qs = getattr(spec, "quasistatic", None)
     # a continuous cycle's total_steps come from protocol.json once the deck wrote it
-    return Target("protocol", strain=getattr(spec, "strain", None), legs=1 if probe else 2)
+    return Target("protocol", strain=getattr(spec, "strain", None), legs=1 if probe else 2,
+                  relax_ke=qs.ke_per_ring if qs is not None else None)

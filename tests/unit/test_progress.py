@@ -54,6 +54,26 @@ def test_a_cycle_line_gives_step_time_strain_fraction_and_eta():
     assert "ETA 3.0 min" in line  # a quarter in a minute: three more
 
 
+def test_a_quasistatic_line_says_how_far_the_increment_is_from_relaxed():
+    t = Target("protocol", strain=0.02, relax_ke=1e-9)
+    history = [(s, 1e-7 * math.exp(-s / 1000)) for s in range(0, 5001, 500)]  # e-fold / 1000
+    line = progress_line("x", Sample(step=5000, strain=0.01, leg=1, ke=history[-1][1]), t,
+                         50.0, history=history)  # 10 ms per step
+    assert "strain 0.01 loading" in line and "25.0% done" in line
+    assert "KE/ring 6.74e-10 J = 0.674 x the relax threshold" in line  # below: no estimate
+    far = [(s, 1e-6 * math.exp(-s / 1000)) for s in range(0, 5001, 500)]
+    line = progress_line("x", Sample(step=5000, strain=0.01, leg=1, ke=far[-1][1]), t,
+                         50.0, history=far)
+    # ln(6.74e-9 / 1e-9) = 1.91 e-folds: 1908 steps at 10 ms
+    assert "= 6.74 x the relax threshold (below it in ~19 s, from the KE decrease" in line
+    rising = [(s, 1e-9 * math.exp(s / 1000)) for s in range(0, 5001, 500)]
+    line = progress_line("x", Sample(step=5000, strain=0.01, leg=1, ke=rising[-1][1]), t,
+                         50.0, history=rising)
+    assert "x the relax threshold," in line  # KE rising (a wall move): no estimate
+    assert "relax" not in progress_line("x", Sample(step=5000, strain=0.025, leg=1, ke=1.0),
+                                        CYCLE, 60.0)  # a continuous cycle has no threshold
+
+
 def test_a_resumed_run_counts_its_rate_from_the_checkpoint():
     line = progress_line("x", Sample(step=15000, strain=0.025, leg=-1), CYCLE, 60.0,
                          start_step=10000)
