@@ -270,6 +270,21 @@ scenes:
         quasistatic: {increments: 10, residual_force: 0.01, check_every: 1000,
                       max_steps: 5000000, damping: 100 us}
 
+  fig3_T6_qs_calm_fit:  # its modulus' fit range only (2 %), as fig3_J4_qs_fit
+    <<: *fig3_T6
+    description: Fig. 3 T6, uncharged, wca, quasi-static to the fit range (2 %), relaxed to 1 % of a ring's weight
+    effects:
+      contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
+      gravity: {g: 9.81 m/s^2}
+    protocols:
+      compression:
+        strain: 0.02
+        rate: 1 cm/s
+        output_every: 200
+        dump_every: 10000
+        quasistatic: {increments: 2, residual_force: 0.01, check_every: 1000,
+                      max_steps: 5000000, damping: 100 us}
+
   # Electrostatic actuation (the paper's supplementary videos). The paper does not say whether
   # its charge is per ring or per structure; these files use per ring, the reading that gives
   # the paper's actuation times: with TDAMP = 10 us a ring drifts at a * TDAMP, i.e. ~1-4 m/s

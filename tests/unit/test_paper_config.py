@@ -40,7 +40,8 @@ def test_paper_trims_are_not_on_a_lattice_plane(scenes, name):
 
 
 @pytest.mark.parametrize("fit,full", [("fig3_J4_qs_fit", "fig3_J4_qs"),
-                                      ("fig3_J4_charged_qs_fit", "fig3_J4_charged_qs")])
+                                      ("fig3_J4_charged_qs_fit", "fig3_J4_charged_qs"),
+                                      ("fig3_T6_qs_calm_fit", "fig3_T6_qs_calm")])
 def test_quasistatic_fit_twins_are_the_first_increments_of_the_whole_cycle(scenes, fit, full):
     """A `_fit` twin runs only the modulus' fit range quasi-statically: the same settle and
     charge relax as its whole-cycle twin (simulated once), the same strain per increment and
