@@ -91,7 +91,11 @@ def relaxed_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
         check_output_grid(series["step"].to_numpy())
     except AnalysisError as err:  # say so, and show what is there
         print(f"{run}: {err}", file=sys.stderr)
-    relaxed = _relaxed_rows(series)
+    try:
+        relaxed = _relaxed_rows(series)
+    except AnalysisError as err:  # the first increment is still being relaxed
+        print(f"{run}: {err}", file=sys.stderr)
+        relaxed = series.iloc[:0]
     return series, relaxed.assign(branch=["loading" if leg > 0 else "unloading"
                                           for leg in relaxed["leg"]])
 
@@ -109,8 +113,9 @@ def partial_quasistatic(results: str, run: str) -> dict:
             "modulus_stderr_MPa": modulus[1], "modulus_r2": modulus[2],
             "peak_stress_MPa": float("nan"), "hysteresis_kJ_m3": float("nan"),
             "contacts_per_ring": float("nan"), "paper_modulus_MPa": float("nan"),
-            "partial": f"{len(curve) - 1} relaxed increments to strain "
-                       f"{curve['strain'].max():.3g}",
+            "partial": (f"{len(curve) - 1} relaxed increments to strain "
+                        f"{curve['strain'].max():.3g}" if len(curve) else
+                        f"no relaxed state yet (strain {series['strain'].iloc[-1]:.3g})"),
             "compression_steps": int(series["step"].iloc[-1]),
             "ke_per_ring_median_J": float(series["ke_per_ring_J"].median()),
             "compression_wall_s": float("nan")}
