@@ -213,8 +213,7 @@ def _soft_floor_part(deck: Deck, scene: Scene, inp: StageInputs) -> None:
                  f"dt {num(soft.timestep)} s)", label="soft")
     deck.add(
         "Keep the soft-floor rest state: a run resumed after this point starts from it",
-        f"write_restart   {SOFT_FLOOR_PARTIAL}",
-        f"shell           mv {SOFT_FLOOR_PARTIAL} {SOFT_FLOOR_RESTART}",
+        *_write_then_rename(SOFT_FLOOR_PARTIAL, SOFT_FLOOR_RESTART),
     )
     fx.floor_block(deck, scene)
     dt = scene.timestep("equilibrate")
@@ -439,6 +438,15 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     return deck
 
 
+QS_PARTIAL = "qs.partial.restart"  # a quasi-static state while it is being written
+
+
+def _write_then_rename(partial: str, name: str) -> tuple[str, str]:
+    """Deck lines that keep the current state in `name`, never torn: a kill while writing
+    leaves only `partial`."""
+    return f"write_restart   {partial}", f"shell           mv {partial} {name}"
+
+
 def _qs_leg_comment(spec: CompressionSpec, qs: QuasistaticSpec, loading: bool,
                     keep_every: int | None) -> str:
     """What one quasi-static leg does, step by step, for the reader of the deck."""
@@ -546,8 +554,7 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
         deck.add(
             "Keep the relaxing state (written, then renamed: never torn); the previous one goes",
             f"label           qs_{name}_keep_relaxing",
-            "write_restart   qs.partial.restart",
-            f"shell           mv qs.partial.restart {relaxing}",
+            *_write_then_rename(QS_PARTIAL, relaxing),
             'if "${qsrelaxing} > 0" then "shell rm ${qsrelax}"',
             f"variable        qsrelax string {relaxing}",
             "variable        qsrelaxing equal 1",
@@ -564,8 +571,7 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
         f'"jump SELF qs_{name}_relax"',
         f'print           "PAMFLOW_RELAXED {name} increment ${{{k}}} step $(step) '
         'strain $(v_strain) stress $(v_stress) ke_ring ${ke_ring}"',
-        "write_restart   qs.partial.restart",
-        f"shell           mv qs.partial.restart {kept}",
+        *_write_then_rename(QS_PARTIAL, kept),
         'if "${qskept} > 0" then "shell rm ${qsprev}"',
         'if "${qsrelaxing} > 0" then "shell rm ${qsrelax}"',
         "variable        qsrelaxing equal 0",
