@@ -5,6 +5,8 @@ PY     := $(VENV)/bin/python
 SMK    := $(VENV)/bin/snakemake
 CORES  ?= 2
 CONFIG ?= config/config.yaml
+# pytest-xdist workers of `make test`: the suite's LAMMPS runs are mostly one core each
+TEST_WORKERS ?= $(CORES)
 
 .PHONY: run test study lint install clean-results regression-reference
 
@@ -19,7 +21,7 @@ test: install
 	$(VENV)/bin/ruff check pamflow scripts tests
 	$(VENV)/bin/snakefmt --check workflow
 	$(SMK) --lint
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n $(TEST_WORKERS) --dist loadgroup
 
 lint: install
 	$(VENV)/bin/ruff check pamflow scripts tests

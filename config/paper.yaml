@@ -292,7 +292,7 @@ scenes:
   # the whole T-shape (5 nC per ring) barely lifts a ring against gravity (config/README.md).
   # The shapes lie flat on the floor; the paper does not give them, the cell boxes below give
   # its ring counts. 14 charge sites per ring (n_sites auto) instead of every point charged.
-  T_shape:
+  T_shape: &T_shape
     description: J4 T-shape, 192 rings x 952 points, 1 uC per ring on 14 sites, free actuation
     paper: T_shape
     lattice:
@@ -315,6 +315,17 @@ scenes:
              soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
     protocols:
       actuation: {duration: 20 ms, output_every: 100, dump_every: 500}
+
+  # T_shape from a looser rest state: its settle to 1 % of a ring's weight takes more than 11 h
+  # of a core. On the demo t_shape a settle to 10 % took 0.59x the steps and moved the actuation
+  # times (Rg, centre height, lambda3) by <= 4 % (config/t_shape_rest.yaml, n = 1 per rest
+  # state, README "Electrostatic actuation"): a model choice (the rest state), stated as such.
+  T_shape_rest10:
+    <<: *T_shape
+    description: the paper T-shape, settled to 10 % of a ring's weight (T_shape 1 %), for its actuation time
+    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.1, contact_law: wca,
+             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
+             soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
 
   ladder:
     description: J4 ladder, 540 rings x 100 points (two 30-cell rails, 15 rungs), 0.1 uC per ring on 14 sites

@@ -7,6 +7,25 @@ from typing import Any
 
 import pytest
 
+# Session fixtures that run a whole workflow: the tests that use one share a pytest-xdist
+# worker (group), so under `make test` (-n 2 --dist loadgroup) each runs once.
+SHARED_RUNS = {"ci_run": "ci_run", "ci_moduli": "ci_run", "ci_summary": "ci_run",
+               "workflow_run": "workflow_run"}
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Group tests for pytest-xdist's loadgroup: by the shared run they read (SHARED_RUNS),
+    else by module, so a module-scoped fixture (often a LAMMPS run) runs on one worker only;
+    an explicit xdist_group mark wins. Without xdist the marks do nothing."""
+    for item in items:
+        if item.get_closest_marker("xdist_group"):
+            continue
+        shared = sorted({SHARED_RUNS[f] for f in getattr(item, "fixturenames", ())
+                         if f in SHARED_RUNS})
+        group = "+".join(shared) if shared else item.nodeid.split("::")[0]
+        item.add_marker(pytest.mark.xdist_group(group))
+
+
 TINY_SCENE: dict[str, Any] = {
     "lattice": {
         "topology": "J4",

@@ -58,3 +58,15 @@ def test_quasistatic_fit_twins_are_the_first_increments_of_the_whole_cycle(scene
             dataclasses.replace(qb.quasistatic, increments=0)
         assert (qa.rate, qa.output_every) == (qb.rate, qb.output_every)
         assert qa.strain == config["analysis"]["fit_strain_max"]
+
+
+def test_t_shape_rest10_differs_from_t_shape_only_in_its_settle_tolerance(scenes):
+    """T_shape_rest10 is T_shape started from a looser rest state: the same lattice, effects,
+    dynamics and actuation, the settle stopped at 10 % of a ring's weight instead of 1 %."""
+    a, b = scenes["T_shape_rest10"], scenes["T_shape"]
+    assert a.lattice == b.lattice
+    assert (a.settle.residual_force, b.settle.residual_force) == (0.1, 0.01)
+    assert dataclasses.replace(a.settle, residual_force=b.settle.residual_force,
+                               ke_per_ring=b.settle.ke_per_ring) == b.settle
+    for field in ("contact", "gravity", "charge", "dynamics", "protocols", "health"):
+        assert getattr(a, field) == getattr(b, field), field
