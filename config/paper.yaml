@@ -166,6 +166,24 @@ scenes:
       contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
       gravity: {g: 9.81 m/s^2}
 
+  # The paper protocol (Eq. 1, 1 cm/s, TDAMP 10 us) at half and twice its 1 us timestep, on
+  # the same samples (fig3_J4's settles, shared): the dt dependence of Eq. 1 on a paper scene
+  # (the 48-ring study is config/eq1_timestep.yaml). output_every keeps the stress intervals at
+  # 200 us of simulated time, each the mean over its steps, as in fig3_J4.
+  fig3_J4_dt05:
+    <<: *fig3_J4
+    description: Fig. 3 J4, 162 rings x 100 points, uncharged, paper protocol at dt 0.5 us
+    protocols:
+      compression: {strain: 0.1, rate: 1 cm/s, timestep: 0.5 us, output_every: 400,
+                    dump_every: 20000}
+
+  fig3_J4_dt2:
+    <<: *fig3_J4
+    description: Fig. 3 J4, 162 rings x 100 points, uncharged, paper protocol at dt 2 us
+    protocols:
+      compression: {strain: 0.1, rate: 1 cm/s, timestep: 2 us, output_every: 100,
+                    dump_every: 5000}
+
   fig3_J4_qs: &fig3_J4_qs
     <<: *fig3_J4
     description: Fig. 3 J4, 162 rings x 100 points, uncharged, wca contacts, quasi-static
