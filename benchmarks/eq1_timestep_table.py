@@ -1,7 +1,9 @@
-"""Table of the Eq. 1 timestep sweep (config/eq1_timestep.yaml) from a finished run.
+"""Table of an Eq. 1 timestep sweep from a finished run: config/eq1_timestep.yaml's scenes,
+or the scenes given as SCENE=DT_US (e.g. config/paper.yaml's fig3_J4 dt twins).
 
     snakemake --cores 1 --configfile config/eq1_timestep.yaml --directory DIR
     python benchmarks/eq1_timestep_table.py DIR > docs/tables/eq1_timestep.csv
+    python benchmarks/eq1_timestep_table.py . fig3_J4_dt05_r2=0.5 fig3_J4_r2=1 fig3_J4_dt2_r2=2
 
 Per dt: the analysis' modulus (fit to strain 0.02, stderr, R^2), peak stress and hysteresis,
 and two things the peak mixes up: the mean loading stress over strain 0.09-0.10 and the rms
@@ -39,7 +41,8 @@ def row(results: Path, scene: str, dt_us: float) -> dict[str, float]:
 
 def main() -> None:
     results = Path(sys.argv[1]) / "results"
-    table = pd.DataFrame([row(results, sc, dt) for sc, dt in SCENES.items()])
+    scenes = dict((a.split("=")[0], float(a.split("=")[1])) for a in sys.argv[2:]) or SCENES
+    table = pd.DataFrame([row(results, sc, dt) for sc, dt in scenes.items()])
     print(table.to_csv(index=False, float_format="%.5g"), end="")
 
 
