@@ -15,6 +15,7 @@ from pamflow.lammps.run import FAIL_MARK  # the mark the runner reads the failur
 from pamflow.scene import ActuationSpec, CompressionSpec, QuasistaticSpec, Scene, ShearSpec
 from pamflow.stages.resume import (
     QS_LEGS,
+    QS_PARTIAL,
     SOFT_FLOOR_PARTIAL,
     SOFT_FLOOR_RESTART,
     ResumeFrom,
@@ -436,9 +437,6 @@ def compression_deck(scene: Scene, inp: StageInputs) -> Deck:
     _compression_legs(deck, resume=r is not None)
     fx.finish_block(deck)
     return deck
-
-
-QS_PARTIAL = "qs.partial.restart"  # a quasi-static state while it is being written
 
 
 def _write_then_rename(partial: str, name: str) -> tuple[str, str]:

@@ -54,6 +54,7 @@ UNMEASURED = ("equilibrate", "charge", "actuation")
 QS_LEGS = ("load", "unload")  # the legs of a quasi-static compression, in order
 QS_RESTART = re.compile(r"qs\.(load|unload)\.(\d+)\.restart")  # a relaxed increment's end
 QS_RELAX = re.compile(r"qs\.(load|unload)\.(\d+)\.relax\.(\d+)\.restart")  # ... mid-relaxation
+QS_PARTIAL = "qs.partial.restart"  # a quasi-static state while it is being written
 SOFT_FLOOR_RESTART = "soft_floor.restart"  # a settle's state at the end of its soft floor
 SOFT_FLOOR_PARTIAL = "soft_floor.partial.restart"  # ... while being written
 
