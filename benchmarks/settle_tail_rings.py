@@ -1,4 +1,4 @@
-"""Which rings keep a settle from ending: the kinetic energy per ring in its newest checkpoint.
+"""Which rings keep a settle or a quasi-static relax from ending: KE per ring at a checkpoint.
 
 A settle ends when the *mean* kinetic energy per ring stays below ½ m (f g TDAMP)² (README
 "Rest state"). In a large sample a few rings can hold the mean up. This reads the newest
@@ -14,7 +14,11 @@ creeps (slides or tips under a steady unbalanced force) moves about |v| dt with 
 kept (cosine near 1); one that rattles moves much less than |v| dt and turns its velocity
 round. Nothing is asserted; n = 1 (one or two checkpoints of one replica).
 
+`--stage compression` reads a quasi-static compression's checkpoints instead, against its
+increments' relax threshold (`quasistatic.ke_per_ring`, at the relax's TDAMP).
+
     python benchmarks/settle_tail_rings.py --config config/paper.yaml fig3_J4_r1 [--top 10]
+    python benchmarks/settle_tail_rings.py --stage compression fig3_T6_qs_calm_fit_r2
 """
 
 from __future__ import annotations
@@ -90,17 +94,23 @@ def main() -> None:
     ap.add_argument("--config", default="config/paper.yaml")
     ap.add_argument("--results", default="results")
     ap.add_argument("--top", type=int, default=10)
+    ap.add_argument("--stage", choices=("equilibrate", "compression"), default="equilibrate")
     ap.add_argument("scene")
     args = ap.parse_args()
     scene = load_config_file(Path(args.config))[args.scene]
-    out = stage_dir(args.results, args.scene, "equilibrate")
+    out = stage_dir(args.results, args.scene, args.stage)
     newest = last_checkpoint(out)
     if newest is None:
-        raise SystemExit(f"no checkpoint in {out}: the settle has not written one yet")
+        raise SystemExit(f"no checkpoint in {out}: the stage has not written one yet")
     restart = out / newest
-    m, g, tdamp = scene.lattice.mass, scene.gravity.g, scene.settle.damping
-    f = scene.settle.residual_force
-    threshold = 0.5 * m * (f * g * tdamp) ** 2
+    relax = scene.settle
+    tdamp = relax.damping
+    if args.stage == "compression":
+        relax = scene.protocols["compression"].quasistatic
+        if relax is None:
+            raise SystemExit(f"{args.scene}: its compression is not quasi-static (no relax)")
+        tdamp = relax.damping or scene.dynamics.damping
+    g, f, threshold = scene.gravity.g, relax.residual_force, relax.ke_per_ring
     rings_csv = pd.read_csv(stage_dir(args.results, args.scene, "lattice") / "rings.csv",
                             index_col="ring")
     links = rings_csv["neighbours"].astype(str).str.split().str.len()
@@ -122,8 +132,8 @@ def main() -> None:
             pass
     pts = rings["ke_J"].sort_values(ascending=False)
     zlo, zhi = rings["z_mm"].min(), rings["z_mm"].max()
-    print(f"{args.scene}: checkpoint {restart.name} at step {step}, {len(rings)} rings, threshold "
-          f"{threshold:.3g} J (f = {f:g}, TDAMP {tdamp * 1e6:g} us)")
+    print(f"{args.scene}, {args.stage}: checkpoint {restart.name} at step {step}, {len(rings)} "
+          f"rings, threshold {threshold:.3g} J (f = {f}, TDAMP {tdamp * 1e6:g} us)")
     print(f"mean KE per ring {pts.mean():.3g} J = {pts.mean() / threshold:.2f} x threshold; "
           f"{(pts > threshold).sum()} rings above it")
     for k in (1, 4, 10):
