@@ -102,11 +102,12 @@ def _common(
 def _settle_loop(
     deck: Deck, scene: Scene, inp: StageInputs, min_steps: int, max_steps: int, what: str,
     threshold: tuple[str, float, float | None] | None = None, label: str = "settle",
-    continuing: bool | None = None,
+    continuing: bool | None = None, cap: str = "settle.max_steps",
 ) -> None:
     """Run in chunks until the kinetic energy per ring stays below the threshold.
 
-    Stops the stage with FAIL_MARK and exit code 3 if max_steps pass without settling.
+    Stops the stage with FAIL_MARK and exit code 3 if max_steps pass without settling; the
+    message names the config key of the cap (`cap`), whose raising continues the stage.
 
     Resumed from a checkpoint (inp.resume), the loop continues at the checkpoint's step: its
     chunks end at the same absolute steps (multiples of check_every) as in a run that went
@@ -152,7 +153,7 @@ def _settle_loop(
         f"next            {chunk}",
         f"jump            SELF {label}_loop",
         f'print           "{FAIL_MARK} not settled after $(step) steps: KE per ring '
-        f'${{ke_ring}} J > {num(ke)} J"',
+        f'${{ke_ring}} J > {num(ke)} J; raise {cap} to go on from the last checkpoint"',
         "quit            3",
         f"label           {done}",
         f'print           "{mark} step $(step) ke_ring ${{ke_ring}}"',
@@ -309,7 +310,8 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
     _settle_outputs(deck, scene, inp, "charge", names)
     c = scene.charging
     own = ("charging", c.ke_per_ring, c.residual_force) if c.ke_per_ring is not None else None
-    _settle_loop(deck, scene, inp, c.steps, c.max_steps, "Relax", own)
+    _settle_loop(deck, scene, inp, c.steps, c.max_steps, "Relax", own,
+                 cap="charging.max_steps")
     fx.finish_block(deck)
     return deck
 
@@ -545,7 +547,8 @@ def _qs_leg(deck: Deck, spec: CompressionSpec, qs: QuasistaticSpec, loading: boo
         f"jump            SELF qs_{name}_relax",
         f'print           "{FAIL_MARK} quasi-static compression did not relax: {what.lower()} '
         f'increment ${{{k}}} of {n} still has KE per ring ${{ke_ring}} J > {thr} J after '
-        f'{max_steps} steps (step $(step)); raise quasistatic.max_steps or ke_per_ring"',
+        f'{max_steps} steps (step $(step)); raise quasistatic.max_steps (the run goes on '
+        'from its last kept state) or ke_per_ring"',
         "quit            3",
     )
     if keep_every is not None:

@@ -289,8 +289,12 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
     started = time.time()
     record: dict = {"scene": scene.name, "stage": stage,
                     "limits": health.limits(scene, scene.timestep(stage))}
-    fp = resume.fingerprint(deck, out / inputs.source)
-    result, resumed_from = _launch(scene, stage, inputs, out, fp, threads, ranks, record)
+    fp = resume.fingerprint(DECK_BUILDERS[stage](uncapped(scene), inputs).render(),
+                            out / inputs.source)
+    # accepted too: the whole deck's hash, as pamflow fingerprinted stages before caps were left out
+    legacy = resume.fingerprint(deck, out / inputs.source)
+    result, resumed_from = _launch(scene, stage, inputs, out, (fp, legacy), threads, ranks,
+                                   record)
     series = read_series(out / "series.txt")
     series.to_csv(out / STAGE_FILES["thermo"], index=False)
     resume.finish(out)
@@ -314,24 +318,43 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
     return info
 
 
-def _resume_point(scene: Scene, stage: str, out: Path, fp: str) -> resume.ResumeFrom | None:
+UNCAPPED = 0  # the relax caps a stage's fingerprint is taken at
+
+
+def uncapped(scene: Scene) -> Scene:
+    """The scene with every relax cap (settle, charge relax, quasi-static increment
+    `max_steps`) set to UNCAPPED: a cap only says where a run gives up, not what it computes,
+    so a stage fingerprinted on this scene continues from its checkpoints when a cap is raised
+    after it failed (as its failure message advises), instead of starting again."""
+    settle = scene.settle and replace(scene.settle, max_steps=UNCAPPED)
+    charging = scene.charging and replace(scene.charging, max_steps=UNCAPPED)
+    protocols = {name: replace(p, quasistatic=replace(p.quasistatic, max_steps=UNCAPPED))
+                 if getattr(p, "quasistatic", None) is not None else p
+                 for name, p in scene.protocols.items()}
+    return replace(scene, settle=settle, charging=charging, protocols=protocols)
+
+
+def _resume_point(scene: Scene, stage: str, out: Path,
+                  fps: tuple[str, ...]) -> resume.ResumeFrom | None:
     """The checkpoint to continue from, or None; a quasi-static compression continues after
     its last relaxed increment (none kept yet: from scratch)."""
     quasistatic = getattr(scene.protocols.get(stage), "quasistatic", None) is not None
-    return resume.resume_point(out, stage, fp, quasistatic=quasistatic)
+    return resume.resume_point(out, stage, fps, quasistatic=quasistatic)
 
 
-def _launch(scene: Scene, stage: str, inputs: StageInputs, out: Path, fp: str, threads: int,
-            ranks: int, record: dict) -> tuple[RunResult, int | None]:
+def _launch(scene: Scene, stage: str, inputs: StageInputs, out: Path, fps: tuple[str, ...],
+            threads: int, ranks: int, record: dict) -> tuple[RunResult, int | None]:
     """Run LAMMPS fresh or from a checkpoint; return its result and the step it resumed at
-    (None if fresh). A failed run keeps what it computed and is recorded via _fail."""
-    point = _resume_point(scene, stage, out, fp)
+    (None if fresh). A failed run keeps what it computed and is recorded via _fail. `fps`:
+    the fingerprints a checkpoint may carry to be continued, the first the one recorded."""
+    point = _resume_point(scene, stage, out, fps)
     try:
         if point is None:
-            resume.start_fresh(out, fp)
+            resume.start_fresh(out, fps[0])
             result = run_deck(out, threads=threads, ranks=ranks, scene=scene.name, stage=stage,
                               **_progress(scene, stage, out, resume.SERIES))
             return result, None
+        resume.record_fingerprint(out, fps[0])
         return _run_resumed(scene, stage, inputs, out, point, threads, ranks)
     except StageError as err:
         resume.splice(out)  # keep what the resumed run computed before it failed
