@@ -124,13 +124,12 @@ def fingerprint(deck_text: str, source: Path) -> str:
     return h.hexdigest()
 
 
-def resume_point(out: Path, stage: str, fp: str | tuple[str, ...],
+def resume_point(out: Path, stage: str, fp: str,
                  quasistatic: bool = False) -> ResumeFrom | None:
-    """The checkpoint to continue from, or None (start fresh): only if the recorded
-    fingerprint is `fp` (or one of several). A quasi-static compression continues from the
-    states its increment loops kept, never from a periodic checkpoint (written at any step of
-    a wall move or a relaxation chunk, where its loops cannot pick up)."""
-    fps = (fp,) if isinstance(fp, str) else fp
+    """The checkpoint to continue from, or None (start fresh). A quasi-static compression
+    continues from the states its increment loops kept, never from a periodic checkpoint
+    (written at any step of a wall move or a relaxation chunk, where its loops cannot pick
+    up)."""
     if stage not in RESUMABLE:
         return None
     try:
@@ -147,7 +146,7 @@ def resume_point(out: Path, stage: str, fp: str | tuple[str, ...],
         ckpt = _after_soft_floor(out, [n for n in CHECKPOINTS if (out / n).exists()])
     else:
         ckpt = last_checkpoint(out)
-    if saved not in fps or ckpt is None or not (out / SERIES).exists():
+    if saved != fp or ckpt is None or not (out / SERIES).exists():
         return None
     return ResumeFrom(checkpoint=ckpt, measured=measured, soft_floor_done=soft_done, **qs)
 
@@ -183,11 +182,6 @@ def start_fresh(out: Path, fp: str) -> None:
         path.unlink(missing_ok=True)
     for name in (PART_TRAJ, RESUME_TRAJ, SERIES, RESUME_SERIES, "protocol.json"):
         (out / name).unlink(missing_ok=True)
-    record_fingerprint(out, fp)
-
-
-def record_fingerprint(out: Path, fp: str) -> None:
-    """Record what the stage's checkpoints in `out` compute (checked before resuming)."""
     (out / FINGERPRINT).write_text(json.dumps({"fingerprint": fp}) + "\n")
 
 

@@ -291,10 +291,7 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
                     "limits": health.limits(scene, scene.timestep(stage))}
     fp = resume.fingerprint(DECK_BUILDERS[stage](uncapped(scene), inputs).render(),
                             out / inputs.source)
-    # accepted too: the whole deck's hash, as pamflow fingerprinted stages before caps were left out
-    legacy = resume.fingerprint(deck, out / inputs.source)
-    result, resumed_from = _launch(scene, stage, inputs, out, (fp, legacy), threads, ranks,
-                                   record)
+    result, resumed_from = _launch(scene, stage, inputs, out, fp, threads, ranks, record)
     series = read_series(out / "series.txt")
     series.to_csv(out / STAGE_FILES["thermo"], index=False)
     resume.finish(out)
@@ -334,27 +331,24 @@ def uncapped(scene: Scene) -> Scene:
     return replace(scene, settle=settle, charging=charging, protocols=protocols)
 
 
-def _resume_point(scene: Scene, stage: str, out: Path,
-                  fps: tuple[str, ...]) -> resume.ResumeFrom | None:
+def _resume_point(scene: Scene, stage: str, out: Path, fp: str) -> resume.ResumeFrom | None:
     """The checkpoint to continue from, or None; a quasi-static compression continues after
     its last relaxed increment (none kept yet: from scratch)."""
     quasistatic = getattr(scene.protocols.get(stage), "quasistatic", None) is not None
-    return resume.resume_point(out, stage, fps, quasistatic=quasistatic)
+    return resume.resume_point(out, stage, fp, quasistatic=quasistatic)
 
 
-def _launch(scene: Scene, stage: str, inputs: StageInputs, out: Path, fps: tuple[str, ...],
-            threads: int, ranks: int, record: dict) -> tuple[RunResult, int | None]:
+def _launch(scene: Scene, stage: str, inputs: StageInputs, out: Path, fp: str, threads: int,
+            ranks: int, record: dict) -> tuple[RunResult, int | None]:
     """Run LAMMPS fresh or from a checkpoint; return its result and the step it resumed at
-    (None if fresh). A failed run keeps what it computed and is recorded via _fail. `fps`:
-    the fingerprints a checkpoint may carry to be continued, the first the one recorded."""
-    point = _resume_point(scene, stage, out, fps)
+    (None if fresh). A failed run keeps what it computed and is recorded via _fail."""
+    point = _resume_point(scene, stage, out, fp)
     try:
         if point is None:
-            resume.start_fresh(out, fps[0])
+            resume.start_fresh(out, fp)
             result = run_deck(out, threads=threads, ranks=ranks, scene=scene.name, stage=stage,
                               **_progress(scene, stage, out, resume.SERIES))
             return result, None
-        resume.record_fingerprint(out, fps[0])
         return _run_resumed(scene, stage, inputs, out, point, threads, ranks)
     except StageError as err:
         resume.splice(out)  # keep what the resumed run computed before it failed

@@ -4,10 +4,7 @@ starts it afresh."""
 
 from __future__ import annotations
 
-import json
-
 from pamflow.config import load_scenes
-from pamflow.stages import resume
 from pamflow.stages.decks import DECK_BUILDERS
 from pamflow.stages.runner import uncapped
 from tests.conftest import make_config
@@ -43,13 +40,3 @@ def test_what_a_stage_computes_still_changes_its_fingerprint():
                               "protocols.compression.quasistatic.ke_per_ring": "1e-12 J"})
     for stage in ("equilibrate", "compression"):
         assert _deck(uncapped(base), stage) != _deck(uncapped(tighter), stage), stage
-
-
-def test_a_checkpoint_resumes_under_any_fingerprint_it_is_offered(tmp_path):
-    (tmp_path / "checkpoint.a.restart").write_text("")
-    (tmp_path / resume.SERIES).write_text("")
-    (tmp_path / resume.FINGERPRINT).write_text(json.dumps({"fingerprint": "whole deck"}))
-    assert resume.resume_point(tmp_path, "equilibrate", ("uncapped", "whole deck")) is not None
-    assert resume.resume_point(tmp_path, "equilibrate", ("uncapped", "other")) is None
-    resume.record_fingerprint(tmp_path, "uncapped")
-    assert resume.resume_point(tmp_path, "equilibrate", "uncapped") is not None
