@@ -13,17 +13,49 @@ SHARED_RUNS = {"ci_run": "ci_run", "ci_moduli": "ci_run", "ci_summary": "ci_run"
                "workflow_run": "workflow_run"}
 
 
+def xdist_groups(items: list[tuple[str, set[str]]]) -> dict[str, str]:
+    """Group name of each test id, from (test id, fixture names) pairs.
+
+    A test's module and every shared run it uses must sit on one worker, since module-scoped
+    fixtures (a LAMMPS run, a SLURM cluster) and session runs would otherwise be set up once
+    per worker. So groups are the connected components of modules and shared runs: a module
+    with one test on `ci_moduli` puts all its tests, and every other module on `ci_run`, in
+    one group. A component is named by its shared runs, or by its module if it has none."""
+    parent: dict[str, str] = {}
+
+    def find(x: str) -> str:
+        parent.setdefault(x, x)
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    def module(nodeid: str) -> str:
+        return "module:" + nodeid.split("::")[0]
+
+    for nodeid, fixtures in items:
+        find(module(nodeid))
+        for run in {SHARED_RUNS[f] for f in fixtures if f in SHARED_RUNS}:
+            parent[find("run:" + run)] = find(module(nodeid))
+    members: dict[str, set[str]] = {}
+    for node in list(parent):
+        members.setdefault(find(node), set()).add(node)
+
+    def name(root: str) -> str:
+        runs = sorted(n[4:] for n in members[root] if n.startswith("run:"))
+        return "+".join(runs) if runs else root[7:]
+
+    return {nodeid: name(find(module(nodeid))) for nodeid, _ in items}
+
+
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
-    """Group tests for pytest-xdist's loadgroup: by the shared run they read (SHARED_RUNS),
-    else by module, so a module-scoped fixture (often a LAMMPS run) runs on one worker only;
-    an explicit xdist_group mark wins. Without xdist the marks do nothing."""
+    """Mark each test with its xdist_group (xdist_groups) for pytest-xdist's loadgroup; an
+    explicit xdist_group mark wins. Without xdist the marks do nothing."""
+    groups = xdist_groups([(item.nodeid, set(getattr(item, "fixturenames", ())))
+                           for item in items])
     for item in items:
-        if item.get_closest_marker("xdist_group"):
-            continue
-        shared = sorted({SHARED_RUNS[f] for f in getattr(item, "fixturenames", ())
-                         if f in SHARED_RUNS})
-        group = "+".join(shared) if shared else item.nodeid.split("::")[0]
-        item.add_marker(pytest.mark.xdist_group(group))
+        if not item.get_closest_marker("xdist_group"):
+            item.add_marker(pytest.mark.xdist_group(groups[item.nodeid]))
 
 
 TINY_SCENE: dict[str, Any] = {

@@ -5,8 +5,9 @@ Everything it starts lives in a temporary folder: the munge key and socket, the 
 spool folders, logs, pid files. One file goes outside it: /etc/slurm/slurm.conf, because the
 job-step side of snakemake-executor-plugin-slurm (the nested `srun` in each job) drops every
 SLURM_* variable, SLURM_CONF included, so `srun` inside a job only finds the default path.
-The file is written only if none is there (a real cluster's file is never touched) and removed
-at the end. No accounting daemon: `sacct` has nothing to ask, so the executor runs with
+The file is written only if none is there (a real cluster's file is never touched) or if the
+one there was left by a killed run of this module (its daemons are gone), and removed at the
+end. No accounting daemon: `sacct` has nothing to ask, so the executor runs with
 `--slurm-status-command squeue`, and MinJobAge is an hour so that finished jobs stay visible
 to squeue until the executor has seen them.
 
@@ -48,6 +49,26 @@ def _mem_available_mb() -> int:
     raise ClusterError("no MemAvailable in /proc/meminfo")
 
 
+def conf_daemons_alive(conf: str) -> list[int]:
+    """Pids of the slurmctld/slurmd that a slurm.conf of this module names and that still run.
+
+    None running means the conf was left by a killed test run (its stop() never ran), so it
+    is stale and start() writes over it."""
+    alive = []
+    for line in conf.splitlines():
+        key, _, value = line.partition("=")
+        if key not in ("SlurmctldPidFile", "SlurmdPidFile"):
+            continue
+        try:
+            pid = int(Path(value.strip()).read_text().split()[0])
+            comm = Path(f"/proc/{pid}/comm").read_text().strip()
+        except (OSError, ValueError, IndexError):
+            continue
+        if comm.startswith("slurm"):
+            alive.append(pid)
+    return alive
+
+
 class LocalSlurm:
     def __init__(self, cpus: int | None = None):
         self.cpus = cpus or os.cpu_count() or 1
@@ -67,8 +88,9 @@ class LocalSlurm:
             return "not root: slurmd and munged of a throwaway cluster need root"
         if SYSTEM_CONF.exists() and MARK not in SYSTEM_CONF.read_text(errors="replace"):
             return f"{SYSTEM_CONF} exists (a real cluster's config): not replacing it"
-        if SYSTEM_CONF.exists():
-            return f"{SYSTEM_CONF} of another local test cluster is in place (one at a time)"
+        if SYSTEM_CONF.exists() and conf_daemons_alive(SYSTEM_CONF.read_text()):
+            return (f"{SYSTEM_CONF} of another local test cluster is in place, its daemons "
+                    "running (one at a time)")
         if not os.access(SYSTEM_CONF.parent if SYSTEM_CONF.parent.exists() else "/etc", os.W_OK):
             return f"cannot write {SYSTEM_CONF}"
         return None
