@@ -49,6 +49,14 @@ def _mem_available_mb() -> int:
     raise ClusterError("no MemAvailable in /proc/meminfo")
 
 
+def _read_pid(pidfile: Path) -> int | None:
+    """The pid a daemon's pid file holds, or None (no file, or not a pid)."""
+    try:
+        return int(pidfile.read_text().split()[0])
+    except (OSError, ValueError, IndexError):
+        return None
+
+
 def conf_daemons_alive(conf: str) -> list[int]:
     """Pids of the slurmctld/slurmd that a slurm.conf of this module names and that still run.
 
@@ -59,10 +67,10 @@ def conf_daemons_alive(conf: str) -> list[int]:
         key, _, value = line.partition("=")
         if key not in ("SlurmctldPidFile", "SlurmdPidFile"):
             continue
+        pid = _read_pid(Path(value.strip()))
         try:
-            pid = int(Path(value.strip()).read_text().split()[0])
-            comm = Path(f"/proc/{pid}/comm").read_text().strip()
-        except (OSError, ValueError, IndexError):
+            comm = Path(f"/proc/{pid}/comm").read_text().strip() if pid else ""
+        except OSError:
             continue
         if comm.startswith("slurm"):
             alive.append(pid)
@@ -216,9 +224,8 @@ PartitionName=main Nodes={self.host} Default=YES MaxTime=INFINITE State=UP
 
     @staticmethod
     def _kill(pidfile: Path, timeout: float = 20) -> None:
-        try:
-            pid = int(pidfile.read_text().split()[0])
-        except (OSError, ValueError, IndexError):
+        pid = _read_pid(pidfile)
+        if pid is None:
             return
         try:
             os.kill(pid, signal.SIGTERM)
