@@ -345,6 +345,24 @@ scenes:
              check_every: 25000, max_steps: 50000000, dump_every: 1000000,
              soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
 
+  # The paper T-shape (192 rings) with 400 points per ring instead of 952: a model choice (a
+  # coarser ring surface, 1.2 mm between points against 0.7 mm; sigma 1.12 mm), ~2.5x cheaper
+  # per step, so that the paper-size T actuates within one session. What the point count does
+  # on the demo t_shape: config/t_shape_points.yaml (README "Electrostatic actuation").
+  T_shape_rest10_p400:
+    <<: *T_shape
+    description: the paper T-shape at 400 points per ring (T_shape 952), settled to 10 % of a ring's weight
+    lattice:
+      topology: J4
+      boxes: [[[2, 0, 0], [3, 4, 2]], [[0, 4, 0], [6, 6, 2]]]
+      R: 6.2 mm
+      d: 3.7 mm
+      points: 400
+      mass: 2 g
+    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.1, contact_law: wca,
+             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
+             soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
+
   ladder:
     description: J4 ladder, 540 rings x 100 points (two 30-cell rails, 15 rungs), 0.1 uC per ring on 14 sites
     paper: ladder
