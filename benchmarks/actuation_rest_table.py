@@ -1,8 +1,9 @@
-"""Actuation times of scenes that differ only in their rest state, side by side (one row per
-scene, n = 1 each: the rest state is a model choice, so each row is another start, and the
-table says how far the actuation times move with it). Reads each scene's equilibrate run.json
-and its actuation_times.csv under a results root in the standard layout; the first scene is
-the reference of the ratio columns. Nothing is asserted.
+"""Actuation times of scenes that differ in one model choice, side by side: the rest state
+(settle residual force), the points per ring, the drag time TDAMP of the actuation. One row per
+scene, n = 1 each: each row is another system or start, and the table says how far the
+actuation times move with that choice. Reads each scene's equilibrate run.json and its
+actuation_times.csv under a results root in the standard layout; the first scene is the
+reference of the ratio columns. Nothing is asserted.
 
     python benchmarks/actuation_rest_table.py --config config/config.yaml \
         --config config/t_shape_rest.yaml t_shape t_shape_rest10 t_shape_rest30 \
@@ -29,6 +30,8 @@ def row(results: str, scene, reference: dict | None) -> dict:
     times = pd.read_csv(stage_dir(results, scene.name, "actuation") / "actuation_times.csv")
     times = times.set_index("metric")
     r = {"scene": scene.name, "settle_residual_force": scene.settle.residual_force,
+         "points_per_ring": scene.lattice.points,
+         "actuation_tdamp_us": 1e6 * scene.damping("actuation"),
          "settle_steps": settle["steps"], "settle_wall_s": settle["wall_time_s"],
          "settled_height_mm": 1e3 * settle["height_m"]}
     for m in METRICS:
@@ -62,7 +65,7 @@ def main() -> None:
     if args.out:
         args.out.write_text(f"# python benchmarks/actuation_rest_table.py --config "
                             f"{' --config '.join(configs)} {' '.join(args.scenes)}\n"
-                            f"# {date.today()}; n = 1 per rest state; wall times of 1 thread "
+                            f"# {date.today()}; n = 1 per scene; wall times of 1 thread "
                             "on the shared 2-core machine\n"
                             + table.to_csv(index=False))
 

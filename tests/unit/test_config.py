@@ -124,13 +124,17 @@ def test_figure3_roles_must_match_the_charge():
 
 
 def test_shipped_configs_are_valid():
+    """Every config the repository ships, the main ones and the overlays that README tables
+    were made with, names at least one scene and passes the schema and the checks."""
     from pathlib import Path
 
     from pamflow.config import load_config_file
 
-    for name in ("config.yaml", "ci.yaml", "paper.yaml"):
-        scenes = load_config_file(Path(__file__).parents[2] / "config" / name)
-        assert scenes, name
+    shipped = sorted((Path(__file__).parents[2] / "config").glob("*.yaml"))
+    assert {"config.yaml", "ci.yaml", "paper.yaml"} <= {p.name for p in shipped}
+    for path in shipped:
+        scenes = load_config_file(path)
+        assert scenes, path.name
 
 
 @pytest.mark.parametrize("topology, cells, n", [("J4", [1, 1, 1], 14), ("T6", [2, 2, 1], 24)])
