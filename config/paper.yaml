@@ -363,6 +363,24 @@ scenes:
              check_every: 25000, max_steps: 50000000, dump_every: 1000000,
              soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
 
+  # T_shape_rest10_p400 creeps at 9-11x its threshold from step 2.5e5 on (22 Dec), like the
+  # collapsed T6 pile; the Coulomb push (~5e3x a ring's weight between two rings 1 cm apart)
+  # dwarfs a residual of half a ring's weight, and on the demo t_shape a settle to 30 % moved the
+  # actuation times by <= 9 % (rest50: config/t_shape_rest.yaml). A model choice, stated.
+  T_shape_rest50_p400:
+    <<: *T_shape
+    description: the paper T-shape at 400 points per ring, settled to 50 % of a ring's weight
+    lattice:
+      topology: J4
+      boxes: [[[2, 0, 0], [3, 4, 2]], [[0, 4, 0], [6, 6, 2]]]
+      R: 6.2 mm
+      d: 3.7 mm
+      points: 400
+      mass: 2 g
+    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.5, contact_law: wca,
+             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
+             soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
+
   ladder:
     description: J4 ladder, 540 rings x 100 points (two 30-cell rails, 15 rungs), 0.1 uC per ring on 14 sites
     paper: ladder

@@ -7,6 +7,7 @@
 # lattice (the same settle, stopped earlier), and only the actuation times are compared.
 #   snakemake --cores 2 results/t_shape/actuation/summary.json \
 #       results/t_shape_rest10/actuation/summary.json results/t_shape_rest30/actuation/summary.json \
+#       results/t_shape_rest50/actuation/summary.json \
 #       --configfile config/config.yaml config/t_shape_rest.yaml
 x-t-shape: &t_shape
   paper: T_shape
@@ -34,3 +35,7 @@ scenes:
     <<: *t_shape
     description: the demo t_shape, settled to 30 % of a ring's weight (t_shape 1 %)
     settle: {timestep: 5 us, damping: 10 ms, residual_force: 0.3}
+  t_shape_rest50:
+    <<: *t_shape
+    description: the demo t_shape, settled to 50 % of a ring's weight (t_shape 1 %)
+    settle: {timestep: 5 us, damping: 10 ms, residual_force: 0.5}
