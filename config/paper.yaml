@@ -381,6 +381,25 @@ scenes:
              check_every: 25000, max_steps: 50000000, dump_every: 1000000,
              soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
 
+  # T_shape_rest50_p400 actuated at a drag time of 1 ms instead of 10 us: the paper gives no
+  # TDAMP for its actuation runs, and on the demo t_shape 1 ms gave the paper's 2 ms
+  # (config/t_shape_damping.yaml). The settle does not read the actuation's TDAMP, so it is
+  # T_shape_rest50_p400's settle, bit for bit (on the demo the three drag times' settles were).
+  T_shape_rest50_p400_tdamp1ms:
+    <<: *T_shape
+    description: the paper T-shape at 400 points per ring, settled to 50 %, actuated at TDAMP 1 ms
+    lattice:
+      topology: J4
+      boxes: [[[2, 0, 0], [3, 4, 2]], [[0, 4, 0], [6, 6, 2]]]
+      R: 6.2 mm
+      d: 3.7 mm
+      points: 400
+      mass: 2 g
+    dynamics: {timestep: 1 us, damping: 1 ms}
+    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.5, contact_law: wca,
+             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
+             soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
+
   ladder:
     description: J4 ladder, 540 rings x 100 points (two 30-cell rails, 15 rungs), 0.1 uC per ring on 14 sites
     paper: ladder
