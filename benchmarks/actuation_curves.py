@@ -70,8 +70,9 @@ def main() -> None:
         ax.set_xscale("log")
         ax.set_xlabel("time since the charges came on (ms)")
         ax.set_ylabel("relative change (-)")
-        ax.legend(fontsize=7, loc="lower right")
-    fig.suptitle(f"{args.title} (dashed: 90 % of each curve's final change; n = 1 each)")
+        ax.legend(fontsize=7, loc="upper left")
+    fig.suptitle(f"{args.title}\n(dashed: 90 % of each curve's final change; n = 1 each)",
+                 fontsize=10)
     fig.tight_layout()
     fig.savefig(args.out, dpi=130)
     print(f"wrote {args.out}")
