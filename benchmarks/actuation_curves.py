@@ -14,6 +14,7 @@ n = 1 per curve.
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 
 import matplotlib
@@ -61,7 +62,7 @@ def main() -> None:
         paper_t[scene.paper] = paper_actuation_time(scene)
     for ax in axes:
         for paper, t in paper_t.items():
-            if t != t:  # NaN: no paper value
+            if math.isnan(t):  # the paper gives no time for this scene
                 continue
             ms = 1e3 * t
             ax.axvline(ms, color="0.5", lw=2, alpha=0.5)
