@@ -346,13 +346,14 @@ scenes:
              soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
 
   # The paper T-shape (192 rings) with 400 points per ring instead of 952: a model choice (a
-  # coarser ring surface, 1.2 mm between points against 0.7 mm; sigma 1.12 mm), ~2.5x cheaper
-  # per step, so that the paper-size T actuates within one session. What the point count does
+  # coarser ring surface, 1.2 mm between points against 0.7 mm; sigma 1.12 mm), ~2x cheaper
+  # per settle step (8-12 against 20-24 ms on one shared core, 22 Dec), so that the paper-size
+  # T actuates within one session. What the point count does
   # on the demo t_shape: config/t_shape_points.yaml (README "Electrostatic actuation").
   T_shape_rest10_p400:
     <<: *T_shape
     description: the paper T-shape at 400 points per ring (T_shape 952), settled to 10 % of a ring's weight
-    lattice:
+    lattice: &T_shape_p400_lattice
       topology: J4
       boxes: [[[2, 0, 0], [3, 4, 2]], [[0, 4, 0], [6, 6, 2]]]
       R: 6.2 mm
@@ -365,21 +366,16 @@ scenes:
 
   # T_shape_rest10_p400 creeps at 9-11x its threshold from step 2.5e5 on (22 Dec), like the
   # collapsed T6 pile; the Coulomb push (~5e3x a ring's weight between two rings 1 cm apart)
-  # dwarfs a residual of half a ring's weight, and on the demo t_shape a settle to 30 % moved the
-  # actuation times by <= 9 % (rest50: config/t_shape_rest.yaml). A model choice, stated.
+  # dwarfs a residual of half a ring's weight, and on the demo t_shape a settle to 50 % moved the
+  # actuation times by <= 12 % (t_shape_rest50, config/t_shape_rest.yaml). A model choice, stated.
   T_shape_rest50_p400:
     <<: *T_shape
     description: the paper T-shape at 400 points per ring, settled to 50 % of a ring's weight
-    lattice:
-      topology: J4
-      boxes: [[[2, 0, 0], [3, 4, 2]], [[0, 4, 0], [6, 6, 2]]]
-      R: 6.2 mm
-      d: 3.7 mm
-      points: 400
-      mass: 2 g
-    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.5, contact_law: wca,
-             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
-             soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
+    lattice: *T_shape_p400_lattice
+    settle: &T_shape_rest50_settle
+      {timestep: 2 us, damping: 100 us, residual_force: 0.5, contact_law: wca,
+       check_every: 25000, max_steps: 50000000, dump_every: 1000000,
+       soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
 
   # T_shape_rest50_p400 actuated at a drag time of 1 ms instead of 10 us: the paper gives no
   # TDAMP for its actuation runs, and on the demo t_shape 1 ms gave the paper's 2 ms
@@ -388,17 +384,9 @@ scenes:
   T_shape_rest50_p400_tdamp1ms:
     <<: *T_shape
     description: the paper T-shape at 400 points per ring, settled to 50 %, actuated at TDAMP 1 ms
-    lattice:
-      topology: J4
-      boxes: [[[2, 0, 0], [3, 4, 2]], [[0, 4, 0], [6, 6, 2]]]
-      R: 6.2 mm
-      d: 3.7 mm
-      points: 400
-      mass: 2 g
+    lattice: *T_shape_p400_lattice
     dynamics: {timestep: 1 us, damping: 1 ms}
-    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.5, contact_law: wca,
-             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
-             soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
+    settle: *T_shape_rest50_settle
 
   ladder:
     description: J4 ladder, 540 rings x 100 points (two 30-cell rails, 15 rungs), 0.1 uC per ring on 14 sites
