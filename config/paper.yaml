@@ -379,12 +379,24 @@ scenes:
 
   # T_shape_rest50_p400 actuated at a drag time of 1 ms instead of 10 us: the paper gives no
   # TDAMP for its actuation runs, and on the demo t_shape 1 ms gave the paper's 2 ms
-  # (config/t_shape_damping.yaml). The settle does not read the actuation's TDAMP, so it is
-  # T_shape_rest50_p400's settle, bit for bit (on the demo the three drag times' settles were).
+  # (config/t_shape_damping.yaml). The settle does not read the actuation's TDAMP, so this
+  # scene starts from T_shape_rest50_p400's settle (one run, shared).
   T_shape_rest50_p400_tdamp1ms:
     <<: *T_shape
     description: the paper T-shape at 400 points per ring, settled to 50 %, actuated at TDAMP 1 ms
     lattice: *T_shape_p400_lattice
+    dynamics: {timestep: 1 us, damping: 1 ms}
+    settle: *T_shape_rest50_settle
+
+  # The paper T-shape at its own 952 points per ring, settled to 50 % as the 400-point pair
+  # above, actuated at TDAMP 10 us and 1 ms from one shared settle.
+  T_shape_rest50:
+    <<: *T_shape
+    description: the paper T-shape (192 x 952), settled to 50 % of a ring's weight
+    settle: *T_shape_rest50_settle
+  T_shape_rest50_tdamp1ms:
+    <<: *T_shape
+    description: the paper T-shape (192 x 952), settled to 50 %, actuated at TDAMP 1 ms
     dynamics: {timestep: 1 us, damping: 1 ms}
     settle: *T_shape_rest50_settle
 

@@ -7,6 +7,7 @@ so what a scene does not list is never simulated.
 
 from __future__ import annotations
 
+import math
 import typing
 from dataclasses import MISSING, dataclass, field, fields, is_dataclass, replace
 from typing import Any
@@ -237,21 +238,31 @@ class Scene:
         tdamp = getattr(spec, "damping", None) if spec is not None else None
         return tdamp if tdamp is not None else self.dynamics.damping
 
+    def _preparation_dynamics(self) -> Dynamics:
+        """dynamics as a settle or charge relax reads it: seed and skin, not the loading's
+        TDAMP, nor its timestep where the settle sets its own."""
+        dt = math.nan if self.settle.timestep is not None else self.dynamics.timestep
+        return replace(self.dynamics, damping=math.nan, timestep=dt)
+
     def stage_view(self, stage: str) -> Scene:
         """The scene as `stage` reads it, and nothing more: the one value that both feeds the
         stage's Snakemake params (its rerun trigger) and builds its deck.
 
-        Parts the stage does not read are None, and charge values a settle does not use are
-        NaN (the deck writer refuses a NaN): a builder that reads one fails at once instead of
-        leaving a dependency out of the params. A settle reads no charge (every settle
-        reserves the atom type of charge sites, charged or not), so an uncharged scene and
-        its charged twins, `points` or `sites`, settle alike (`shared_settles`)."""
+        Parts the stage does not read are None, and the loading dynamics a preparation stage
+        does not use (its TDAMP and timestep are the settle's) are NaN (the deck writer
+        refuses a NaN): a builder that reads one fails at once instead of leaving a
+        dependency out of the params. A settle reads no charge (every settle reserves the
+        atom type of charge sites, charged or not), so an uncharged scene and its charged
+        twins, `points` or `sites`, settle alike (`shared_settles`), and so do scenes that
+        differ only in their protocols' drag or timestep."""
         if stage == "lattice":  # the builder reads the contact's sigma and wall_sigma only
             contact = replace(self.contact, law=None, epsilon=None, wall_epsilon=None)
             return replace(self, contact=contact, gravity=None, charge=None, dynamics=None,
                            settle=None, charging=None, protocols={}, health=None, paper=None,
                            description="")
         view = replace(self.for_stage(stage), description="")
+        if stage in PREPARATION_STAGES:
+            view = replace(view, dynamics=self._preparation_dynamics())
         if stage == "equilibrate":  # nor which paper figure the scene is for (analysis reads it)
             return replace(view, charge=None, charging=None, protocols={}, paper=None)
         if stage == "charge":

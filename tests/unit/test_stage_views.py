@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from pamflow.config import load_scenes
-from pamflow.scene import scene_from_params, scene_params
+from pamflow.scene import scene_from_params, scene_params, stage_key
 from pamflow.stages.decks import DECK_BUILDERS, StageInputs
 from tests.conftest import make_config
 
@@ -96,6 +96,26 @@ def test_a_protocol_edit_leaves_the_settle_params_alone():
     assert scene_params(a.stage_view("equilibrate")) == scene_params(b.stage_view("equilibrate"))
     assert scene_params(a.stage_view("compression")) != scene_params(b.stage_view("compression"))
     assert scene_params(a.stage_view("shear")) == scene_params(b.stage_view("shear"))
+
+
+def test_the_loading_drag_and_timestep_are_no_settle_inputs():
+    """A settle runs at settle.damping (and settle.timestep when set), so scenes that differ
+    only in their protocols' TDAMP or timestep share one settle and one charge relax."""
+    charge = {"effects.charge": {"amount": "1 nC", "model": "sites"}}
+    a = tiny(**charge)
+    drag = tiny(**charge, **{"dynamics.damping": "1 ms"})
+    dt = tiny(**charge, **{"dynamics.timestep": "2 us"})
+    for stage in ("equilibrate", "charge"):
+        assert stage_key(a, stage) == stage_key(drag, stage) == stage_key(dt, stage), stage
+    assert scene_params(a.stage_view("compression")) != \
+        scene_params(drag.stage_view("compression"))
+    assert scene_params(a.stage_view("compression")) != scene_params(dt.stage_view("compression"))
+    # without a settle timestep of its own, the settle runs at dynamics.timestep
+    own = {**charge, "settle.timestep": None}
+    assert stage_key(tiny(**own), "equilibrate") != \
+        stage_key(tiny(**own, **{"dynamics.timestep": "2 us"}), "equilibrate")
+    assert stage_key(tiny(**own), "equilibrate") == \
+        stage_key(tiny(**own, **{"dynamics.damping": "1 ms"}), "equilibrate")
 
 
 def test_a_deck_reading_a_part_the_view_leaves_out_fails():
