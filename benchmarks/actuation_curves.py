@@ -33,15 +33,13 @@ METRICS = {"rg_m": "radius of gyration", "com_z_m": "centre-of-mass height"}
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", action="append", help="config file; repeat to add more "
-                    "(later ones add scenes, as snakemake --configfile does)")
+                    "(later ones merge onto earlier ones, as snakemake --configfile merges them)")
     ap.add_argument("--results", default="results")
     ap.add_argument("--title", default="Actuation of the T-shape")
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("scenes", nargs="+")
     args = ap.parse_args()
-    scenes: dict = {}
-    for path in args.config or ["config/config.yaml"]:
-        scenes.update(load_config_file(Path(path)))
+    scenes = load_config_file(*(args.config or ["config/config.yaml"]))
     fig, axes = plt.subplots(1, len(METRICS), figsize=(5.2 * len(METRICS), 4.2), sharex=True)
     paper_t = {}
     for i, name in enumerate(args.scenes):

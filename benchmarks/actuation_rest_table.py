@@ -48,15 +48,13 @@ def row(results: str, scene, reference: dict | None) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", action="append", help="config file; repeat to add more "
-                    "(later ones add scenes, as snakemake --configfile does)")
+                    "(later ones merge onto earlier ones, as snakemake --configfile merges them)")
     ap.add_argument("--results", default="results")
     ap.add_argument("--out", type=Path)
     ap.add_argument("scenes", nargs="+")
     args = ap.parse_args()
-    scenes: dict = {}
     configs = args.config or ["config/config.yaml"]
-    for path in configs:
-        scenes.update(load_config_file(Path(path)))
+    scenes = load_config_file(*configs)
     rows: list[dict] = []
     for name in args.scenes:
         rows.append(row(args.results, scenes[name], rows[0] if rows else None))

@@ -9,33 +9,16 @@
 #       results/t_shape_rest10/actuation/summary.json results/t_shape_rest30/actuation/summary.json \
 #       results/t_shape_rest50/actuation/summary.json \
 #       --configfile config/config.yaml config/t_shape_rest.yaml
-x-t-shape: &t_shape
-  paper: T_shape
-  lattice:
-    topology: J4
-    boxes: [[[1, 0, 0], [2, 2, 1]], [[0, 2, 0], [3, 3, 1]]]
-    R: 6.2 mm
-    d: 3.7 mm
-    points: 400
-    mass: 2 g
-  effects:
-    contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm, wall_epsilon: 0.1 J, wall_sigma: 0.89 mm}
-    gravity: {g: 9.81 m/s^2}
-    charge: {model: sites, amount: 1 uC, per: ring, cutoff: 20 cm}
-  dynamics: {timestep: 1 us, damping: 10 us}
-  protocols:
-    actuation: {duration: 60 ms, output_every: 100, dump_every: 1200}
-
 scenes:
   t_shape_rest10:
-    <<: *t_shape
+    base: t_shape  # config/config.yaml's demo T-shape, with the keys below changed
     description: the demo t_shape, settled to 10 % of a ring's weight (t_shape 1 %)
-    settle: {timestep: 5 us, damping: 10 ms, residual_force: 0.1}
+    settle: {residual_force: 0.1}
   t_shape_rest30:
-    <<: *t_shape
+    base: t_shape
     description: the demo t_shape, settled to 30 % of a ring's weight (t_shape 1 %)
-    settle: {timestep: 5 us, damping: 10 ms, residual_force: 0.3}
+    settle: {residual_force: 0.3}
   t_shape_rest50:
-    <<: *t_shape
+    base: t_shape
     description: the demo t_shape, settled to 50 % of a ring's weight (t_shape 1 %)
-    settle: {timestep: 5 us, damping: 10 ms, residual_force: 0.5}
+    settle: {residual_force: 0.5}

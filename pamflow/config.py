@@ -135,8 +135,11 @@ def _default_setting_validator(root: Mapping[str, Any]) -> type:
 
 
 def validate(config: Mapping[str, Any]) -> dict[str, Any]:
-    """Return a validated deep copy of `config` with defaults filled in."""
-    data = copy.deepcopy(dict(config))
+    """Return a validated deep copy of `config` with its scenes' bases resolved
+    (`pamflow.settings.expand_bases`) and defaults filled in."""
+    from pamflow.settings import expand_bases
+
+    data = copy.deepcopy(expand_bases(config))
     errors = sorted(_validator().iter_errors(data), key=lambda e: list(e.absolute_path))
     if errors:
         err = min(errors, key=lambda e: len(e.absolute_path))
@@ -559,8 +562,9 @@ def _check_timesteps(scene: Scene, p: str) -> None:
 def load_scenes(config: Mapping[str, Any]) -> dict[str, Scene]:
     """Validate the whole config and return its scenes by name (fails on the first error).
 
-    Presets are applied first (`pamflow.settings.expand_presets`), so their values pass the
-    same checks as hand-written ones."""
+    Bases are resolved first (`validate`), then presets applied
+    (`pamflow.settings.expand_presets`), so their values pass the same checks as
+    hand-written ones."""
     from pamflow.settings import expand_presets
 
     data = validate(expand_presets(validate(config)))
@@ -600,8 +604,20 @@ def ensembles(scenes: Mapping[str, Scene]) -> dict[str, list[Scene]]:
     return out
 
 
-def load_config_file(path: str | Path) -> dict[str, Scene]:
-    return load_scenes(load_yaml(path))
+def load_config_files(*paths: str | Path) -> dict[str, Any]:
+    """The raw config of one or more files, each merged onto the ones before it as
+    `snakemake --configfile a b` merges them (a scene's `base` may be in an earlier file)."""
+    from pamflow.settings import merge
+
+    data: dict[str, Any] = {}
+    for path in paths:
+        data = merge(data, load_yaml(path))
+    return data
+
+
+def load_config_file(*paths: str | Path) -> dict[str, Scene]:
+    """The scenes of one or more config files, merged as `load_config_files` merges them."""
+    return load_scenes(load_config_files(*paths))
 
 
 def check_figures(data: Mapping[str, Any], ensembles: Mapping[str, list[Scene]]

@@ -70,3 +70,62 @@ def expand_presets(config: Mapping[str, Any]) -> dict[str, Any]:
                                       f"presets.{preset}.set")
     out["scenes"] = scenes
     return out
+
+
+def merge(base: Mapping[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
+    """A deep copy of `base` with `over` merged in: mappings merge key by key, anything else
+    (a value, a list) is replaced. It is how `snakemake --configfile a b` merges b onto a."""
+    out = copy.deepcopy(dict(base))
+    for key, value in over.items():
+        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
+            out[key] = merge(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def _leaf_keys(raw: Mapping[str, Any], prefix: str = "") -> list[str]:
+    return [k for key, value in raw.items()
+            for k in ([f"{prefix}{key}"] if not isinstance(value, Mapping) or not value
+                      else _leaf_keys(value, f"{prefix}{key}."))]
+
+
+def expand_bases(config: Mapping[str, Any]) -> dict[str, Any]:
+    """The config with every scene's `base: <scene>` replaced by that scene's mapping with
+    the scene's own keys merged in (`merge`; a key of ALTERNATIVES replaces its
+    alternative), so a variant states only what it changes. A base may have a base itself;
+    the `base` key is dropped."""
+    raw_scenes = dict(config.get("scenes") or {})
+    done: dict[str, Any] = {}
+
+    def resolve(name: str, chain: tuple[str, ...]) -> Any:
+        if name in done:
+            return done[name]
+        raw = raw_scenes[name]
+        if not isinstance(raw, Mapping) or "base" not in raw:
+            done[name] = raw
+            return raw
+        base, key = raw["base"], f"scenes.{name}.base"
+        if not isinstance(base, str):
+            raise ConfigError(key, f"must name a scene, got {base!r}")
+        if base not in raw_scenes:
+            raise ConfigError(key, f"names no scene '{base}' (scenes: "
+                              f"{', '.join(sorted(raw_scenes))}); a base in another config "
+                              "file is found when both files are given (--configfile a b)")
+        if base in chain:
+            raise ConfigError(key, "the bases form a cycle: "
+                              f"{' -> '.join((*chain, name, base)[chain.index(base):])}")
+        own = {k: v for k, v in raw.items() if k != "base"}
+        out = merge(resolve(base, (*chain, name)), own)
+        leaves = _leaf_keys(own)
+        for leaf in leaves:
+            sibling, section = ALTERNATIVES.get(leaf), leaf.rpartition(".")[0]
+            if sibling is not None and f"{section}.{sibling}" not in leaves:
+                node = out
+                for part in section.split("."):
+                    node = node[part]
+                node.pop(sibling, None)
+        done[name] = out
+        return out
+
+    return {**config, "scenes": {name: resolve(name, ()) for name in raw_scenes}}

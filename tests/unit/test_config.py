@@ -128,13 +128,18 @@ def test_shipped_configs_are_valid():
     were made with, names at least one scene and passes the schema and the checks."""
     from pathlib import Path
 
-    from pamflow.config import load_config_file
+    from pamflow.config import load_config_file, load_yaml
 
-    shipped = sorted((Path(__file__).parents[2] / "config").glob("*.yaml"))
+    folder = Path(__file__).parents[2] / "config"
+    shipped = sorted(folder.glob("*.yaml"))
     assert {"config.yaml", "ci.yaml", "paper.yaml"} <= {p.name for p in shipped}
     for path in shipped:
-        scenes = load_config_file(path)
-        assert scenes, path.name
+        own = load_yaml(path)["scenes"]
+        bases = {raw["base"] for raw in own.values() if "base" in raw} - set(own)
+        # an overlay whose variants start from the demo's scenes goes after config.yaml
+        files = [folder / "config.yaml", path] if bases else [path]
+        scenes = load_config_file(*files)
+        assert set(own) <= {s.ensemble_name for s in scenes.values()}, path.name
 
 
 @pytest.mark.parametrize("topology, cells, n", [("J4", [1, 1, 1], 14), ("T6", [2, 2, 1], 24)])

@@ -184,6 +184,33 @@ def test_switching_the_charge_model_reruns_the_actuation_not_the_settle(workflow
     assert not rules & {"lattice", "equilibrate", "compression", "shear"}, rules
 
 
+def test_editing_the_loading_drag_reruns_the_actuation_not_the_settle(workflow_run):
+    """The settle runs at settle.damping: dynamics.damping is no input of it."""
+    edited = workflow_run / "drag.yaml"
+    act = TINY.index("  tiny_act:")
+    edited.write_text(TINY[:act] + TINY[act:].replace("damping: 100 us", "damping: 1 ms", 1))
+    proc = snakemake(workflow_run, "--configfile", str(edited), "-n")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    rules = planned_rules(proc)
+    assert {"actuation", "analyse_actuation"} <= rules, rules
+    assert not rules & {"lattice", "equilibrate", "compression", "shear"}, rules
+
+
+def test_a_variant_from_a_base_in_another_file_shares_its_settle(workflow_run):
+    """`base:` names a scene of an earlier --configfile; the variant differs in its drag
+    only, so it builds its own lattice files and starts from the base's finished settle."""
+    overlay = workflow_run / "variant.yaml"
+    overlay.write_text("scenes:\n  tiny_act_slow:\n    base: tiny_act\n"
+                       "    dynamics: {damping: 1 ms}\n")
+    target = "results/tiny_act_slow/actuation/summary.json"
+    proc = snakemake(workflow_run, target, "--configfile", str(workflow_run / "tiny.yaml"),
+                     str(overlay), "-n")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    rules = planned_rules(proc)
+    assert {"lattice", "actuation", "analyse_actuation"} <= rules, rules
+    assert "equilibrate" not in rules, rules
+
+
 def test_respelling_a_unit_reruns_nothing(workflow_run):
     respelled = workflow_run / "respelled.yaml"
     respelled.write_text(TINY.replace("rate: 20 cm/s, output_every: 50}\n      shear",

@@ -18,12 +18,15 @@ from pamflow.layout import (
     stage_input_files,
 )
 from pamflow.scene import scene_params, shared_stages, stage_runs
+from pamflow.settings import expand_bases
 from pamflow.stages.decks import DECK_FORMAT
 from pamflow.study import all_scenes, plan_study, study_scenes
 from pamflow.sweep import all_sweep_scenes
 
-# Structure, types and defaults (the same schema pamflow.config uses), then units and
-# physics, both before any job is scheduled: a bad value stops here with its key path.
+# A scene's `base` first (a variant states only what it changes), then structure, types and
+# defaults (the same schema pamflow.config uses), then units and physics, all before any job
+# is scheduled: a bad value stops here with its key path.
+config.update(expand_bases(config))
 validate(config, schema="../schemas/config.schema.yaml")
 SCENES = load_scenes(config)
 # The accuracy-cost study's runs (config 'study'): scenes of their own, run by the same

@@ -379,6 +379,12 @@ $defs:
     required: [lattice]
     properties:
       description: {type: string}
+      base:
+        type: string
+        description: >
+          name of another scene (in this file or an earlier --configfile) this one starts
+          from: its keys, with this scene's own merged in, mapping by mapping; resolved before
+          validation (config/README.md, "Variants of a scene")
       preset:
         type: string
         description: >
