@@ -53,13 +53,13 @@ def _build_lattice(args: argparse.Namespace) -> int:
 def _check_config(args: argparse.Namespace) -> int:
     """The scenes, then the sweeps' runs (convergence, charge_map): a bad sweep value
     (e.g. a d/R beyond the net's limit) fails here, as it would before any job."""
-    from pamflow.config import load_config_file, load_yaml
+    from pamflow.config import load_config_file, load_config_files
     from pamflow.sweep import all_sweep_scenes
 
-    scenes = load_config_file(args.config)
+    scenes = load_config_file(*args.config)
     for name, scene in scenes.items():
         print(f"{name}: {scene.lattice.topology}, stages {' -> '.join(scene.stages)}")
-    sweeps = all_sweep_scenes(load_yaml(args.config))
+    sweeps = all_sweep_scenes(load_config_files(*args.config))
     for prefix, section in (("conv_", "convergence"), ("cmap_", "charge_map")):
         runs = [n for n in sweeps if n.startswith(prefix)]
         if runs:
@@ -110,12 +110,14 @@ def parser() -> argparse.ArgumentParser:
     b.add_argument("--out", required=True, help="output folder")
     b.set_defaults(func=_build_lattice)
     c = sub.add_parser("check-config", help="validate a config and list its scenes' stages")
-    c.add_argument("config")
+    c.add_argument("config", nargs="+", help="config file(s), merged in order as "
+                   "snakemake --configfile merges them")
     c.set_defaults(func=_check_config)
     s = sub.add_parser("status", help="scene x stage: done, running, failed, out of date, "
                        "not started (Snakemake's --summary decides what would rerun)")
-    s.add_argument("--configfile", help="the run's config (default: config/config.yaml in "
-                   "the directory, like the workflow)")
+    s.add_argument("--configfile", nargs="+", help="the run's config file(s), in the order "
+                   "given to snakemake (default: config/config.yaml in the directory, like the "
+                   "workflow)")
     s.add_argument("--directory", "-d", default=".", help="the run's working directory "
                    "(results/, logs/, .snakemake/; default: here)")
     s.add_argument("--snakefile", help="the workflow (default: pamflow's workflow/Snakefile)")

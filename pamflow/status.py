@@ -23,7 +23,7 @@ import re
 import subprocess
 import sys
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
@@ -93,15 +93,16 @@ def target_scenes(config: Mapping[str, Any], target: str | None = None) -> dict[
     return runs
 
 
-def snakemake_summary(directory: Path, configfile: Path | None,
+def snakemake_summary(directory: Path, configfile: Path | Sequence[Path] | None,
                       snakefile: Path = WORKFLOW, target: str | None = None
                       ) -> dict[str, Summary]:
-    """`snakemake --summary` of `target` (default: the default target): output path ->
-    Snakemake's status."""
+    """`snakemake --summary` of `target` (default: the default target) with the config
+    file(s) in order: output path -> Snakemake's status."""
     cmd = [sys.executable, "-m", "snakemake", "-s", str(snakefile), "--directory",
            str(directory), "--summary", "--nolock", "--cores", "1", *([target] if target else [])]
-    if configfile is not None:
-        cmd += ["--configfile", str(configfile)]
+    files = [configfile] if isinstance(configfile, (str, Path)) else list(configfile or [])
+    if files:
+        cmd += ["--configfile", *map(str, files)]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         raise PamflowError("snakemake --summary failed (nothing is known about the run):\n"
@@ -276,19 +277,22 @@ def format_table(rows: list[StageStatus]) -> str:
     return "\n".join(line.rstrip() for line in out)
 
 
-def status(directory: Path, configfile: Path | None = None, snakefile: Path = WORKFLOW,
-           stale_after: float | None = None, target: str | None = None) -> list[StageStatus]:
-    """The status rows of the run in `directory` with `configfile` (default: the workflow's
-    own default, config/config.yaml in `directory`), for the default target or a sweep's."""
-    from pamflow.config import load_yaml
+def status(directory: Path, configfile: Path | Sequence[Path] | None = None,
+           snakefile: Path = WORKFLOW, stale_after: float | None = None,
+           target: str | None = None) -> list[StageStatus]:
+    """The status rows of the run in `directory` with `configfile` (one file or several,
+    merged in order as `snakemake --configfile a b` merges them; default: the workflow's own
+    default, config/config.yaml in `directory`), for the default target or a sweep's."""
+    from pamflow.config import load_config_files
 
     directory = Path(directory).resolve()
-    path = Path(configfile) if configfile is not None else directory / "config" / "config.yaml"
-    if not path.is_absolute():
-        path = Path.cwd() / path
-    if not path.exists():
-        raise PamflowError(f"no config file {path} (give --configfile)")
-    data = load_yaml(path)
+    given = [configfile] if isinstance(configfile, (str, Path)) else list(configfile or [])
+    paths = [Path(p) if Path(p).is_absolute() else Path.cwd() / p for p in given] or \
+        [directory / "config" / "config.yaml"]
+    for path in paths:
+        if not path.exists():
+            raise PamflowError(f"no config file {path} (give --configfile)")
+    data = load_config_files(*paths)
     scenes = target_scenes(data, target)
-    summary = snakemake_summary(directory, path, snakefile, target)
+    summary = snakemake_summary(directory, paths, snakefile, target)
     return run_status(scenes, directory, data.get("results", "results"), summary, stale_after)

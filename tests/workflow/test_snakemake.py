@@ -209,6 +209,13 @@ def test_a_variant_from_a_base_in_another_file_shares_its_settle(workflow_run):
     rules = planned_rules(proc)
     assert {"lattice", "actuation", "analyse_actuation"} <= rules, rules
     assert "equilibrate" not in rules, rules
+    from pamflow.status import status
+
+    rows = {(r.scene, r.stage): r for r in status(
+        workflow_run, [workflow_run / "tiny.yaml", overlay])}
+    settle = rows[("tiny_act_slow", "equilibrate")]
+    assert (settle.state, settle.donor) == ("done", "tiny_act"), settle
+    assert rows[("tiny_act_slow", "actuation")].state == "not started"
 
 
 def test_respelling_a_unit_reruns_nothing(workflow_run):
