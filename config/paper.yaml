@@ -58,7 +58,7 @@ scenes:
       compression: {strain: 0.1, rate: 2 cm/s, timestep: 1 us, output_every: 200, dump_every: 5000}
       shear: {strain: 0.3, rate: 1 cm/s, output_every: 1000, dump_every: 20000}
 
-  fig3_J4: &fig3_J4
+  fig3_J4:
     description: Fig. 3 J4, 162 rings x 100 points, uncharged
     paper: figure3
     replicas: 3  # independent realisations (README "Replicas and uncertainty"): mean and 95 % CI
@@ -76,32 +76,21 @@ scenes:
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
-  fig3_J4_charged: &fig3_J4_charged
+  # Variants below start from a scene (`base`) and state only what they change
+  # (config/README.md, "Variants of a scene").
+  fig3_J4_charged:
+    base: fig3_J4
     description: Fig. 3 J4, 162 rings x 100 points, 1 nC per point (100 nC per ring on 14 sites)
-    paper: figure3
-    replicas: 3  # independent realisations (README "Replicas and uncertainty"): mean and 95 % CI
-    lattice: {topology: J4, cells: [3, 3, 3], R: 2.68 mm, d: 0.80 mm, points: 100, mass: 10 g}
     effects:
-      contact: {law: eq1, epsilon: 0.01 J, sigma: 1.12 mm}
-      gravity: {g: 9.81 m/s^2}
       # 14 sites, auto's count: the charges come on in the *settled* state, where linked rings
       # touch, and there 12 sites are 0.75 % off every point charged in torque, 14 are 0.25 %
       # (force 0.012 %; settled replicas 2 and 3; README "Charge models", settled states)
       charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm, n_sites: 14}
-    dynamics: {timestep: 1 us, damping: 10 us}
-    # soft_floor: the first part of the settle on a 0.1 J floor at 15 us: on the J4 cell 2.9x
-    # fewer steps to the 0.2 % rest state (README "Rest state"); on this cube 2.3x fewer steps,
-    # but a compression 27 % softer than after the straight settle (README, Fig. 3 J4 and T6)
-    settle: {timestep: 5 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
-             check_every: 10000, max_steps: 20000000, dump_every: 1000000,
-             soft_floor: {wall_epsilon: 0.1 J, timestep: 15 us}}
     # the charged relax (a push of ~48 ring weights per neighbour: G in README "d/R x charge
     # map") may rearrange the sample; allow it 10 s simulated (2e6 steps of 5 us)
     charging: {max_steps: 2000000}
-    protocols:
-      compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
-  fig3_T6: &fig3_T6
+  fig3_T6:
     description: Fig. 3 T6, 195 rings x 95 points (paper 198), uncharged
     paper: figure3
     replicas: 3  # independent realisations (README "Replicas and uncertainty"): mean and 95 % CI
@@ -126,29 +115,13 @@ scenes:
       compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
   fig3_T6_charged:
+    base: fig3_T6
     description: Fig. 3 T6, 195 rings x 95 points, 1 nC per point (95 nC per ring on 24 sites)
-    paper: figure3
-    replicas: 3  # independent realisations (README "Replicas and uncertainty"): mean and 95 % CI
-    lattice:
-      topology: T6
-      trim: {lo: [0 mm, 0 mm, 0 mm], hi: [17.0 mm, 17.0 mm, 19.85 mm]}
-      R: 2.35 mm
-      d: 0.37 mm
-      points: 95
-      mass: 10 g
     effects:
-      contact: {law: eq1, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
-      gravity: {g: 9.81 m/s^2}
       # 24 sites, auto's count: in the collapsed, settled sample 18 sites are 1.1 % off every
       # point charged in torque, 24 are 0.37 % (force 0.03 %; README "Charge models", settled)
       charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm, n_sites: 24}
-    dynamics: {timestep: 1 us, damping: 10 us}
-    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.01, contact_law: wca,
-             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
-             soft_floor: {wall_epsilon: 0.03 J, timestep: 15 us}}
     charging: {max_steps: 5000000}  # up to 10 s simulated at the settle's 2 us
-    protocols:
-      compression: {strain: 0.1, rate: 1 cm/s, output_every: 200, dump_every: 10000}
 
   # What the paper-protocol stress is made of, on the same samples (they share the settles,
   # which use wca anyway). Eq. 1's force jumps by 12 eps/sigma = 107 N at r = sigma, so at a
@@ -160,61 +133,43 @@ scenes:
   #   _qs:  wca, 10 strain steps per leg, each relaxed at TDAMP 100 us to 1e-9 J per ring
   #         (the study's J4 setting): no drag, no rate, only geometry and contacts.
   fig3_J4_wca:
-    <<: *fig3_J4
+    base: fig3_J4
     description: Fig. 3 J4, 162 rings x 100 points, uncharged, wca contacts, paper protocol
-    effects:
-      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
-      gravity: {g: 9.81 m/s^2}
+    effects: {contact: {law: wca}}
 
   # The paper protocol (Eq. 1, 1 cm/s, TDAMP 10 us) at half and twice its 1 us timestep, on
   # the same samples (fig3_J4's settles, shared): the dt dependence of Eq. 1 on a paper scene
   # (the 48-ring study is config/eq1_timestep.yaml). output_every keeps the stress intervals at
   # 200 us of simulated time, each the mean over its steps, as in fig3_J4.
   fig3_J4_dt05:
-    <<: *fig3_J4
+    base: fig3_J4
     description: Fig. 3 J4, 162 rings x 100 points, uncharged, paper protocol at dt 0.5 us
     protocols:
-      compression: {strain: 0.1, rate: 1 cm/s, timestep: 0.5 us, output_every: 400,
-                    dump_every: 20000}
+      compression: {timestep: 0.5 us, output_every: 400, dump_every: 20000}
 
   fig3_J4_dt2:
-    <<: *fig3_J4
+    base: fig3_J4
     description: Fig. 3 J4, 162 rings x 100 points, uncharged, paper protocol at dt 2 us
     protocols:
-      compression: {strain: 0.1, rate: 1 cm/s, timestep: 2 us, output_every: 100,
-                    dump_every: 5000}
+      compression: {timestep: 2 us, output_every: 100, dump_every: 5000}
 
-  fig3_J4_qs: &fig3_J4_qs
-    <<: *fig3_J4
+  fig3_J4_qs:
+    base: fig3_J4_wca
     description: Fig. 3 J4, 162 rings x 100 points, uncharged, wca contacts, quasi-static
-    effects:
-      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
-      gravity: {g: 9.81 m/s^2}
     protocols:
       compression:
-        strain: 0.1
-        rate: 1 cm/s
-        output_every: 200
-        dump_every: 10000
         quasistatic: {increments: 10, ke_per_ring: 1e-9 J, check_every: 1000,
                       max_steps: 3000000, damping: 100 us}
 
   # the charged cube at rest: its settle and charge relax are fig3_J4_charged's (shared, the
   # same stage views), its compression wca and quasi-static like fig3_J4_qs; at 24 rings the
   # quasi-static stiffening is x43 [18, 242] (README "Convergence in sample size")
-  fig3_J4_charged_qs: &fig3_J4_charged_qs
-    <<: *fig3_J4_charged
+  fig3_J4_charged_qs:
+    base: fig3_J4_charged
     description: Fig. 3 J4, 162 rings x 100 points, 1 nC per point, wca contacts, quasi-static
-    effects:
-      contact: {law: wca, epsilon: 0.01 J, sigma: 1.12 mm}
-      gravity: {g: 9.81 m/s^2}
-      charge: {model: sites, amount: 1 nC, per: point, cutoff: 20 cm, n_sites: 14}
+    effects: {contact: {law: wca}}
     protocols:
       compression:
-        strain: 0.1
-        rate: 1 cm/s
-        output_every: 200
-        dump_every: 10000
         quasistatic: {increments: 10, ke_per_ring: 1e-9 J, check_every: 1000,
                       max_steps: 3000000, damping: 100 us}
 
@@ -223,48 +178,25 @@ scenes:
   # step is ~16x an uncharged one). Strain 0.02 in 2 increments moves the wall by the same 1 %
   # per increment, so the loading states are those of the whole cycle's first 2 %.
   fig3_J4_charged_qs_fit:
-    <<: *fig3_J4_charged_qs
+    base: fig3_J4_charged_qs
     description: Fig. 3 J4, 1 nC per point, wca, quasi-static to the modulus' fit range (2 %)
-    protocols:
-      compression:
-        strain: 0.02
-        rate: 1 cm/s
-        output_every: 200
-        dump_every: 10000
-        quasistatic: {increments: 2, ke_per_ring: 1e-9 J, check_every: 1000,
-                      max_steps: 3000000, damping: 100 us}
+    protocols: {compression: {strain: 0.02, quasistatic: {increments: 2}}}
 
   fig3_J4_qs_fit:  # its uncharged twin, the same two increments
-    <<: *fig3_J4_qs
+    base: fig3_J4_qs
     description: Fig. 3 J4, uncharged, wca, quasi-static to the modulus' fit range (2 %)
-    protocols:
-      compression:
-        strain: 0.02
-        rate: 1 cm/s
-        output_every: 200
-        dump_every: 10000
-        quasistatic: {increments: 2, ke_per_ring: 1e-9 J, check_every: 1000,
-                      max_steps: 3000000, damping: 100 us}
+    protocols: {compression: {strain: 0.02, quasistatic: {increments: 2}}}
 
   fig3_T6_wca:
-    <<: *fig3_T6
+    base: fig3_T6
     description: Fig. 3 T6, 195 rings x 95 points, uncharged, wca contacts, paper protocol
-    effects:
-      contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
-      gravity: {g: 9.81 m/s^2}
+    effects: {contact: {law: wca}}
 
   fig3_T6_qs:
-    <<: *fig3_T6
+    base: fig3_T6_wca
     description: Fig. 3 T6, 195 rings x 95 points, uncharged, wca contacts, quasi-static
-    effects:
-      contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
-      gravity: {g: 9.81 m/s^2}
     protocols:
       compression:
-        strain: 0.1
-        rate: 1 cm/s
-        output_every: 200
-        dump_every: 10000
         quasistatic: {increments: 10, ke_per_ring: 1e-9 J, check_every: 1000,
                       max_steps: 3000000, damping: 100 us}
 
@@ -274,34 +206,15 @@ scenes:
   # still sagging (2.3-3.9 N of its 19.1 N weight off the floor) while unloading (README).
   # residual_force 0.01 (KE 4.8e-13 J) is the settle's criterion: the relax's convergence.
   fig3_T6_qs_calm:
-    <<: *fig3_T6
+    base: fig3_T6_qs
     description: Fig. 3 T6, uncharged, wca, quasi-static, each increment relaxed to 1 % of a ring's weight
-    effects:
-      contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
-      gravity: {g: 9.81 m/s^2}
     protocols:
-      compression:
-        strain: 0.1
-        rate: 1 cm/s
-        output_every: 200
-        dump_every: 10000
-        quasistatic: {increments: 10, residual_force: 0.01, check_every: 1000,
-                      max_steps: 5000000, damping: 100 us}
+      compression: {quasistatic: {residual_force: 0.01, max_steps: 5000000}}
 
   fig3_T6_qs_calm_fit:  # its modulus' fit range only (2 %), as fig3_J4_qs_fit
-    <<: *fig3_T6
+    base: fig3_T6_qs_calm
     description: Fig. 3 T6, uncharged, wca, quasi-static to the fit range (2 %), relaxed to 1 % of a ring's weight
-    effects:
-      contact: {law: wca, epsilon: 0.01 J, sigma: 0.50 mm, wall_sigma: 0.50 mm}
-      gravity: {g: 9.81 m/s^2}
-    protocols:
-      compression:
-        strain: 0.02
-        rate: 1 cm/s
-        output_every: 200
-        dump_every: 10000
-        quasistatic: {increments: 2, residual_force: 0.01, check_every: 1000,
-                      max_steps: 5000000, damping: 100 us}
+    protocols: {compression: {strain: 0.02, quasistatic: {increments: 2}}}
 
   # Electrostatic actuation (the paper's supplementary videos). The paper does not say whether
   # its charge is per ring or per structure; these files use per ring, the reading that gives
@@ -310,7 +223,7 @@ scenes:
   # the whole T-shape (5 nC per ring) barely lifts a ring against gravity (config/README.md).
   # The shapes lie flat on the floor; the paper does not give them, the cell boxes below give
   # its ring counts. 14 charge sites per ring (n_sites auto) instead of every point charged.
-  T_shape: &T_shape
+  T_shape:
     description: J4 T-shape, 192 rings x 952 points, 1 uC per ring on 14 sites, free actuation
     paper: T_shape
     lattice:
@@ -339,11 +252,9 @@ scenes:
   # times (Rg, centre height, lambda3) by <= 4 % (config/t_shape_rest.yaml, n = 1 per rest
   # state, README "Electrostatic actuation"): a model choice (the rest state), stated as such.
   T_shape_rest10:
-    <<: *T_shape
+    base: T_shape
     description: the paper T-shape, settled to 10 % of a ring's weight (T_shape 1 %), for its actuation time
-    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.1, contact_law: wca,
-             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
-             soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
+    settle: {residual_force: 0.1}
 
   # The paper T-shape (192 rings) with 400 points per ring instead of 952: a model choice (a
   # coarser ring surface, 1.2 mm between points against 0.7 mm; sigma 1.12 mm), ~2x cheaper
@@ -351,54 +262,38 @@ scenes:
   # T actuates within one session. What the point count does
   # on the demo t_shape: config/t_shape_points.yaml (README "Electrostatic actuation").
   T_shape_rest10_p400:
-    <<: *T_shape
+    base: T_shape_rest10
     description: the paper T-shape at 400 points per ring (T_shape 952), settled to 10 % of a ring's weight
-    lattice: &T_shape_p400_lattice
-      topology: J4
-      boxes: [[[2, 0, 0], [3, 4, 2]], [[0, 4, 0], [6, 6, 2]]]
-      R: 6.2 mm
-      d: 3.7 mm
-      points: 400
-      mass: 2 g
-    settle: {timestep: 2 us, damping: 100 us, residual_force: 0.1, contact_law: wca,
-             check_every: 25000, max_steps: 50000000, dump_every: 1000000,
-             soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
+    lattice: {points: 400}
 
   # T_shape_rest10_p400 creeps at 9-11x its threshold from step 2.5e5 on (22 Dec), like the
   # collapsed T6 pile; the Coulomb push (~5e3x a ring's weight between two rings 1 cm apart)
   # dwarfs a residual of half a ring's weight, and on the demo t_shape a settle to 50 % moved the
   # actuation times by <= 12 % (t_shape_rest50, config/t_shape_rest.yaml). A model choice, stated.
   T_shape_rest50_p400:
-    <<: *T_shape
+    base: T_shape_rest10_p400
     description: the paper T-shape at 400 points per ring, settled to 50 % of a ring's weight
-    lattice: *T_shape_p400_lattice
-    settle: &T_shape_rest50_settle
-      {timestep: 2 us, damping: 100 us, residual_force: 0.5, contact_law: wca,
-       check_every: 25000, max_steps: 50000000, dump_every: 1000000,
-       soft_floor: {wall_epsilon: 0.02 J, timestep: 15 us}}
+    settle: {residual_force: 0.5}
 
   # T_shape_rest50_p400 actuated at a drag time of 1 ms instead of 10 us: the paper gives no
   # TDAMP for its actuation runs, and on the demo t_shape 1 ms gave the paper's 2 ms
   # (config/t_shape_damping.yaml). The settle does not read the actuation's TDAMP, so this
   # scene starts from T_shape_rest50_p400's settle (one run, shared).
   T_shape_rest50_p400_tdamp1ms:
-    <<: *T_shape
+    base: T_shape_rest50_p400
     description: the paper T-shape at 400 points per ring, settled to 50 %, actuated at TDAMP 1 ms
-    lattice: *T_shape_p400_lattice
-    dynamics: {timestep: 1 us, damping: 1 ms}
-    settle: *T_shape_rest50_settle
+    dynamics: {damping: 1 ms}
 
   # The paper T-shape at its own 952 points per ring, settled to 50 % as the 400-point pair
   # above, actuated at TDAMP 10 us and 1 ms from one shared settle.
   T_shape_rest50:
-    <<: *T_shape
+    base: T_shape
     description: the paper T-shape (192 x 952), settled to 50 % of a ring's weight
-    settle: *T_shape_rest50_settle
+    settle: {residual_force: 0.5}
   T_shape_rest50_tdamp1ms:
-    <<: *T_shape
+    base: T_shape_rest50
     description: the paper T-shape (192 x 952), settled to 50 %, actuated at TDAMP 1 ms
-    dynamics: {timestep: 1 us, damping: 1 ms}
-    settle: *T_shape_rest50_settle
+    dynamics: {damping: 1 ms}
 
   ladder:
     description: J4 ladder, 540 rings x 100 points (two 30-cell rails, 15 rungs), 0.1 uC per ring on 14 sites

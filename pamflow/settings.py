@@ -18,7 +18,9 @@ from pamflow.errors import ConfigError
 # `settle.ke_per_ring` replaces a scene's `settle.residual_force` (and back) instead of
 # clashing with it.
 ALTERNATIVES = {"settle.ke_per_ring": "residual_force",  # dotted key -> sibling it replaces
-                "settle.residual_force": "ke_per_ring"}
+                "settle.residual_force": "ke_per_ring",
+                "protocols.compression.quasistatic.ke_per_ring": "residual_force",
+                "protocols.compression.quasistatic.residual_force": "ke_per_ring"}
 
 
 def apply_settings(raw_scene: Mapping[str, Any], settings: Mapping[str, Any],
