@@ -11,3 +11,17 @@ scenes:
     base: ladder  # config/config.yaml's demo ladder, with the keys below changed
     description: the demo ladder actuated at TDAMP 1 ms (ladder 10 us)
     dynamics: {damping: 1 ms}
+
+  # Does the ladder's actuation time at 1 ms grow with its length? The paper's ladder has
+  # 30-cell rails (540 rings), six times the demo's 5; the same pattern (rungs at every other
+  # cell) at 10 cells gives a second length. A model choice (sample size), not numerics.
+  #   snakemake --cores 1 results/ladder10_tdamp1ms/actuation/summary.json \
+  #       --configfile config/config.yaml config/ladder_damping.yaml
+  ladder10_tdamp1ms:
+    base: ladder_tdamp1ms
+    description: the demo ladder at 10-cell rails (5 rungs), actuated at TDAMP 1 ms
+    lattice:
+      boxes: [[[0, 0, 0], [10, 1, 1]], [[0, 2, 0], [10, 3, 1]],
+              [[0, 1, 0], [1, 2, 1]], [[2, 1, 0], [3, 2, 1]], [[4, 1, 0], [5, 2, 1]],
+              [[6, 1, 0], [7, 2, 1]], [[8, 1, 0], [9, 2, 1]]]
+    protocols: {actuation: {duration: 40 ms}}
