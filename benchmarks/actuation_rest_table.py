@@ -2,8 +2,9 @@
 (settle residual force), the points per ring, the drag time TDAMP of the actuation. One row per
 scene, n = 1 each: each row is another system or start, and the table says how far the
 actuation times move with that choice. Reads each scene's equilibrate run.json and its
-actuation_times.csv under a results root in the standard layout; the first scene is the
-reference of the ratio columns. Nothing is asserted.
+actuation_times.csv under a results root in the standard layout (the settle of the scene it
+shares its settle with, as the workflow ran it); the first scene is the reference of the ratio
+columns. Nothing is asserted.
 
     python benchmarks/actuation_rest_table.py --config config/config.yaml \
         --config config/t_shape_rest.yaml t_shape t_shape_rest10 t_shape_rest30 \
@@ -21,12 +22,13 @@ import pandas as pd
 
 from pamflow.config import load_config_file
 from pamflow.layout import stage_dir
+from pamflow.scene import shared_settles
 
 METRICS = ("rg_m", "com_z_m", "gyration_l3_m2")  # the ones that stop changing in the demo
 
 
-def row(results: str, scene, reference: dict | None) -> dict:
-    settle = json.loads((stage_dir(results, scene.name, "equilibrate") / "run.json").read_text())
+def row(results: str, scene, settled_in: str, reference: dict | None) -> dict:
+    settle = json.loads((stage_dir(results, settled_in, "equilibrate") / "run.json").read_text())
     times = pd.read_csv(stage_dir(results, scene.name, "actuation") / "actuation_times.csv")
     times = times.set_index("metric")
     r = {"scene": scene.name, "settle_residual_force": scene.settle.residual_force,
@@ -55,9 +57,10 @@ def main() -> None:
     args = ap.parse_args()
     configs = args.config or ["config/config.yaml"]
     scenes = load_config_file(*configs)
+    settles = shared_settles(scenes)
     rows: list[dict] = []
     for name in args.scenes:
-        rows.append(row(args.results, scenes[name], rows[0] if rows else None))
+        rows.append(row(args.results, scenes[name], settles[name], rows[0] if rows else None))
     table = pd.DataFrame(rows)
     print(table.T.to_string(header=False, float_format=lambda x: f"{x:.4g}"))
     if args.out:

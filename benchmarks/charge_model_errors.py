@@ -31,6 +31,7 @@ from pamflow.config import load_config_file
 from pamflow.geometry.lattice import build_lattice
 from pamflow.lammps.data_file import state_ring_poses
 from pamflow.layout import stage_dir
+from pamflow.scene import shared_settles
 
 RINGS = {"J4": (2.68e-3, 0.80e-3, 100), "T6": (2.35e-3, 0.37e-3, 95),  # Fig. 3 geometry
          "T-shape": (6.2e-3, 3.7e-3, 300)}  # the paper's fat T-shape rings (d/R 0.6)
@@ -63,11 +64,12 @@ def settled(config: str, results: str, runs: list[str]
             ) -> list[tuple[tuple[float, float, int], str, np.ndarray, np.ndarray]]:
     """(R, d, points), label, centres and normals of each run's settled state."""
     scenes = load_config_file(Path(config))
+    settles = shared_settles(scenes)  # a run that shares a settle reads its donor's
     out = []
     for run in runs:
         lat = scenes[run].lattice
-        centres, normals = state_ring_poses(stage_dir(results, run, "equilibrate") / "final.data",
-                                            stage_dir(results, run, "lattice"), lat.points)
+        state = stage_dir(results, settles[run], "equilibrate") / "final.data"
+        centres, normals = state_ring_poses(state, stage_dir(results, run, "lattice"), lat.points)
         out.append(((lat.R, lat.d, lat.points), f"{run} settled, {len(centres)} rings",
                     centres, normals))
     return out

@@ -19,6 +19,7 @@ import pandas as pd
 
 from pamflow.config import load_config_file
 from pamflow.layout import rule_log, stage_dir
+from pamflow.scene import shared_settles
 from pamflow.stages.series import read_series
 
 
@@ -29,13 +30,14 @@ def main() -> None:
     ap.add_argument("scenes", nargs="+")
     args = ap.parse_args()
     scenes = load_config_file(Path(args.config))
+    settles = shared_settles(scenes)  # a scene that shares a settle reads its donor's
     print("| sample | rings × points | settle dt | steps so far | simulated time | wall so far "
           "(1 core) | height, start → now | floor force / weight | residual force / weight, "
           "last 0.25 s |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name in args.scenes:
         scene = scenes[name]
-        out = stage_dir(args.results, name, "equilibrate")
+        out = stage_dir(args.results, settles[name], "equilibrate")
         s = read_series(out / "series.txt")
         if (out / "series.resume.txt").exists():  # a resumed run, not yet spliced on
             r = read_series(out / "series.resume.txt")
@@ -45,7 +47,7 @@ def main() -> None:
         m, g, tdamp = scene.lattice.mass, scene.gravity.g, scene.settle.damping
         tail = s[s["time_s"] > last["time_s"] - 0.25]
         res = np.sqrt(2 * np.clip(tail["ke_per_ring_J"].to_numpy(), 0, None) / m) / (g * tdamp)
-        log = Path(rule_log(name, "equilibrate")).read_text().strip().splitlines()[-1]
+        log = Path(rule_log(settles[name], "equilibrate")).read_text().strip().splitlines()[-1]
         wall = re.search(r"equilibrate: ([\d.]+ \w+) wall", log)
         print(f"| `{name}` | {rings} × {scene.lattice.points} | "
               f"{scene.settle.timestep * 1e6:g} µs | {int(last['step']):.3g} | "
