@@ -131,11 +131,12 @@ def actuation_analysis_job(smk: Any) -> None:
         files = ActuationFiles.of(dict(smk.input.items()) | dict(smk.output.items()))
         out = analyse_actuation(scene, files,
                                 catenation_every=smk.params.analysis["catenation_every"])
-        log.info("scene %s: actuation time %.4g s (%s, %+.3g relative change%s), paper %.4g s, "
+        log.info("scene %s: actuation time %.4g s (%s, %+.3g relative change%s%s), paper %.4g s, "
                  "catenation %s", scene.name, out["actuation_time_s"], out["headline_metric"],
                  out["headline_relative_change"],
                  "" if out["all_settled"] else "; the shape was STILL CHANGING at the end, so "
                  "the times are lower bounds: lengthen protocols.actuation.duration",
+                 f"; {out['headline_note']}" if out["headline_note"] else "",
                  out["paper_actuation_time_s"], "intact" if out["catenation_intact"] else "BROKEN")
 
     _run(smk, job)

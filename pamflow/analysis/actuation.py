@@ -6,7 +6,9 @@ the charges are switched on). :func:`shape_metrics` reduces it to a few shape me
 gyration tensor), and :func:`actuation_times` gives each measure an actuation time: as in the
 issue, the time to reach 90 % of the final change. The final change is taken from the last
 sample, so the answer is only meaningful if the shape has stopped moving by the end of the
-run; ``settled`` and ``note`` say when it has not, instead of silently reporting a number.
+run; ``settled`` and ``note`` say when it has not, instead of silently reporting a number,
+and ``note`` says when a metric went past its final change and came back (its 90 % time then
+depends on where the run stops).
 A blown-up run must never become a number, so non-finite values are refused up front.
 """
 
@@ -167,6 +169,9 @@ def _metric_time(name: str, time: np.ndarray, values: np.ndarray, fraction: floa
         relative = float("nan")
     movement = _tail_movement(time, values, tail)
     settled = bool(movement < _SETTLED_SHARE * abs(change) or movement == 0.0)
+    # the furthest the metric went in the direction of its final change
+    past = np.sign(change) * (values - initial)
+    peak = int(np.argmax(past))
 
     notes = []
     if change == 0.0 or abs(relative) < min_relative_change:
@@ -178,6 +183,10 @@ def _metric_time(name: str, time: np.ndarray, values: np.ndarray, fraction: floa
             notes.append("initial value is 0: relative change undefined")
     if not settled:
         notes.append("still changing at the end of the run")
+    if math.isfinite(t_act) and past[peak] > (1.0 + _SETTLED_SHARE) * abs(change):
+        notes.append(f"overshoot: {past[peak] / abs(change):.2f}x its final change at "
+                     f"t = {time[peak]:.3g} s, so the time depends on where the "
+                     "run stops")
     return {
         "metric": name,
         "initial": initial,
@@ -268,6 +277,7 @@ def analyse_actuation(scene: Scene, files: ActuationFiles, catenation_every: int
         "headline_metric": str(top["metric"]),
         "headline_relative_change": float(top["relative_change"]),
         "headline_settled": bool(top["settled"]),
+        "headline_note": str(top["note"]) if top["note"] == top["note"] else "",  # NaN: none
         "all_settled": all_settled(times),  # False: the shape still moved at the end
         "fraction": spec.fraction,
         "duration_s": float(metrics["time_s"].iloc[-1]),

@@ -137,6 +137,24 @@ def test_ramp_to_the_end_is_not_settled() -> None:
     assert row["t_actuation_s"] == pytest.approx(0.9e-2)
 
 
+def test_a_metric_that_overshoots_its_final_change_says_so() -> None:
+    # up by 2 at t = 2, back to +1.5 from t = 3 on: the 90 % time (of +1.5) falls on the rise
+    metrics = pd.DataFrame({"time_s": [0.0, 1.0, 2.0, 3.0, 4.0, 5.0],
+                            "m": [1.0, 2.0, 3.0, 2.5, 2.5, 2.5]})
+    row = by_metric(actuation_times(metrics)).loc["m"]
+    assert row["t_actuation_s"] == pytest.approx(0.9 * 1.5)  # 1 + 1.35 crossed at t = 1.35
+    assert row["settled"]
+    assert "overshoot: 1.33x its final change at t = 2 s" in row["note"]
+    # the same curve falling instead of rising: the overshoot is measured along the change
+    metrics["m"] = 2.0 - metrics["m"]
+    assert "overshoot: 1.33x" in by_metric(actuation_times(metrics)).loc["m", "note"]
+
+
+def test_a_peak_within_the_settling_share_is_no_overshoot() -> None:
+    metrics = pd.DataFrame({"time_s": [0.0, 1.0, 2.0, 3.0], "m": [1.0, 2.04, 2.0, 2.0]})
+    assert by_metric(actuation_times(metrics)).loc["m", "note"] == ""
+
+
 def test_constant_metric_has_no_actuation_time() -> None:
     times = by_metric(actuation_times(shape_metrics(make_thermo())))
     for name in ("height_m", "com_z_m", "rg_m", "gyration_l1_m2"):
