@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 import logging
+import time
 from pathlib import Path
 
 import numpy as np
@@ -59,6 +60,9 @@ def sites_error(scene: Scene, state: Path, sites: Path, most: int | None = None)
     if len(ids) != n_rings * n_points:
         raise ValueError(f"{state}: {len(ids)} surface points, expected {n_rings * n_points}")
     targets = check_rings(n_rings, most or rings_affordable(n_rings, n_points))
+    log.info("scene %s: checking the charge sites against every point charged on %d of %d "
+             "rings (%.2g point pairs) before LAMMPS starts", scene.name, len(targets), n_rings,
+             len(targets) * n_points * n_rings * n_points)
     errors = sites_vs_points(xyz, n_points, xyz_sites[order], per, q_sites[order],
                              scene.lattice.R + scene.lattice.d / 2.0, q.cutoff, targets)
     within = all(not v > BUDGET for v in (errors["force_rms_rel"], errors["torque_rms_rel"]))
@@ -68,12 +72,14 @@ def sites_error(scene: Scene, state: Path, sites: Path, most: int | None = None)
 
 def write_check(out: Path, scene: Scene, state: Path, sites: Path, stage: str) -> dict:
     """Measure the sites' error (sites_error), write it to `out`/charge_model.json, log it."""
+    start = time.perf_counter()
     result = sites_error(scene, state, sites)
+    result["wall_time_s"] = round(time.perf_counter() - start, 3)
     (out / CHECK_FILE).write_text(json.dumps(result, indent=2) + "\n")
     text = (f"scene {scene.name}, stage {stage}: {result['n_sites']} charge sites per ring are "
             f"{result['force_rms_rel']:.2%} (force) and {result['torque_rms_rel']:.2%} "
             f"(torque) off every point charged, RMS over {result['rings_checked']} of "
-            f"{result['rings']} rings of the starting state")
+            f"{result['rings']} rings of the starting state ({result['wall_time_s']:.0f} s)")
     if result["within_budget"]:
         log.info("%s", text)
     else:
