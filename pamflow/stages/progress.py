@@ -169,10 +169,12 @@ def progress_line(label: str, sample: Sample | None, target: Target, elapsed: fl
                          f"{target.max_steps}")
         left = None
         calm_left = target.calm_steps
+        basis = "estimate from the KE decrease rate"
         if sample.ke is not None and thr > 0:
             if sample.ke < thr:
                 left = 0.0
                 calm_left = max(0, target.calm_steps - steps_below(history, thr, sample.step))
+                basis = "KE below the threshold: the calm checks and minimum steps left"
             else:
                 left = settle_estimate(history, thr)
         if left is None or per_step is None:
@@ -181,8 +183,7 @@ def progress_line(label: str, sample: Sample | None, target: Target, elapsed: fl
             left = max(left + calm_left, target.min_steps - sample.step)
             if target.max_steps:
                 left = min(left, max(0.0, target.max_steps - sample.step))
-            parts.append(f"ETA ~{duration_text(left * per_step)} (estimate from the "
-                         "KE decrease rate)")
+            parts.append(f"ETA ~{duration_text(left * per_step)} ({basis})")
         return head + ", " + ", ".join(parts)
     if target.kind == "protocol" and sample.strain is not None:
         leg = ("" if sample.leg is None else

@@ -118,10 +118,10 @@ def test_a_settle_below_its_threshold_counts_the_calm_steps_already_behind():
     t = Target("settle", ke_threshold=1e-9, max_steps=100000, calm_steps=3000)
     history = [(4000, 2e-9), (5000, 8e-10), (6000, 5e-10), (7000, 3e-10)]
     line = progress_line("x", Sample(step=7000, ke=3e-10), t, 70.0, history=history)
-    assert f"ETA ~{duration_text(1000 * 0.01)} (estimate" in line  # 3000 - (7000 - 5000) left
+    assert f"ETA ~{duration_text(1000 * 0.01)} (KE below" in line  # 3000 - (7000 - 5000) left
     calm = [(s, 1e-10) for s in range(4000, 8001, 1000)]
     line = progress_line("x", Sample(step=8000, ke=1e-10), t, 80.0, history=calm)
-    assert f"ETA ~{duration_text(0)} (estimate" in line
+    assert f"ETA ~{duration_text(0)} (KE below the threshold: the calm checks" in line
 
 
 def test_a_settle_whose_ke_does_not_decrease_has_no_eta():
