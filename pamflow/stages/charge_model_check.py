@@ -74,12 +74,12 @@ def write_check(out: Path, scene: Scene, state: Path, sites: Path, stage: str) -
     """Measure the sites' error (sites_error), write it to `out`/charge_model.json, log it."""
     start = time.perf_counter()
     result = sites_error(scene, state, sites)
-    result["wall_time_s"] = round(time.perf_counter() - start, 3)
+    wall = time.perf_counter() - start  # logged only: the file holds what the model is
     (out / CHECK_FILE).write_text(json.dumps(result, indent=2) + "\n")
     text = (f"scene {scene.name}, stage {stage}: {result['n_sites']} charge sites per ring are "
             f"{result['force_rms_rel']:.2%} (force) and {result['torque_rms_rel']:.2%} "
             f"(torque) off every point charged, RMS over {result['rings_checked']} of "
-            f"{result['rings']} rings of the starting state ({result['wall_time_s']:.0f} s)")
+            f"{result['rings']} rings of the starting state ({wall:.0f} s)")
     if result["within_budget"]:
         log.info("%s", text)
     else:
