@@ -76,13 +76,12 @@ def expand_presets(config: Mapping[str, Any]) -> dict[str, Any]:
 
 def merge(base: Mapping[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
     """A deep copy of `base` with `over` merged in: mappings merge key by key, anything else
-    (a value, a list) is replaced. It is how `snakemake --configfile a b` merges b onto a."""
+    (a value, a list) is replaced. Snakemake's own merge, the one `snakemake --configfile a b`
+    applies to b and a."""
+    from snakemake.utils import update_config
+
     out = copy.deepcopy(dict(base))
-    for key, value in over.items():
-        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
-            out[key] = merge(out[key], value)
-        else:
-            out[key] = copy.deepcopy(value)
+    update_config(out, copy.deepcopy(dict(over)))
     return out
 
 

@@ -93,16 +93,15 @@ def target_scenes(config: Mapping[str, Any], target: str | None = None) -> dict[
     return runs
 
 
-def snakemake_summary(directory: Path, configfile: Path | Sequence[Path] | None,
+def snakemake_summary(directory: Path, configfiles: Sequence[Path] | None,
                       snakefile: Path = WORKFLOW, target: str | None = None
                       ) -> dict[str, Summary]:
     """`snakemake --summary` of `target` (default: the default target) with the config
-    file(s) in order: output path -> Snakemake's status."""
+    files in order (none: the workflow's default): output path -> Snakemake's status."""
     cmd = [sys.executable, "-m", "snakemake", "-s", str(snakefile), "--directory",
            str(directory), "--summary", "--nolock", "--cores", "1", *([target] if target else [])]
-    files = [configfile] if isinstance(configfile, (str, Path)) else list(configfile or [])
-    if files:
-        cmd += ["--configfile", *map(str, files)]
+    if configfiles:
+        cmd += ["--configfile", *map(str, configfiles)]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         raise PamflowError("snakemake --summary failed (nothing is known about the run):\n"

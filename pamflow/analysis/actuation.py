@@ -277,7 +277,7 @@ def analyse_actuation(scene: Scene, files: ActuationFiles, catenation_every: int
         "headline_metric": str(top["metric"]),
         "headline_relative_change": float(top["relative_change"]),
         "headline_settled": bool(top["settled"]),
-        "headline_note": str(top["note"]) if top["note"] == top["note"] else "",  # NaN: none
+        "headline_note": str(top["note"]),
         "all_settled": all_settled(times),  # False: the shape still moved at the end
         "fraction": spec.fraction,
         "duration_s": float(metrics["time_s"].iloc[-1]),
