@@ -19,7 +19,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-SCENES = {"eq1_dt0_5us": 0.5, "eq1_dt1us": 1.0, "eq1_dt2us": 2.0}
+SCENES = {"eq1_dt0_1us": 0.1, "eq1_dt0_25us": 0.25, "eq1_dt0_5us": 0.5, "eq1_dt1us": 1.0,
+          "eq1_dt2us": 2.0}
 
 
 def row(results: Path, scene: str, dt_us: float) -> dict[str, float]:
@@ -42,7 +43,11 @@ def row(results: Path, scene: str, dt_us: float) -> dict[str, float]:
 def main() -> None:
     results = Path(sys.argv[1]) / "results"
     scenes = dict((a.split("=")[0], float(a.split("=")[1])) for a in sys.argv[2:]) or SCENES
-    table = pd.DataFrame([row(results, sc, dt) for sc, dt in scenes.items()])
+    done = {sc: dt for sc, dt in scenes.items()
+            if (results / sc / "compression" / "summary.json").exists()}
+    for sc in scenes.keys() - done.keys():
+        print(f"# {sc}: no finished compression under {results}, left out", file=sys.stderr)
+    table = pd.DataFrame([row(results, sc, dt) for sc, dt in done.items()])
     print(table.to_csv(index=False, float_format="%.5g"), end="")
 
 

@@ -1,7 +1,7 @@
 # Timestep dependence of Eq. 1 (issue 15 item 8): the paper's Fig. 3 J4 rings (R 2.68 mm,
 # d 0.80 mm, 100 points, 10 g) with the paper's contact law, Eq. 1 (rings eps 0.01 J,
 # sigma 1.12 mm; walls 1 J, 0.89 mm), in a 2x2x2 J4 cube, compressed to 10 % at the paper's
-# loading (TDAMP 10 us, 1 cm/s) at dt = 0.5, 1 and 2 us. The three scenes differ only in
+# loading (TDAMP 10 us, 1 cm/s) at dt = 0.1, 0.25, 0.5, 1 and 2 us. The scenes differ only in
 # dt (protocols.compression.timestep): they share one lattice and one settle (wca, the demo's TDAMP 1 ms to 1 % of the
 # weight), and sample at the same simulated times (every 100 us, dumps every 2 ms). One run
 # per dt: the runs are deterministic (one LAMMPS thread), so this is a numerics question,
@@ -20,6 +20,18 @@ x-scene: &scene
            max_steps: 4000000}
 
 scenes:
+  eq1_dt0_1us:
+    <<: *scene
+    description: fig3-ring J4 2x2x2 cube, Eq. 1, compression at dt 0.1 us
+    protocols:
+      compression: {strain: 0.1, rate: 1 cm/s, timestep: 0.1 us, output_every: 1000,
+                    dump_every: 20000}
+  eq1_dt0_25us:
+    <<: *scene
+    description: fig3-ring J4 2x2x2 cube, Eq. 1, compression at dt 0.25 us
+    protocols:
+      compression: {strain: 0.1, rate: 1 cm/s, timestep: 0.25 us, output_every: 400,
+                    dump_every: 8000}
   eq1_dt0_5us:
     <<: *scene
     description: fig3-ring J4 2x2x2 cube, Eq. 1, compression at dt 0.5 us

@@ -147,6 +147,12 @@ scenes:
     protocols:
       compression: {timestep: 0.5 us, output_every: 400, dump_every: 20000}
 
+  fig3_J4_dt025:
+    base: fig3_J4
+    description: Fig. 3 J4, 162 rings x 100 points, uncharged, paper protocol at dt 0.25 us
+    protocols:
+      compression: {timestep: 0.25 us, output_every: 800, dump_every: 40000}
+
   fig3_J4_dt2:
     base: fig3_J4
     description: Fig. 3 J4, 162 rings x 100 points, uncharged, paper protocol at dt 2 us
