@@ -33,10 +33,14 @@ MIN_RINGS = 24  # rings measured at the least (a large sample: 24 x points x all
 CHECK_FILE = "charge_model.json"
 
 
+def point_pairs_per_ring(n_rings: int, points_per_ring: int) -> int:
+    """Point pairs the reference sum evaluates for one ring: its points x every point."""
+    return points_per_ring * n_rings * points_per_ring
+
+
 def rings_affordable(n_rings: int, points_per_ring: int) -> int:
     """How many rings the reference sum can afford: PAIR_BUDGET over the pairs per ring."""
-    per_ring = points_per_ring * n_rings * points_per_ring
-    return max(MIN_RINGS, int(PAIR_BUDGET // per_ring))
+    return max(MIN_RINGS, int(PAIR_BUDGET // point_pairs_per_ring(n_rings, points_per_ring)))
 
 
 def check_rings(n_rings: int, most: int) -> np.ndarray:
@@ -62,7 +66,7 @@ def sites_error(scene: Scene, state: Path, sites: Path, most: int | None = None)
     targets = check_rings(n_rings, most or rings_affordable(n_rings, n_points))
     log.info("scene %s: checking the charge sites against every point charged on %d of %d "
              "rings (%.2g point pairs) before LAMMPS starts", scene.name, len(targets), n_rings,
-             len(targets) * n_points * n_rings * n_points)
+             len(targets) * point_pairs_per_ring(n_rings, n_points))
     errors = sites_vs_points(xyz, n_points, xyz_sites[order], per, q_sites[order],
                              scene.lattice.R + scene.lattice.d / 2.0, q.cutoff, targets)
     within = all(not v > BUDGET for v in (errors["force_rms_rel"], errors["torque_rms_rel"]))
