@@ -137,7 +137,7 @@ scenes:
     description: Fig. 3 J4, 162 rings x 100 points, uncharged, wca contacts, paper protocol
     effects: {contact: {law: wca}}
 
-  # The paper protocol (Eq. 1, 1 cm/s, TDAMP 10 us) at half and twice its 1 us timestep, on
+  # The paper protocol (Eq. 1, 1 cm/s, TDAMP 10 us) at 0.1, 0.25, 0.5 and 2 us instead of its 1 us, on
   # the same samples (fig3_J4's settles, shared): the dt dependence of Eq. 1 on a paper scene
   # (the 48-ring study is config/eq1_timestep.yaml). output_every keeps the stress intervals at
   # 200 us of simulated time, each the mean over its steps, as in fig3_J4.
@@ -146,6 +146,12 @@ scenes:
     description: Fig. 3 J4, 162 rings x 100 points, uncharged, paper protocol at dt 0.5 us
     protocols:
       compression: {timestep: 0.5 us, output_every: 400, dump_every: 20000}
+
+  fig3_J4_dt01:
+    base: fig3_J4
+    description: Fig. 3 J4, 162 rings x 100 points, uncharged, paper protocol at dt 0.1 us
+    protocols:
+      compression: {timestep: 0.1 us, output_every: 2000, dump_every: 100000}
 
   fig3_J4_dt025:
     base: fig3_J4

@@ -72,8 +72,8 @@ def test_t_shape_rest10_differs_from_t_shape_only_in_its_settle_tolerance(scenes
         assert getattr(a, field) == getattr(b, field), field
 
 
-@pytest.mark.parametrize("twin,dt", [("fig3_J4_dt025", 0.25e-6), ("fig3_J4_dt05", 0.5e-6),
-                                    ("fig3_J4_dt2", 2e-6)])
+@pytest.mark.parametrize("twin,dt", [("fig3_J4_dt01", 0.1e-6), ("fig3_J4_dt025", 0.25e-6),
+                                    ("fig3_J4_dt05", 0.5e-6), ("fig3_J4_dt2", 2e-6)])
 def test_timestep_twins_differ_from_fig3_j4_only_in_the_compression_timestep(scenes, twin, dt):
     """The dt twins run fig3_J4's compression on its settles (shared: the same stage view) at
     another timestep, sampled over the same 200 us intervals of simulated time."""
