@@ -7,7 +7,8 @@ or the scenes given as SCENE=DT_US (e.g. config/paper.yaml's fig3_J4 dt twins).
 
 Per dt: the analysis' modulus (fit to strain 0.02, stderr, R^2), peak stress and hysteresis,
 and two things the peak mixes up: the mean loading stress over strain 0.09-0.10 and the rms
-scatter of the loading stress about its linear fit in the fit window (the Eq. 1 chatter).
+scatter of the loading stress about its linear fit in the fit window (the Eq. 1 chatter). A
+compression still running gives its loading so far (column `partial` says how far).
 """
 
 from __future__ import annotations
@@ -18,36 +19,67 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from paper_runs_table import cycle_curve  # benchmarks/paper_runs_table.py
+
+from pamflow.analysis.curves import FIT_STRAIN_MAX, fit_modulus
 
 SCENES = {"eq1_dt0_1us": 0.1, "eq1_dt0_25us": 0.25, "eq1_dt0_5us": 0.5, "eq1_dt1us": 1.0,
           "eq1_dt2us": 2.0}
 
 
-def row(results: Path, scene: str, dt_us: float) -> dict[str, float]:
-    """One dt's numbers from its compression's summary.json, stress_strain.csv, run.json."""
-    out = results / scene / "compression"
-    s = json.loads((out / "summary.json").read_text())["row"]
-    d = pd.read_csv(out / "stress_strain.csv")
-    load = d[d["branch"] == "loading"]
+COLUMNS = ("dt_us", "modulus_MPa", "modulus_stderr_MPa", "modulus_r2", "peak_stress_MPa",
+           "hysteresis_kJ_m3", "loading_stress_9_10pct_MPa", "fit_window_scatter_MPa", "steps",
+           "wall_time_s", "partial")
+
+
+def loading_numbers(curve: pd.DataFrame) -> dict[str, float]:
+    """What the loading branch gives: the modulus' fit (to strain 0.02), the mean stress over
+    strain 0.09-0.10, and the rms scatter of the stress about its linear fit in the fit window
+    (the Eq. 1 chatter); NaN where the loading has not reached the strain yet."""
+    load = curve[curve["branch"] == "loading"]
     fit = load[load["strain"] <= 0.02]
-    line = np.polyfit(fit["strain"], fit["stress_Pa"], 1)
-    scatter = (fit["stress_Pa"] - np.polyval(line, fit["strain"])).std()
-    return {"dt_us": dt_us, "modulus_MPa": s["modulus_MPa"],
-            "modulus_stderr_MPa": s["modulus_stderr_MPa"], "modulus_r2": s["modulus_r2"],
-            "peak_stress_MPa": s["peak_stress_MPa"], "hysteresis_kJ_m3": s["hysteresis_kJ_m3"],
-            "loading_stress_9_10pct_MPa": load[load["strain"] >= 0.09]["stress_Pa"].mean() / 1e6,
-            "fit_window_scatter_MPa": scatter / 1e6, "steps": s["steps"],
-            "wall_time_s": s["wall_time_s"]}
+    top = float(load["strain"].max())
+    out = dict.fromkeys(("modulus_MPa", "modulus_stderr_MPa", "modulus_r2",
+                         "loading_stress_9_10pct_MPa", "fit_window_scatter_MPa"), float("nan"))
+    if top >= FIT_STRAIN_MAX:
+        m = fit_modulus(curve)
+        line = np.polyfit(fit["strain"], fit["stress_Pa"], 1)
+        scatter = (fit["stress_Pa"] - np.polyval(line, fit["strain"])).std()
+        out |= {"modulus_MPa": m.modulus_Pa / 1e6, "modulus_stderr_MPa": m.stderr_Pa / 1e6,
+                "modulus_r2": m.r2, "fit_window_scatter_MPa": scatter / 1e6}
+    if top >= 0.0999:
+        out["loading_stress_9_10pct_MPa"] = load[load["strain"] >= 0.09]["stress_Pa"].mean() / 1e6
+    return out
+
+
+def row(results: Path, scene: str, dt_us: float) -> dict[str, float | str]:
+    """One dt's numbers: from its compression's summary.json and stress_strain.csv once
+    analysed, else from its loading so far (a running stage's series; marked partial)."""
+    out = results / scene / "compression"
+    if (out / "summary.json").exists():
+        s = json.loads((out / "summary.json").read_text())["row"]
+        own = {k: s[k] for k in ("modulus_MPa", "modulus_stderr_MPa", "modulus_r2")}
+        return {"dt_us": dt_us, **loading_numbers(pd.read_csv(out / "stress_strain.csv")),
+                **own, "peak_stress_MPa": s["peak_stress_MPa"],
+                "hysteresis_kJ_m3": s["hysteresis_kJ_m3"], "steps": s["steps"],
+                "wall_time_s": s["wall_time_s"], "partial": ""}
+    series, curve = cycle_curve(str(results), scene)
+    top = float(curve[curve["branch"] == "loading"]["strain"].max())
+    return {"dt_us": dt_us, **loading_numbers(curve), "peak_stress_MPa": float("nan"),
+            "hysteresis_kJ_m3": float("nan"), "steps": int(series["step"].iloc[-1]),
+            "wall_time_s": float("nan"),
+            "partial": f"running: loading to strain {top:.3g} so far, {curve['branch'].iloc[-1]}"}
 
 
 def main() -> None:
     results = Path(sys.argv[1]) / "results"
     scenes = dict((a.split("=")[0], float(a.split("=")[1])) for a in sys.argv[2:]) or SCENES
     done = {sc: dt for sc, dt in scenes.items()
-            if (results / sc / "compression" / "summary.json").exists()}
-    for sc in scenes.keys() - done.keys():
-        print(f"# {sc}: no finished compression under {results}, left out", file=sys.stderr)
-    table = pd.DataFrame([row(results, sc, dt) for sc, dt in done.items()])
+            if (results / sc / "compression" / "summary.json").exists()
+            or any((results / sc / "compression").glob("series*.txt"))}
+    for sc in (sc for sc in scenes if sc not in done):
+        print(f"# {sc}: no compression under {results}, left out", file=sys.stderr)
+    table = pd.DataFrame([row(results, sc, dt) for sc, dt in done.items()])[list(COLUMNS)]
     print(table.to_csv(index=False, float_format="%.5g"), end="")
 
 
