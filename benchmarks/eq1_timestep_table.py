@@ -24,10 +24,11 @@ from paper_runs_table import cycle_curve  # benchmarks/paper_runs_table.py
 from pamflow.analysis.curves import FIT_STRAIN_MAX, fit_modulus
 
 SCENES = {"eq1_dt0_1us": 0.1, "eq1_dt0_25us": 0.25, "eq1_dt0_5us": 0.5, "eq1_dt1us": 1.0,
+          "eq1_dt1us_ppm1": 1.000001, "eq1_dt1us_ppm2": 1.000002, "eq1_dt1us_ppm3": 1.000003,
           "eq1_dt2us": 2.0}
 
 
-COLUMNS = ("dt_us", "modulus_MPa", "modulus_stderr_MPa", "modulus_r2", "peak_stress_MPa",
+COLUMNS = ("scene", "dt_us", "modulus_MPa", "modulus_stderr_MPa", "modulus_r2", "peak_stress_MPa",
            "hysteresis_kJ_m3", "loading_stress_9_10pct_MPa", "fit_window_scatter_MPa", "steps",
            "wall_time_s", "partial")
 
@@ -79,8 +80,8 @@ def main() -> None:
             or any((results / sc / "compression").glob("series*.txt"))}
     for sc in (sc for sc in scenes if sc not in done):
         print(f"# {sc}: no compression under {results}, left out", file=sys.stderr)
-    table = pd.DataFrame([row(results, sc, dt) for sc, dt in done.items()])[list(COLUMNS)]
-    print(table.to_csv(index=False, float_format="%.5g"), end="")
+    table = pd.DataFrame([{"scene": sc} | row(results, sc, dt) for sc, dt in done.items()])
+    print(table[list(COLUMNS)].to_csv(index=False, float_format="%.7g"), end="")
 
 
 if __name__ == "__main__":

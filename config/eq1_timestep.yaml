@@ -7,6 +7,7 @@
 # per dt: the runs are deterministic (one LAMMPS thread), so this is a numerics question,
 # not a statistical one.
 #   snakemake --cores 1 --configfile config/eq1_timestep.yaml --directory DIR
+# (the scenes share the settle; the ppm twins below measure the chaotic spread at one dt)
 #   python benchmarks/eq1_timestep_table.py DIR > docs/tables/eq1_timestep.csv
 # Results: README "Accuracy and cost", "Timestep with Eq. 1".
 x-scene: &scene
@@ -43,6 +44,27 @@ scenes:
     description: fig3-ring J4 2x2x2 cube, Eq. 1, compression at dt 1 us
     protocols:
       compression: {strain: 0.1, rate: 1 cm/s, timestep: 1 us, output_every: 100,
+                    dump_every: 2000}
+  # Three twins of eq1_dt1us whose timestep is 1, 2 and 3 ppm longer: a change far below any
+  # timestep error, which the chaotic contacts amplify. Their spread is what one run per dt
+  # cannot tell apart from a timestep trend.
+  eq1_dt1us_ppm1:
+    <<: *scene
+    description: eq1_dt1us with a 1 ppm longer timestep (a rounding-sized perturbation)
+    protocols:
+      compression: {strain: 0.1, rate: 1 cm/s, timestep: 1.000001 us, output_every: 100,
+                    dump_every: 2000}
+  eq1_dt1us_ppm2:
+    <<: *scene
+    description: eq1_dt1us with a 2 ppm longer timestep (a rounding-sized perturbation)
+    protocols:
+      compression: {strain: 0.1, rate: 1 cm/s, timestep: 1.000002 us, output_every: 100,
+                    dump_every: 2000}
+  eq1_dt1us_ppm3:
+    <<: *scene
+    description: eq1_dt1us with a 3 ppm longer timestep (a rounding-sized perturbation)
+    protocols:
+      compression: {strain: 0.1, rate: 1 cm/s, timestep: 1.000003 us, output_every: 100,
                     dump_every: 2000}
   eq1_dt2us:
     <<: *scene
