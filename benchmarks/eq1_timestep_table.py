@@ -21,7 +21,7 @@ import numpy as np
 import pandas as pd
 from paper_runs_table import cycle_curve  # benchmarks/paper_runs_table.py
 
-from pamflow.analysis.curves import FIT_STRAIN_MAX, fit_modulus
+from pamflow.analysis.curves import FIT_STRAIN_MAX, fit_modulus, peak_stress
 
 SCENES = {"eq1_dt0_1us": 0.1, "eq1_dt0_25us": 0.25, "eq1_dt0_5us": 0.5, "eq1_dt1us": 1.0,
           "eq1_dt1us_ppm1": 1.000001, "eq1_dt1us_ppm2": 1.000002, "eq1_dt1us_ppm3": 1.000003,
@@ -66,7 +66,9 @@ def row(results: Path, scene: str, dt_us: float) -> dict[str, float | str]:
                 "wall_time_s": s["wall_time_s"], "partial": ""}
     series, curve = cycle_curve(str(results), scene)
     top = float(curve[curve["branch"] == "loading"]["strain"].max())
-    return {"dt_us": dt_us, **loading_numbers(curve), "peak_stress_MPa": float("nan"),
+    unloading = curve["branch"].iloc[-1] == "unloading"  # the loading is whole, so is its peak
+    peak = peak_stress(curve) / 1e6 if unloading else float("nan")
+    return {"dt_us": dt_us, **loading_numbers(curve), "peak_stress_MPa": peak,
             "hysteresis_kJ_m3": float("nan"), "steps": int(series["step"].iloc[-1]),
             "wall_time_s": float("nan"),
             "partial": f"running: loading to strain {top:.3g} so far, {curve['branch'].iloc[-1]}"}
