@@ -32,13 +32,16 @@ COLUMNS = ("scene", "dt_us", "modulus_MPa", "modulus_stderr_MPa", "modulus_r2", 
            "hysteresis_kJ_m3", "loading_stress_9_10pct_MPa", "fit_window_scatter_MPa", "steps",
            "wall_time_s", "partial")
 
+NEAR_TOP = (0.09, 0.10)  # the strain window of the mean loading stress near the top
+
 
 def loading_numbers(curve: pd.DataFrame) -> dict[str, float]:
-    """What the loading branch gives: the modulus' fit (to strain 0.02), the mean stress over
+    """What the loading branch gives: the analysis' modulus fit (to FIT_STRAIN_MAX, as rule
+    analyse fits it), the mean stress over
     strain 0.09-0.10, and the rms scatter of the stress about its linear fit in the fit window
     (the Eq. 1 chatter); NaN where the loading has not reached the strain yet."""
     load = curve[curve["branch"] == "loading"]
-    fit = load[load["strain"] <= 0.02]
+    fit = load[load["strain"] <= FIT_STRAIN_MAX]
     top = float(load["strain"].max())
     out = dict.fromkeys(("modulus_MPa", "modulus_stderr_MPa", "modulus_r2",
                          "loading_stress_9_10pct_MPa", "fit_window_scatter_MPa"), float("nan"))
@@ -48,8 +51,9 @@ def loading_numbers(curve: pd.DataFrame) -> dict[str, float]:
         scatter = (fit["stress_Pa"] - np.polyval(line, fit["strain"])).std()
         out |= {"modulus_MPa": m.modulus_Pa / 1e6, "modulus_stderr_MPa": m.stderr_Pa / 1e6,
                 "modulus_r2": m.r2, "fit_window_scatter_MPa": scatter / 1e6}
-    if top >= 0.0999:
-        out["loading_stress_9_10pct_MPa"] = load[load["strain"] >= 0.09]["stress_Pa"].mean() / 1e6
+    if top >= NEAR_TOP[1] * (1 - 1e-3):  # the strain stops a hair short of its amplitude
+        near = load[load["strain"] >= NEAR_TOP[0]]
+        out["loading_stress_9_10pct_MPa"] = near["stress_Pa"].mean() / 1e6
     return out
 
 
@@ -59,9 +63,8 @@ def row(results: Path, scene: str, dt_us: float) -> dict[str, float | str]:
     out = results / scene / "compression"
     if (out / "summary.json").exists():
         s = json.loads((out / "summary.json").read_text())["row"]
-        own = {k: s[k] for k in ("modulus_MPa", "modulus_stderr_MPa", "modulus_r2")}
         return {"dt_us": dt_us, **loading_numbers(pd.read_csv(out / "stress_strain.csv")),
-                **own, "peak_stress_MPa": s["peak_stress_MPa"],
+                "peak_stress_MPa": s["peak_stress_MPa"],
                 "hysteresis_kJ_m3": s["hysteresis_kJ_m3"], "steps": s["steps"],
                 "wall_time_s": s["wall_time_s"], "partial": ""}
     series, curve = cycle_curve(str(results), scene)
