@@ -165,6 +165,28 @@ scenes:
     protocols:
       compression: {timestep: 2 us, output_every: 100, dump_every: 5000}
 
+  # Three twins of fig3_J4 whose timestep is 1, 2 and 3 ppm longer than its 1 us: a change far
+  # below any timestep error, which the chaotic contacts amplify. Their spread on one settle is
+  # what a single run per dt cannot tell apart from a timestep trend (config/eq1_timestep.yaml
+  # does the same on the 48-ring cube).
+  fig3_J4_ppm1:
+    base: fig3_J4
+    description: Fig. 3 J4, 162 rings x 100 points, uncharged, paper protocol at a 1 ppm longer dt
+    protocols:
+      compression: {timestep: 1.000001 us}
+
+  fig3_J4_ppm2:
+    base: fig3_J4
+    description: Fig. 3 J4, 162 rings x 100 points, uncharged, paper protocol at a 2 ppm longer dt
+    protocols:
+      compression: {timestep: 1.000002 us}
+
+  fig3_J4_ppm3:
+    base: fig3_J4
+    description: Fig. 3 J4, 162 rings x 100 points, uncharged, paper protocol at a 3 ppm longer dt
+    protocols:
+      compression: {timestep: 1.000003 us}
+
   fig3_J4_qs:
     base: fig3_J4_wca
     description: Fig. 3 J4, 162 rings x 100 points, uncharged, wca contacts, quasi-static

@@ -73,16 +73,20 @@ def test_t_shape_rest10_differs_from_t_shape_only_in_its_settle_tolerance(scenes
 
 
 @pytest.mark.parametrize("twin,dt", [("fig3_J4_dt01", 0.1e-6), ("fig3_J4_dt025", 0.25e-6),
-                                    ("fig3_J4_dt05", 0.5e-6), ("fig3_J4_dt2", 2e-6)])
+                                    ("fig3_J4_dt05", 0.5e-6), ("fig3_J4_dt2", 2e-6),
+                                    ("fig3_J4_ppm1", 1.000001e-6), ("fig3_J4_ppm2", 1.000002e-6),
+                                    ("fig3_J4_ppm3", 1.000003e-6)])
 def test_timestep_twins_differ_from_fig3_j4_only_in_the_compression_timestep(scenes, twin, dt):
-    """The dt twins run fig3_J4's compression on its settles (shared: the same stage view) at
-    another timestep, sampled over the same 200 us intervals of simulated time."""
+    """The dt and ppm twins run fig3_J4's compression on its settles (shared: the same stage
+    view) at another timestep, sampled over the same 200 us intervals of simulated time."""
     for k in (1, 2, 3):
         a, b = scenes[f"{twin}_r{k}"], scenes[f"fig3_J4_r{k}"]
         assert stage_key(a, "equilibrate") == stage_key(b, "equilibrate"), k
         ca, cb = a.protocols["compression"], b.protocols["compression"]
         assert (ca.timestep, cb.timestep) == (pytest.approx(dt), None)
-        assert ca.output_every * dt == pytest.approx(cb.output_every * b.dynamics.timestep)
+        # the same 200 us intervals (to the ppm twins' ppm)
+        assert ca.output_every * dt == pytest.approx(cb.output_every * b.dynamics.timestep,
+                                                     rel=1e-5)
         assert dataclasses.replace(ca, timestep=None, output_every=0, dump_every=0) == \
             dataclasses.replace(cb, output_every=0, dump_every=0)
         assert (a.contact, a.dynamics, a.lattice) == (b.contact, b.dynamics, b.lattice)
