@@ -22,6 +22,8 @@ import pandas as pd
 from paper_runs_table import cycle_curve  # benchmarks/paper_runs_table.py
 
 from pamflow.analysis.curves import FIT_STRAIN_MAX, fit_modulus, peak_stress
+from pamflow.layout import ProtocolFiles, stage_dir
+from pamflow.stages.resume import SERIES
 
 SCENES = {"eq1_dt0_1us": 0.1, "eq1_dt0_25us": 0.25, "eq1_dt0_5us": 0.5, "eq1_dt1us": 1.0,
           "eq1_dt1us_ppm1": 1.000001, "eq1_dt1us_ppm2": 1.000002, "eq1_dt1us_ppm3": 1.000003,
@@ -60,10 +62,10 @@ def loading_numbers(curve: pd.DataFrame) -> dict[str, float]:
 def row(results: Path, scene: str, dt_us: float) -> dict[str, float | str]:
     """One dt's numbers: from its compression's summary.json and stress_strain.csv once
     analysed, else from its loading so far (a running stage's series; marked partial)."""
-    out = results / scene / "compression"
-    if (out / "summary.json").exists():
-        s = json.loads((out / "summary.json").read_text())["row"]
-        return {"dt_us": dt_us, **loading_numbers(pd.read_csv(out / "stress_strain.csv")),
+    files = ProtocolFiles.in_layout(results, scene, "compression")
+    if files.summary.exists():
+        s = json.loads(files.summary.read_text())["row"]
+        return {"dt_us": dt_us, **loading_numbers(pd.read_csv(files.curve)),
                 "peak_stress_MPa": s["peak_stress_MPa"],
                 "hysteresis_kJ_m3": s["hysteresis_kJ_m3"], "steps": s["steps"],
                 "wall_time_s": s["wall_time_s"], "partial": ""}
@@ -80,9 +82,9 @@ def row(results: Path, scene: str, dt_us: float) -> dict[str, float | str]:
 def main() -> None:
     results = Path(sys.argv[1]) / "results"
     scenes = dict((a.split("=")[0], float(a.split("=")[1])) for a in sys.argv[2:]) or SCENES
-    done = {sc: dt for sc, dt in scenes.items()
-            if (results / sc / "compression" / "summary.json").exists()
-            or any((results / sc / "compression").glob("series*.txt"))}
+    done = {sc: dt for sc, dt in scenes.items()  # analysed, or a stage running (its series)
+            if ProtocolFiles.in_layout(results, sc, "compression").summary.exists()
+            or (stage_dir(results, sc, "compression") / SERIES).exists()}
     for sc in (sc for sc in scenes if sc not in done):
         print(f"# {sc}: no compression under {results}, left out", file=sys.stderr)
     table = pd.DataFrame([{"scene": sc} | row(results, sc, dt) for sc, dt in done.items()])
