@@ -185,6 +185,31 @@ def start_fresh(out: Path, fp: str) -> None:
     (out / FINGERPRINT).write_text(json.dumps({"fingerprint": fp}) + "\n")
 
 
+@dataclass(frozen=True)
+class Resumed:
+    """Where a resumed run started (its checkpoint's step) and how far the run it continues
+    had got (its series' last row, None if it wrote none) when it was interrupted."""
+
+    from_step: int
+    interrupted_at: int | None
+
+    @property
+    def steps_recomputed(self) -> int:
+        """Steps the interruption cost: computed before it, after the checkpoint, and again
+        by the resumed run (to within one series interval: rows are written at its end)."""
+        return max(0, (self.interrupted_at or 0) - self.from_step)
+
+
+def last_series_step(out: Path) -> int | None:
+    """The step of the last row of a stage's series (None if it has none yet)."""
+    try:
+        rows = [ln for ln in (out / SERIES).read_text().splitlines()
+                if ln.strip() and not ln.startswith("#")]
+    except OSError:
+        return None
+    return int(rows[-1].split()[0]) if rows else None
+
+
 def spliced_series(out: Path) -> tuple[str, int | None]:
     """The series text a stage has so far with a resumed run's rows spliced on, and the
     resumed run's first row step (None if there is none); reads, writes nothing: for

@@ -193,12 +193,13 @@ def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int,
 
 def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
                  point: resume.ResumeFrom, threads: int,
-                 ranks: int = 1):  # type: ignore[no-untyped-def]
+                 ranks: int = 1) -> tuple[RunResult, resume.Resumed | None]:
     """Continue an interrupted protocol from its newer checkpoint (the older one if the
-    newer cannot be read); return LAMMPS' result and the step the run resumed at."""
+    newer cannot be read); return LAMMPS' result and where it resumed."""
     log.info("scene %s, stage %s: resuming from %s", scene.name, stage, point.checkpoint)
     # a resumed run killed in turn left its rows unspliced: keep them before this one starts
     resume.splice(out)
+    interrupted_at = resume.last_series_step(out)
     for attempt in (point.checkpoint, resume.older_checkpoint(out, point.checkpoint)):
         if attempt is None:
             break
@@ -215,7 +216,8 @@ def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
             if err.kind is FailureKind.TORN_CHECKPOINT:
                 continue  # a torn checkpoint: try the other one
             raise
-        return result, resume.splice(out)
+        start = resume.splice(out)  # None: the resumed run wrote no row to splice
+        return result, None if start is None else resume.Resumed(start, interrupted_at)
     raise StageError(scene.name, stage, "no readable checkpoint to resume from",
                      FailureKind.NO_CHECKPOINT)
 
@@ -291,7 +293,7 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
                     "limits": health.limits(scene, scene.timestep(stage))}
     fp = resume.fingerprint(DECK_BUILDERS[stage](uncapped(scene), inputs).render(),
                             out / inputs.source)
-    result, resumed_from = _launch(scene, stage, inputs, out, fp, threads, ranks, record)
+    result, resumed = _launch(scene, stage, inputs, out, fp, threads, ranks, record)
     series = read_series(out / "series.txt")
     series.to_csv(out / STAGE_FILES["thermo"], index=False)
     resume.finish(out)
@@ -305,9 +307,10 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
     info["catenation_intact"] = record["catenation"]["intact"]
     if probe is not None:
         info["shear_to_failure"] = probe
-    info["resumed_from_step"] = resumed_from
-    if resumed_from is not None:
-        info["steps_recomputed"] = info["steps"] - resumed_from
+    info["resumed_from_step"] = resumed and resumed.from_step
+    if resumed is not None:  # the last interruption's cost, and what the resumed run computed
+        info["steps_recomputed"] = resumed.steps_recomputed
+        info["steps_after_resume"] = info["steps"] - resumed.from_step
     if stage == "shear":
         info["top_rings"] = list(inputs.top_rings)
         info["bottom_rings"] = list(inputs.bottom_rings)
@@ -339,9 +342,9 @@ def _resume_point(scene: Scene, stage: str, out: Path, fp: str) -> resume.Resume
 
 
 def _launch(scene: Scene, stage: str, inputs: StageInputs, out: Path, fp: str, threads: int,
-            ranks: int, record: dict) -> tuple[RunResult, int | None]:
-    """Run LAMMPS fresh or from a checkpoint; return its result and the step it resumed at
-    (None if fresh). A failed run keeps what it computed and is recorded via _fail."""
+            ranks: int, record: dict) -> tuple[RunResult, resume.Resumed | None]:
+    """Run LAMMPS fresh or from a checkpoint; return its result and where it resumed (None
+    if fresh). A failed run keeps what it computed and is recorded via _fail."""
     point = _resume_point(scene, stage, out, fp)
     try:
         if point is None:

@@ -89,7 +89,11 @@ def test_resumed_run_starts_from_a_checkpoint(twin_runs):
     assert start is not None and 0 < start <= killed_at
     assert start % 10000 == 0  # checkpoint_every
     assert resumed["steps"] == straight["steps"]
-    assert resumed["steps_recomputed"] == resumed["steps"] - start < straight["steps"]
+    assert resumed["steps_after_resume"] == resumed["steps"] - start < straight["steps"]
+    # the kill cost the steps from the checkpoint to where the killed run's series had got
+    # (it may have written a row or two between the test's look and the kill)
+    output_every = CHANGES["protocols.compression.output_every"]
+    assert killed_at - start <= resumed["steps_recomputed"] <= killed_at - start + 2 * output_every
     out = killed / "tiny" / "compression"
     assert not (out / "checkpoint.a.restart").exists()  # cleaned up after completion
     assert json.loads((out / "health.json").read_text())["status"] == "ok"

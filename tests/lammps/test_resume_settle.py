@@ -120,10 +120,13 @@ def kill_and_resume(tmp_path_factory, case: str, changes: dict):
         os.killpg(child.pid, signal.SIGKILL)
     child.wait()
     assert not (out / "run.json").exists(), f"the {stage} ended before it could be killed"
+    rows = [ln.split()[0] for ln in (out / "series.txt").read_text().splitlines()
+            if ln.strip() and not ln.startswith("#")]
+    killed_at = int(rows[-1]) if rows else None  # how far the killed run had got
 
     info_straight = run_stage(scene, stage, straight)
     info_resumed = run_stage(scene, stage, killed)
-    return scene, case, straight, killed, info_straight, info_resumed
+    return scene, case, straight, killed, info_straight, info_resumed, killed_at
 
 
 @pytest.fixture(scope="module", params=list(CASES))
@@ -132,13 +135,16 @@ def twin(request, tmp_path_factory):
 
 
 def test_the_killed_stage_resumes_from_a_checkpoint(twin):
-    scene, case, _, killed, straight, resumed = twin
+    scene, case, _, killed, straight, resumed, killed_at = twin
     stage = STAGE.get(case, case)
     assert straight["resumed_from_step"] is None
     start = resumed["resumed_from_step"]
     every_ckpt = CASES[case]["health.checkpoint_every"]
     assert start is not None and start > 0 and start % every_ckpt == 0
-    assert resumed["steps_recomputed"] == resumed["steps"] - start
+    assert resumed["steps_after_resume"] == resumed["steps"] - start
+    # the kill cost what the killed run had computed past the checkpoint it resumed from
+    assert killed_at is not None
+    assert resumed["steps_recomputed"] == max(0, killed_at - start) < 2 * every_ckpt
     out = killed / "tiny" / stage
     assert not (out / "checkpoint.a.restart").exists()  # cleaned up after completion
     assert (out / "traj.dcd").exists()
@@ -153,7 +159,7 @@ def test_the_killed_stage_resumes_from_a_checkpoint(twin):
 
 
 def test_the_resumed_stage_reaches_the_same_rest_state(twin):
-    scene, case, straight_dir, killed_dir, straight, resumed = twin
+    scene, case, straight_dir, killed_dir, straight, resumed, _ = twin
     stage = STAGE.get(case, case)
     assert straight["settled"] and resumed["settled"]
     thr = scene.settle.ke_per_ring
@@ -170,7 +176,7 @@ def test_the_resumed_stage_reaches_the_same_rest_state(twin):
 def test_a_soft_floor_settle_resumes_in_the_part_it_was_killed_in(twin):
     """Killed before the soft-floor state was kept, the run resumes on the soft floor and
     still goes through both parts; killed after, it resumes past the soft-floor end."""
-    scene, case, straight_dir, _, straight, resumed = twin
+    scene, case, straight_dir, _, straight, resumed, _ = twin
     if not case.startswith("soft_floor"):
         pytest.skip("not a soft-floor settle")
     soft_end = straight["soft_floor_steps"]
