@@ -90,3 +90,21 @@ def test_timestep_twins_differ_from_fig3_j4_only_in_the_compression_timestep(sce
         assert dataclasses.replace(ca, timestep=None, output_every=0, dump_every=0) == \
             dataclasses.replace(cb, output_every=0, dump_every=0)
         assert (a.contact, a.dynamics, a.lattice) == (b.contact, b.dynamics, b.lattice)
+
+
+def test_more_replicas_overlay_keeps_replicas_1_to_3(scenes):
+    """config/fig3_J4_replicas5.yaml adds replicas 4 and 5 of fig3_J4; 1-3 stay the runs of
+    config/paper.yaml (same lattice realisation, same settle and compression views), so the
+    five can be pooled."""
+    from snakemake.utils import update_config
+
+    config = yaml.safe_load(PAPER.read_text())
+    update_config(config, yaml.safe_load((PAPER.parent / "fig3_J4_replicas5.yaml").read_text()))
+    more = load_scenes(config)
+    for k in (1, 2, 3):
+        a, b = more[f"fig3_J4_r{k}"], scenes[f"fig3_J4_r{k}"]
+        assert a.lattice == b.lattice, k
+        for stage in ("equilibrate", "compression"):
+            assert stage_key(a, stage) == stage_key(b, stage), (k, stage)
+    seeds = {more[f"fig3_J4_r{k}"].lattice.replica_seed for k in range(1, 6)}
+    assert len(seeds) == 5 and "fig3_J4_r6" not in more
