@@ -133,12 +133,17 @@ def test_shipped_configs_are_valid():
     folder = Path(__file__).parents[2] / "config"
     shipped = sorted(folder.glob("*.yaml"))
     assert {"config.yaml", "ci.yaml", "paper.yaml"} <= {p.name for p in shipped}
+    mains = [folder / "config.yaml", folder / "paper.yaml"]
     for path in shipped:
         own = load_yaml(path)["scenes"]
-        bases = {raw["base"] for raw in own.values() if "base" in raw} - set(own)
-        # an overlay whose variants start from the demo's scenes goes after config.yaml
-        files = [folder / "config.yaml", path] if bases else [path]
-        scenes = load_config_file(*files)
+        # an overlay names scenes of a main config: as the base of its variants, or as a scene
+        # it changes a key of (no lattice, no base); it goes after the main config that has them
+        defined = {name for name, raw in own.items() if "lattice" in raw or "base" in raw}
+        needed = {raw["base"] for raw in own.values() if "base" in raw} | (set(own) - defined)
+        needed -= defined
+        after = [m for m in mains if m != path and needed <= set(load_yaml(m)["scenes"])]
+        assert not needed or after, f"{path.name}: no main config has {sorted(needed)}"
+        scenes = load_config_file(*(after[:1] + [path] if needed else [path]))
         assert set(own) <= {s.ensemble_name for s in scenes.values()}, path.name
 
 
