@@ -34,6 +34,9 @@ With --contacts DIR, each continuous cycle's <Z> in every frame goes to DIR/<run
     python benchmarks/paper_runs_table.py --config config/paper.yaml \
         fig3_J4_r1 fig3_J4_qs_r1 [--out docs/tables/paper_runs.csv] [--ensemble summary.csv] \
         [--relaxed docs/tables] [--stress-at 0.02 0.04 0.06 0.08] [--contacts docs/tables]
+
+With --with-rows CSV ..., rows an earlier --out wrote join the table and the ensemble: runs made
+on a machine that is gone pool with new replicas (a run named again replaces its old row).
 """
 
 from __future__ import annotations
@@ -216,7 +219,8 @@ def partial_cycle(results: str, run: str, sigma: float) -> dict:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--config", default="config/paper.yaml")
+    ap.add_argument("--config", nargs="+", default=["config/paper.yaml"],
+                    help="config files in --configfile order (a main config, then overlays)")
     ap.add_argument("--results", default="results")
     ap.add_argument("--out", help="write the table as CSV here")
     ap.add_argument("--ensemble", help="write the per-scene replica statistics as CSV here")
@@ -224,9 +228,12 @@ def main() -> None:
     ap.add_argument("--stress-at", nargs="*", type=float, default=[],
                     help="print each continuous cycle's loading stress near these strains")
     ap.add_argument("--contacts", help="write each continuous cycle's <Z> per frame here")
+    ap.add_argument("--with-rows", nargs="*", default=[],
+                    help="tables an earlier --out wrote: their rows join the table and the "
+                         "ensemble (runs whose results are gone), unless a run is given again")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
-    scenes = load_config_file(Path(args.config))
+    scenes = load_config_file(*map(Path, args.config))
     rows = []
     for run in args.runs:
         scene = scenes[run]
@@ -282,6 +289,11 @@ def main() -> None:
         row["ke_per_ring_median_J"] = float(thermo["ke_per_ring_J"].median())
         rows.append(row)
     table = pd.DataFrame(rows)
+    if args.with_rows:
+        earlier = pd.concat([pd.read_csv(f, comment="#") for f in args.with_rows])
+        earlier = earlier[~earlier["run"].isin(table["run"])]
+        rows = earlier.to_dict("records") + rows
+        table = pd.concat([earlier, table], ignore_index=True)
     if args.out:
         table.to_csv(args.out, index=False)
     print("| run | loading | modulus (MPa, fit to 2 %) | R² | peak stress (MPa) | "
