@@ -307,7 +307,7 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
     info["catenation_intact"] = record["catenation"]["intact"]
     if probe is not None:
         info["shear_to_failure"] = probe
-    info["resumed_from_step"] = resumed and resumed.from_step
+    info["resumed_from_step"] = resumed.from_step if resumed is not None else None
     if resumed is not None:  # the last interruption's cost, and what the resumed run computed
         info["steps_recomputed"] = resumed.steps_recomputed
         info["steps_after_resume"] = info["steps"] - resumed.from_step
