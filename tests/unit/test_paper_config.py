@@ -93,18 +93,19 @@ def test_timestep_twins_differ_from_fig3_j4_only_in_the_compression_timestep(sce
 
 
 def test_more_replicas_overlay_keeps_replicas_1_to_3(scenes):
-    """config/fig3_J4_replicas5.yaml adds replicas 4 and 5 of fig3_J4; 1-3 stay the runs of
-    config/paper.yaml (same lattice realisation, same settle and compression views), so the
-    five can be pooled."""
+    """config/fig3_more_replicas.yaml adds replicas of fig3_J4 (to 8) and fig3_T6 (to 5); 1-3
+    stay the runs of config/paper.yaml (same lattice realisation, same settle and compression
+    views), so all can be pooled."""
     from snakemake.utils import update_config
 
     config = yaml.safe_load(PAPER.read_text())
-    update_config(config, yaml.safe_load((PAPER.parent / "fig3_J4_replicas5.yaml").read_text()))
+    update_config(config, yaml.safe_load((PAPER.parent / "fig3_more_replicas.yaml").read_text()))
     more = load_scenes(config)
-    for k in (1, 2, 3):
-        a, b = more[f"fig3_J4_r{k}"], scenes[f"fig3_J4_r{k}"]
-        assert a.lattice == b.lattice, k
-        for stage in ("equilibrate", "compression"):
-            assert stage_key(a, stage) == stage_key(b, stage), (k, stage)
-    seeds = {more[f"fig3_J4_r{k}"].lattice.replica_seed for k in range(1, 6)}
-    assert len(seeds) == 5 and "fig3_J4_r6" not in more
+    for name, n in (("fig3_J4", 8), ("fig3_T6", 5)):
+        for k in (1, 2, 3):
+            a, b = more[f"{name}_r{k}"], scenes[f"{name}_r{k}"]
+            assert a.lattice == b.lattice, (name, k)
+            for stage in ("equilibrate", "compression"):
+                assert stage_key(a, stage) == stage_key(b, stage), (name, k, stage)
+        seeds = {more[f"{name}_r{k}"].lattice.replica_seed for k in range(1, n + 1)}
+        assert len(seeds) == n and f"{name}_r{n + 1}" not in more
