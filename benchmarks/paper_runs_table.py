@@ -2,8 +2,9 @@
 
 Reads, under a results root in the standard layout, each named run's compression summary
 (summary.json, written by rule analyse) and the run.json of every stage it went through
-(steps, simulated time, wall time of the last LAMMPS run of that stage: a stage resumed from a
-checkpoint records only its last part, so its total is in the rule log). A quasi-static run
+(steps, simulated time, wall time: summed over its parts for a stage resumed from a
+checkpoint, since pamflow.stages.wall_parts; a stage run before that records only its last
+part, and its total is in the rule log). A quasi-static run
 still going (no summary yet) gets a row from the relaxed increments it has logged so far: the
 same fit (pamflow.analysis.curves.fit_modulus, to 2 %) on those states, marked partial; the
 loading states up to 2 % are the same in the whole cycle. So does a continuous cycle still

@@ -29,7 +29,7 @@ from pamflow.lammps.sites import SITES_DATA, site_mass, site_type, write_sites_d
 from pamflow.lammps.tables import write_wall_table
 from pamflow.layout import STAGE_FILES, StagePaths, stage_dir, stage_input_files
 from pamflow.scene import Scene, ShearSpec
-from pamflow.stages import charge_model_check, health, progress, resume
+from pamflow.stages import charge_model_check, health, progress, resume, wall_parts
 from pamflow.stages.decks import DECK_BUILDERS, StageInputs
 from pamflow.stages.series import read_series
 
@@ -145,6 +145,19 @@ def _progress(scene: Scene, stage: str, out: Path, series: str,
     return {"watch": w, "watch_every": w.every}
 
 
+def _part_progress(scene: Scene, stage: str, out: Path, series: str) -> dict:
+    """As _progress, for a run that is a part of the stage: each report also marks the part
+    alive, so a kill is timed to within one report (pamflow.stages.wall_parts)."""
+    args = _progress(scene, stage, out, series)
+    report = args["watch"]
+
+    def watch(elapsed: float) -> None:
+        wall_parts.alive(out)
+        report(elapsed)
+
+    return args | {"watch": watch}
+
+
 def _probe_failure(scene: Scene, inputs: StageInputs, out: Path, threads: int,
                    ranks: int = 1) -> dict:
     """Shear to failure, step 1: load (no unloading) up to the configured strain until the
@@ -211,7 +224,7 @@ def _run_resumed(scene: Scene, stage: str, inputs: StageInputs, out: Path,
         try:
             result = run_deck(out, "deck.resume.lmp", threads=threads, ranks=ranks,
                               scene=scene.name, stage=stage,
-                              **_progress(scene, stage, out, resume.RESUME_SERIES))
+                              **_part_progress(scene, stage, out, resume.RESUME_SERIES))
         except StageError as err:
             if err.kind is FailureKind.TORN_CHECKPOINT:
                 continue  # a torn checkpoint: try the other one
@@ -294,9 +307,11 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
     fp = resume.fingerprint(DECK_BUILDERS[stage](uncapped(scene), inputs).render(),
                             out / inputs.source)
     result, resumed = _launch(scene, stage, inputs, out, fp, threads, ranks, record)
+    parts = wall_parts.close(out)
     series = read_series(out / "series.txt")
     series.to_csv(out / STAGE_FILES["thermo"], index=False)
     resume.finish(out)
+    wall_parts.forget(out)
     record |= health.series_extremes(series)
     record["catenation"] = health.final_catenation(
         scene, files.lattice_dir, out / STAGE_FILES["state"])
@@ -304,6 +319,10 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
     record["status"] = "ok"
     health.write_health(out, record)
     info = _run_info(scene, stage, inputs, out, series, result, started, threads, ranks)
+    if len(parts) > 1:  # run in parts: the stage's wall is their sum (pamflow.stages.wall_parts)
+        info["wall_time_s"] = round(sum(end - start for start, end in parts), 3)
+        info["wall_time_parts_s"] = [round(end - start, 3) for start, end in parts]
+        info["started"] = _clock(parts[0][0])
     info["catenation_intact"] = record["catenation"]["intact"]
     if probe is not None:
         info["shear_to_failure"] = probe
@@ -346,11 +365,12 @@ def _launch(scene: Scene, stage: str, inputs: StageInputs, out: Path, fp: str, t
     """Run LAMMPS fresh or from a checkpoint; return its result and where it resumed (None
     if fresh). A failed run keeps what it computed and is recorded via _fail."""
     point = _resume_point(scene, stage, out, fp)
+    wall_parts.begin(out, fresh=point is None)
     try:
         if point is None:
             resume.start_fresh(out, fp)
             result = run_deck(out, threads=threads, ranks=ranks, scene=scene.name, stage=stage,
-                              **_progress(scene, stage, out, resume.SERIES))
+                              **_part_progress(scene, stage, out, resume.SERIES))
             return result, None
         return _run_resumed(scene, stage, inputs, out, point, threads, ranks)
     except StageError as err:
@@ -374,6 +394,11 @@ def _check_catenation(scene: Scene, stage: str, out: Path, record: dict) -> None
     raise _fail(scene, stage, out, record, cause, FailureKind.CATENATION_BROKEN)
 
 
+def _clock(epoch: float) -> str:
+    """A local wall-clock time for run.json."""
+    return time.strftime("%Y-%m-%dT%H:%M:%S", time.localtime(epoch))
+
+
 def _run_info(scene: Scene, stage: str, inputs: StageInputs, out: Path, series: pd.DataFrame,
               result: RunResult, started: float, threads: int, ranks: int) -> dict:
     """The run's provenance and outcome for run.json (the caller adds the checks' verdicts)."""
@@ -394,7 +419,7 @@ def _run_info(scene: Scene, stage: str, inputs: StageInputs, out: Path, series: 
         "steps": int(series["step"].iloc[-1]),
         "simulated_time_s": float(series["time_s"].iloc[-1]),
         "wall_time_s": round(result.wall_time, 3),
-        "started": time.strftime("%Y-%m-%dT%H:%M:%S", time.localtime(started)),
+        "started": _clock(started),
         "exit_state": "completed",
         "n_rings": inputs.n_rings,
         "source": inputs.source,

@@ -32,7 +32,7 @@ def twin(tmp_path_factory):
 
 
 def test_the_killed_actuation_resumes_and_matches_the_straight_run(twin):
-    scene, stage, straight_dir, killed_dir, straight, resumed, _ = twin
+    scene, stage, straight_dir, killed_dir, straight, resumed, _, _ = twin
     start = resumed["resumed_from_step"]
     assert straight["resumed_from_step"] is None
     assert start is not None and start > 0 and start % 20000 == 0
@@ -56,7 +56,7 @@ def test_the_killed_actuation_resumes_and_matches_the_straight_run(twin):
 
 
 def test_the_actuation_records_its_sites_error_on_its_starting_state(twin):
-    scene, stage, straight_dir, _, straight, resumed, _ = twin
+    scene, stage, straight_dir, _, straight, resumed, _, _ = twin
     err = straight["charge_model_error"]
     assert err["n_sites"] == scene.charge.n_sites and err["rings_checked"] == err["rings"]
     assert 0 < err["force_rms_rel"] < 0.05  # sites are not points, but close

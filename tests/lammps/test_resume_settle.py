@@ -118,15 +118,19 @@ def kill_and_resume(tmp_path_factory, case: str, changes: dict):
         time.sleep(0.005)
     if child.poll() is None:
         os.killpg(child.pid, signal.SIGKILL)
+    kill_time = time.time()
     child.wait()
     assert not (out / "run.json").exists(), f"the {stage} ended before it could be killed"
     rows = [ln.split()[0] for ln in (out / "series.txt").read_text().splitlines()
             if ln.strip() and not ln.startswith("#")]
     killed_at = int(rows[-1]) if rows else None  # how far the killed run had got
+    # the killed run's wall: from the start its ledger recorded to the kill
+    killed_wall = kill_time - json.loads((out / "parts.json").read_text())[-1]["started"]
 
     info_straight = run_stage(scene, stage, straight)
     info_resumed = run_stage(scene, stage, killed)
-    return scene, case, straight, killed, info_straight, info_resumed, killed_at
+    return (scene, case, straight, killed, info_straight, info_resumed, killed_at,
+            killed_wall)
 
 
 @pytest.fixture(scope="module", params=list(CASES))
@@ -135,7 +139,7 @@ def twin(request, tmp_path_factory):
 
 
 def test_the_killed_stage_resumes_from_a_checkpoint(twin):
-    scene, case, _, killed, straight, resumed, killed_at = twin
+    scene, case, _, killed, straight, resumed, killed_at, _ = twin
     stage = STAGE.get(case, case)
     assert straight["resumed_from_step"] is None
     start = resumed["resumed_from_step"]
@@ -159,7 +163,7 @@ def test_the_killed_stage_resumes_from_a_checkpoint(twin):
 
 
 def test_the_resumed_stage_reaches_the_same_rest_state(twin):
-    scene, case, straight_dir, killed_dir, straight, resumed, _ = twin
+    scene, case, straight_dir, killed_dir, straight, resumed, _, _ = twin
     stage = STAGE.get(case, case)
     assert straight["settled"] and resumed["settled"]
     thr = scene.settle.ke_per_ring
@@ -176,7 +180,7 @@ def test_the_resumed_stage_reaches_the_same_rest_state(twin):
 def test_a_soft_floor_settle_resumes_in_the_part_it_was_killed_in(twin):
     """Killed before the soft-floor state was kept, the run resumes on the soft floor and
     still goes through both parts; killed after, it resumes past the soft-floor end."""
-    scene, case, straight_dir, _, straight, resumed, _ = twin
+    scene, case, straight_dir, _, straight, resumed, _, _ = twin
     if not case.startswith("soft_floor"):
         pytest.skip("not a soft-floor settle")
     soft_end = straight["soft_floor_steps"]
@@ -188,3 +192,16 @@ def test_a_soft_floor_settle_resumes_in_the_part_it_was_killed_in(twin):
         assert resumed["resumed_from_step"] > soft_end
     deck = (straight_dir / "tiny" / "equilibrate" / "deck.lmp").read_text()
     assert "walls.soft.table" in deck and "timestep        1.5e-05" in deck
+
+
+def test_a_stage_run_in_parts_reports_the_wall_time_of_both(twin):
+    """run.json's wall_time_s of a resumed stage sums its parts; the killed part is timed to
+    its kill (the kill comes right after a checkpoint is written, the part's last write:
+    within 0.25 s, a few polls of the killer and the file times' resolution)."""
+    _, case, _, killed, straight, resumed, _, killed_wall = twin
+    assert "wall_time_parts_s" not in straight  # one part: LAMMPS' own wall, as before
+    parts = resumed["wall_time_parts_s"]
+    assert len(parts) == 2
+    assert parts[0] == pytest.approx(killed_wall, abs=0.25)
+    assert resumed["wall_time_s"] == pytest.approx(sum(parts), abs=2e-3)
+    assert not (killed / "tiny" / STAGE.get(case, case) / "parts.json").exists()  # done
