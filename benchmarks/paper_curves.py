@@ -46,7 +46,8 @@ def fit_quality(row: dict) -> str:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--config", default="config/paper.yaml")
+    ap.add_argument("--config", nargs="+", default=["config/paper.yaml"],
+                    help="config files in --configfile order (a main config, then overlays)")
     ap.add_argument("--results", default="results")
     ap.add_argument("--title", default="")
     ap.add_argument("--out", required=True)
@@ -54,7 +55,7 @@ def main() -> None:
                     help="add a panel of each continuous cycle's contacts per ring")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
-    scenes = load_config_file(Path(args.config))
+    scenes = load_config_file(*map(Path, args.config))
     fig, axes = plt.subplots(1, 3 if args.contacts else 2,
                              figsize=(16.5 if args.contacts else 11, 4.4))
     ax, zoom = axes[:2]
