@@ -15,11 +15,15 @@ import json
 import time
 from pathlib import Path
 
+from pamflow.layout import STAGE_FILES
+from pamflow.stages.health import CHECKPOINTS
+from pamflow.stages.resume import PART_TRAJ, RESUME_SERIES, RESUME_TRAJ, SERIES
+
 LEDGER = "parts.json"
-# what a LAMMPS run of a stage writes while it runs (its signs of life when it was killed)
-LAMMPS_WRITES = ("series.txt", "series.resume.txt", "log.lammps", "lammps.out",
-                 "traj.part.dcd", "traj.resume.dcd", "checkpoint.a.restart",
-                 "checkpoint.b.restart")
+# what a LAMMPS run of a stage writes while it runs (its signs of life when it was killed);
+# lammps.out is pamflow.lammps.run's capture of LAMMPS' screen
+LAMMPS_WRITES = (SERIES, RESUME_SERIES, STAGE_FILES["lammps_log"], "lammps.out", PART_TRAJ,
+                 RESUME_TRAJ, *CHECKPOINTS)
 
 
 def _read(out: Path) -> list[dict]:
