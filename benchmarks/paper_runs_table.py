@@ -36,6 +36,11 @@ With --contacts DIR, each continuous cycle's <Z> in every frame goes to DIR/<run
         fig3_J4_r1 fig3_J4_qs_r1 [--out docs/tables/paper_runs.csv] [--ensemble summary.csv] \
         [--relaxed docs/tables] [--stress-at 0.02 0.04 0.06 0.08] [--contacts docs/tables]
 
+With --findings, the finished rows are judged against the paper by the rules of
+pamflow.analysis.findings (a claimed factor is reproduced when the bootstrap CI lies within a
+factor 2 of it): each scene's modulus against the paper's value, and Fig. 3's uncharged T6 /
+J4 peak stress ratio (the paper: about 5), a bootstrap CI of the ratio of the two means.
+
 With --with-rows CSV ..., rows an earlier --out wrote join the table and the ensemble: runs made
 on a machine that is gone pool with new replicas (a run named again replaces its old row).
 """
@@ -62,8 +67,9 @@ from pamflow.analysis.curves import (
     stress_strain,
 )
 from pamflow.analysis.ensemble import summary_table
+from pamflow.analysis.findings import figure3_peak_ratio, paper_value_row, to_markdown
 from pamflow.analysis.structure import load_universe
-from pamflow.config import load_config_file
+from pamflow.config import load_config_file, load_config_files
 from pamflow.layout import STAGE_FILES, ProtocolFiles, stage_dir
 from pamflow.scene import shared_settles
 from pamflow.stages.resume import PART_TRAJ, RESUME_TRAJ, spliced_series
@@ -232,6 +238,10 @@ def main() -> None:
     ap.add_argument("--with-rows", nargs="*", default=[],
                     help="tables an earlier --out wrote: their rows join the table and the "
                          "ensemble (runs whose results are gone), unless a run is given again")
+    ap.add_argument("--findings", action="store_true",
+                    help="judge the finished rows against the paper (pamflow.analysis."
+                         "findings): each scene's modulus against the paper's, and Fig. 3's "
+                         "uncharged T6 / J4 peak ratio")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
     scenes = load_config_file(*map(Path, args.config))
@@ -311,6 +321,22 @@ def main() -> None:
               .replace("nan", "—"))
     if args.ensemble:
         write_ensemble(table, args.ensemble)
+    if args.findings:
+        print("\n" + to_markdown(judge(table, load_config_files(*map(Path, args.config)))))
+
+
+def judge(table: pd.DataFrame, config: dict) -> pd.DataFrame:
+    """The findings the finished rows can judge, by pamflow.analysis.findings' rules."""
+    done = table[table["scene"].notna()] if "scene" in table else table.iloc[0:0]
+    rows = [paper_value_row(done, scene, "modulus_MPa", float(paper))
+            for scene, paper in done.groupby("scene", sort=False)["paper_modulus_MPa"].first()
+            .items() if paper == paper]
+    fig3 = config.get("figures", {}).get("figure3", {})
+    if {"J4", "T6"} <= set(fig3):
+        t6, j4 = fig3["T6"]["uncharged"], fig3["J4"]["uncharged"]
+        if {t6, j4} <= set(done["scene"]):
+            rows.append(figure3_peak_ratio(done, t6, j4))
+    return pd.DataFrame(rows)
 
 
 def t_interval(values: np.ndarray, confidence: float = 0.95) -> tuple[float, float]:

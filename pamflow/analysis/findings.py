@@ -23,7 +23,7 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from pamflow.analysis.ensemble import mean_ci, ratio_ci
+from pamflow.analysis.ensemble import R2_MIN, mean_ci, ratio_ci
 from pamflow.layout import STAGE_FILES, stage_file
 
 
@@ -80,6 +80,35 @@ def _ratio_row(finding: str, paper: str, moduli: pd.DataFrame, num: str, den: st
                                                          f"{protocol}"}
 
 
+def figure3_peak_ratio(moduli: pd.DataFrame, t6: str, j4: str) -> dict[str, str]:
+    """Fig. 3's uncharged T6 peak stress against J4's (the paper: about 5x), judged as a
+    claimed factor: any table with the columns of results/tables/moduli.csv will do, such as
+    the rows of the paper runs (benchmarks/paper_runs_table.py --findings)."""
+    return _ratio_row("Fig. 3: uncharged T6 peak stress ≈ 5× J4", "≈ 5", moduli, t6, j4,
+                      "compression", "peak_stress_MPa", lambda c: factor(c, 5.0))
+
+
+def paper_value_row(moduli: pd.DataFrame, scene: str, column: str, paper: float,
+                    protocol: str = "compression") -> dict[str, str]:
+    """A scene's mean `column` against the paper's value of it, judged as a claimed factor (its
+    bootstrap CI within x/2 .. 2x of the paper's x): for scenes run at the paper's size. A
+    modulus whose every fit has R² below ensemble.R2_MIN is no linear modulus: not judged."""
+    ci = mean_ci(_values(moduli, scene, protocol, column), key=("paper", scene, column))
+    verdict = factor(ci, paper)
+    if column == "modulus_MPa":
+        r2 = _values(moduli, scene, protocol, "modulus_r2")
+        poor = int((r2 < R2_MIN).sum())
+        if poor and poor == len(r2):
+            verdict = f"no linear modulus (R² {_fmt(r2.min())}–{_fmt(r2.max())} < {R2_MIN:g})"
+        elif poor:
+            verdict += f" ({poor} of {len(r2)} fits R² < {R2_MIN:g})"
+    return {"finding": f"{scene}: {column} as the paper's", "paper": _fmt(paper),
+            "this workflow": f"{_fmt(ci['mean'])} [{_fmt(ci['ci_low'])}, {_fmt(ci['ci_high'])}]"
+                             f" = ×{_fmt(ci['mean'] / paper)} the paper's",
+            "verdict": verdict,
+            "sample, protocol": f"{_sample(moduli, [scene], protocol)}; {protocol}"}
+
+
 def _settle_collapse(results: Path, moduli: pd.DataFrame, scene: str) -> list[float]:
     """1 - settled / built height of every replica's own settle (from run.json)."""
     out = []
@@ -130,8 +159,7 @@ def findings(config: Mapping[str, Any], results: Path) -> pd.DataFrame:
                      f"[{_fmt(ci['ci_low'])}, {_fmt(ci['ci_high'])}]",
                      "verdict": direction(ci),
                      "sample, protocol": f"{_sample(moduli, [t6u, j4u], 'compression')}; settle"})
-        rows.append(_ratio_row("Fig. 3: uncharged T6 peak stress ≈ 5× J4", "≈ 5", moduli, t6u,
-                               j4u, "compression", "peak_stress_MPa", lambda c: factor(c, 5.0)))
+        rows.append(figure3_peak_ratio(moduli, t6u, j4u))
         for topo, paper in (("J4", 44 / 6.5), ("T6", 0.95 / 0.34)):
             if topo not in stiff.index:
                 continue

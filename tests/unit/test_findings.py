@@ -9,7 +9,13 @@ import pandas as pd
 import pytest
 
 from pamflow.analysis.ensemble import mean_ci, ratio_ci, stiffening_table
-from pamflow.analysis.findings import direction, factor, presence
+from pamflow.analysis.findings import (
+    direction,
+    factor,
+    figure3_peak_ratio,
+    paper_value_row,
+    presence,
+)
 
 
 def ci(lo: float, hi: float) -> dict[str, float]:
@@ -63,3 +69,34 @@ def test_a_negative_charged_modulus_is_no_resolved_stiffening():
     row = stiffening_table(pd.DataFrame(rows), {"J4": {"uncharged": "u", "charged": "c"}}).iloc[0]
     assert row["ratio_ci_high"] < 1 and not row["resolved"]
     assert "charged modulus CI below 0" in row["note"]
+
+
+def _rows(scene: str, column: str, values, r2=0.9) -> list[dict]:
+    return [{"scene": scene, "protocol": "compression", "catenation_intact": True, "rings": 162,
+             "modulus_r2": r2, column: v} for v in values]
+
+
+def test_a_mean_far_above_the_papers_value_is_contradicted():
+    table = pd.DataFrame(_rows("j4", "modulus_MPa", [110.0, 125.0, 140.0, 118.0]))
+    row = paper_value_row(table, "j4", "modulus_MPa", 6.5)
+    assert row["verdict"] == "contradicted"
+    assert f"×{np.mean([110, 125, 140, 118]) / 6.5:.3g}" in row["this workflow"]
+    near = pd.DataFrame(_rows("j4", "modulus_MPa", [6.0, 6.6, 7.1, 6.4]))
+    assert paper_value_row(near, "j4", "modulus_MPa", 6.5)["verdict"] == "reproduced"
+
+
+def test_a_modulus_fitted_to_noise_is_not_judged():
+    table = pd.DataFrame(_rows("t6", "modulus_MPa", [3.1, 8.7, 2.1], r2=0.05))
+    assert paper_value_row(table, "t6", "modulus_MPa", 0.34)["verdict"].startswith(
+        "no linear modulus")
+    mixed = pd.DataFrame(_rows("t6", "modulus_MPa", [3.1, 8.7], r2=0.05)
+                         + _rows("t6", "modulus_MPa", [2.1]))
+    assert "(2 of 3 fits" in paper_value_row(mixed, "t6", "modulus_MPa", 0.34)["verdict"]
+
+
+def test_the_figure3_peak_ratio_is_the_ratio_of_the_means():
+    t6, j4 = [4.0, 3.6, 4.8], [12.0, 14.0, 16.0, 13.0]
+    table = pd.DataFrame(_rows("t6", "peak_stress_MPa", t6) + _rows("j4", "peak_stress_MPa", j4))
+    row = figure3_peak_ratio(table, "t6", "j4")
+    assert f"= {np.mean(t6) / np.mean(j4):.3g} [" in row["this workflow"]
+    assert row["verdict"] == "contradicted"  # 0.3, far below 5 / 2
