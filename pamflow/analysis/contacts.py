@@ -1,10 +1,9 @@
 """Ring-ring contacts per frame: the coordination number <Z> of a ring packing.
 
 Two distinct rings are in contact when any point of one lies closer than the contact sigma to
-any point of the other (the range of both contact laws: WCA and Eq. 1 vanish beyond sigma for
-Eq. 1 and beyond 2^(1/6) sigma for WCA, whose force there is below 1e-12 of its value at
-sigma/2; sigma is the distance at which the paper's contact starts to push). <Z> is twice the
-number of such pairs over the number of rings; floor and walls do not count.
+any point of the other (the range of both contact laws: Eq. 1 and WCA, cut and shifted at its
+minimum, vanish beyond sigma, the distance at which the paper's contact starts to push). <Z> is
+twice the number of such pairs over the number of rings; floor and walls do not count.
 """
 
 from __future__ import annotations
