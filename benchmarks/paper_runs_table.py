@@ -17,7 +17,9 @@ pamflow.analysis.ensemble.summary_table (n, mean, std, bootstrap CI of the mean:
 statistics as the workflow's results/tables/summary.csv), written there and printed beside a
 Student-t interval of the mean: at 3 replicas the bootstrap interval covers the mean only
 ~78 % of the time (that module's docstring), the t interval is the textbook one for a normal
-sample.
+sample. For a positive quantity whose replicas spread by factors (T6 moduli 1.1-6.5 MPa), a
+plain t interval can reach below 0; the geometric mean and the t interval of the logs, mapped
+back, are printed and written beside it.
 
 With --relaxed DIR, each quasi-static run's relaxed states (running or finished) go to
 DIR/<run>_relaxed.csv with their force balance: floor force - weight - top-wall force. At
@@ -348,26 +350,43 @@ def t_interval(values: np.ndarray, confidence: float = 0.95) -> tuple[float, flo
     return float(low), float(high)
 
 
+def geometric_interval(values: np.ndarray, confidence: float = 0.95
+                       ) -> tuple[float, float, float]:
+    """Geometric mean and the Student-t interval of the mean of log(values), mapped back: the
+    interval for a positive quantity whose replicas spread by factors (NaN unless all > 0)."""
+    if len(values) < 2 or not np.all(values > 0):
+        return float("nan"), float("nan"), float("nan")
+    low, high = t_interval(np.log(values), confidence)
+    return float(np.exp(np.log(values).mean())), float(np.exp(low)), float(np.exp(high))
+
+
 def write_ensemble(table: pd.DataFrame, out: str) -> None:
     """Replica statistics of every scene with finished runs (partial quasi-static rows are
     left out), as CSV, and a markdown table of the modulus and peak stress."""
     done = table[table["scene"].notna()] if "scene" in table else table.iloc[0:0]
     summary = summary_table(done)
     for q in ("modulus_MPa", "peak_stress_MPa"):
-        bounds = [t_interval(done.loc[done["scene"] == scene, q].to_numpy(dtype=float))
+        values = [done.loc[done["scene"] == scene, q].to_numpy(dtype=float)
                   for scene in summary["scene"]]
+        bounds = [t_interval(v) for v in values]
         summary[f"{q}_t_low"] = [b[0] for b in bounds]
         summary[f"{q}_t_high"] = [b[1] for b in bounds]
+        geo = [geometric_interval(v) for v in values]
+        for i, name in enumerate(("geo_mean", "geo_t_low", "geo_t_high")):
+            summary[f"{q}_{name}"] = [g[i] for g in geo]
     summary.to_csv(out, index=False)
     print("\n| scene | n | modulus mean ± std (MPa) | 95 % CI bootstrap | 95 % CI t | "
-          "peak mean ± std (MPa) | 95 % CI bootstrap | 95 % CI t |")
-    print("|---|---|---|---|---|---|---|---|")
+          "geometric mean, t CI of the logs | peak mean ± std (MPa) | 95 % CI bootstrap | "
+          "95 % CI t | geometric mean, t CI of the logs |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for _, r in summary.iterrows():
         cells = [f"`{r['scene']}`", f"{r['n']}"]
         for q in ("modulus_MPa", "peak_stress_MPa"):
             cells += [f"{r[q + '_mean']:.3g} ± {r[q + '_std']:.2g}",
                       f"{r[q + '_ci_low']:.3g}–{r[q + '_ci_high']:.3g}",
-                      f"{r[q + '_t_low']:.3g}–{r[q + '_t_high']:.3g}"]
+                      f"{r[q + '_t_low']:.3g}–{r[q + '_t_high']:.3g}",
+                      f"{r[q + '_geo_mean']:.3g}, {r[q + '_geo_t_low']:.3g}–"
+                      f"{r[q + '_geo_t_high']:.3g}"]
         print(("| " + " | ".join(cells) + " |").replace("nan–nan", "—").replace("nan", "—"))
 
 

@@ -1,0 +1,41 @@
+"""The statistics benchmarks/paper_runs_table.py adds to the paper runs' tables."""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy import stats
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
+from paper_runs_table import geometric_interval, judge  # noqa: E402
+
+
+def test_the_geometric_interval_is_the_t_interval_of_the_logs():
+    values = np.array([1.10, 2.09, 3.20, 6.49])
+    mean, low, high = geometric_interval(values)
+    assert mean == pytest.approx(stats.gmean(values))
+    logs = np.log(values)
+    half = stats.t.ppf(0.975, len(values) - 1) * logs.std(ddof=1) / math.sqrt(len(values))
+    assert (low, high) == pytest.approx((np.exp(logs.mean() - half), np.exp(logs.mean() + half)))
+    assert low > 0  # where the plain t interval of these values reaches below 0
+    assert math.isnan(geometric_interval(np.array([1.0, -2.0, 3.0]))[0])
+
+
+def test_judge_reads_the_figure_pairs_and_the_papers_value():
+    rows = [{"scene": s, "protocol": "compression", "catenation_intact": True, "rings": n,
+             "modulus_r2": 0.9, "modulus_MPa": m, "peak_stress_MPa": p, "paper_modulus_MPa": e}
+            for s, n, e, ms, ps in (("j4", 162, 6.5, [110, 125, 140], [12, 14, 16]),
+                                    ("t6", 195, 0.34, [3.0, 2.1, 6.5], [3.6, 3.9, 7.8]))
+            for m, p in zip(ms, ps, strict=True)]
+    config = {"figures": {"figure3": {"J4": {"uncharged": "j4", "charged": "j4c"},
+                                      "T6": {"uncharged": "t6", "charged": "t6c"}}}}
+    table = judge(pd.DataFrame(rows), config)
+    assert list(table["finding"]) == ["j4: modulus_MPa as the paper's",
+                                      "t6: modulus_MPa as the paper's",
+                                      "Fig. 3: uncharged T6 peak stress ≈ 5× J4"]
+    assert set(table["verdict"]) == {"contradicted"}
