@@ -327,9 +327,14 @@ def main() -> None:
         print("\n" + to_markdown(judge(table, load_config_files(*map(Path, args.config)))))
 
 
+def finished_rows(table: pd.DataFrame) -> pd.DataFrame:
+    """The rows of finished runs (a partial quasi-static row has no scene yet)."""
+    return table[table["scene"].notna()] if "scene" in table else table.iloc[0:0]
+
+
 def judge(table: pd.DataFrame, config: dict) -> pd.DataFrame:
     """The findings the finished rows can judge, by pamflow.analysis.findings' rules."""
-    done = table[table["scene"].notna()] if "scene" in table else table.iloc[0:0]
+    done = finished_rows(table)
     rows = [paper_value_row(done, scene, "modulus_MPa", float(paper))
             for scene, paper in done.groupby("scene", sort=False)["paper_modulus_MPa"].first()
             .items() if paper == paper]
@@ -363,7 +368,7 @@ def geometric_interval(values: np.ndarray, confidence: float = 0.95
 def write_ensemble(table: pd.DataFrame, out: str) -> None:
     """Replica statistics of every scene with finished runs (partial quasi-static rows are
     left out), as CSV, and a markdown table of the modulus and peak stress."""
-    done = table[table["scene"].notna()] if "scene" in table else table.iloc[0:0]
+    done = finished_rows(table)
     summary = summary_table(done)
     for q in ("modulus_MPa", "peak_stress_MPa"):
         values = [done.loc[done["scene"] == scene, q].to_numpy(dtype=float)

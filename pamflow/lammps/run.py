@@ -26,6 +26,7 @@ log = logging.getLogger(__name__)
 
 FAIL_MARK = "PAMFLOW_FAIL"
 DONE_MARK = "PAMFLOW_DONE"
+SCREEN_FILE = "lammps.out"  # LAMMPS' screen output of a run, captured in its folder
 # The halt monitors of `pamflow.lammps.effects.health_block`, by fix ID, and how LAMMPS
 # reports that one stopped the run
 _HALT = re.compile(r"fix-id (\S+) met on step (\d+) with value (\S+)", re.IGNORECASE)
@@ -115,7 +116,7 @@ def run_deck(
     env["OMP_NUM_THREADS"] = str(threads)
     cmd = lammps_command(deck, threads, ranks)
     start = time.perf_counter()
-    with open(workdir / "lammps.out", "w") as out, _watching(watch, watch_every, start):
+    with open(workdir / SCREEN_FILE, "w") as out, _watching(watch, watch_every, start):
         try:
             proc = subprocess.run(
                 cmd, cwd=workdir, stdout=out, stderr=subprocess.STDOUT, env=env, timeout=timeout
@@ -128,7 +129,7 @@ def run_deck(
     wall = time.perf_counter() - start
     log_path = workdir / "log.lammps"
     log = log_path.read_text(errors="replace") if log_path.exists() else ""
-    screen = (workdir / "lammps.out").read_text(errors="replace")
+    screen = (workdir / SCREEN_FILE).read_text(errors="replace")
     failed = failure(proc.returncode, log + "\n" + screen)
     if failed:
         kind, cause = failed

@@ -24,7 +24,7 @@ from pamflow.geometry.torus import centreline_radius
 from pamflow.lammps.data_file import read_data_atoms
 from pamflow.lammps.deck import Deck
 from pamflow.lammps.effects import SOFT_WALL_TABLE, WALL_TABLE, eq1_hint
-from pamflow.lammps.run import RunResult, lammps_version, run_deck, tripped
+from pamflow.lammps.run import SCREEN_FILE, RunResult, lammps_version, run_deck, tripped
 from pamflow.lammps.sites import SITES_DATA, site_mass, site_type, write_sites_data
 from pamflow.lammps.tables import write_wall_table
 from pamflow.layout import STAGE_FILES, StagePaths, stage_dir, stage_input_files
@@ -111,7 +111,7 @@ def write_stage_files(scene: Scene, stage: str, files: StagePaths, inputs: Stage
 def _log_text(out: Path) -> str:
     """What LAMMPS wrote in a stage folder (log and screen), for the diagnosis."""
     return "".join((out / n).read_text(errors="replace")
-                   for n in (STAGE_FILES["lammps_log"], "lammps.out") if (out / n).exists())
+                   for n in (STAGE_FILES["lammps_log"], SCREEN_FILE) if (out / n).exists())
 
 
 def _fail(scene: Scene, stage: str, out: Path, record: dict, cause: str,

@@ -15,14 +15,14 @@ import json
 import time
 from pathlib import Path
 
+from pamflow.lammps.run import SCREEN_FILE
 from pamflow.layout import STAGE_FILES
 from pamflow.stages.health import CHECKPOINTS
 from pamflow.stages.resume import PART_TRAJ, RESUME_SERIES, RESUME_TRAJ, SERIES
 
 LEDGER = "parts.json"
-# what a LAMMPS run of a stage writes while it runs (its signs of life when it was killed);
-# lammps.out is pamflow.lammps.run's capture of LAMMPS' screen
-LAMMPS_WRITES = (SERIES, RESUME_SERIES, STAGE_FILES["lammps_log"], "lammps.out", PART_TRAJ,
+# what a LAMMPS run of a stage writes while it runs (its signs of life when it was killed)
+LAMMPS_WRITES = (SERIES, RESUME_SERIES, STAGE_FILES["lammps_log"], SCREEN_FILE, PART_TRAJ,
                  RESUME_TRAJ, *CHECKPOINTS)
 
 
