@@ -221,6 +221,14 @@ scenes:
     description: Fig. 3 J4, uncharged, wca, quasi-static to the modulus' fit range (2 %)
     protocols: {compression: {strain: 0.02, quasistatic: {increments: 2}}}
 
+  # Is the modulus at rest converged in its relax criterion (a numerics knob)? 1e-9 J per ring
+  # lets a 10 g ring drift at TDAMP 100 us under a drag of 0.46 of its weight; this twin
+  # relaxes each increment until the drag is under 10 % of a weight (KE 4.8e-11 J, 21x lower)
+  fig3_J4_qs_fit_tight:
+    base: fig3_J4_qs_fit
+    description: Fig. 3 J4, uncharged, wca, quasi-static to 2 %, relaxed to 10 % of a ring's weight
+    protocols: {compression: {quasistatic: {residual_force: 0.1}}}
+
   fig3_T6_wca:
     base: fig3_T6
     description: Fig. 3 T6, 195 rings x 95 points, uncharged, wca contacts, paper protocol
