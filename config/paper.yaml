@@ -229,6 +229,17 @@ scenes:
     description: Fig. 3 J4, uncharged, wca, quasi-static to 2 %, relaxed to 10 % of a ring's weight
     protocols: {compression: {quasistatic: {residual_force: 0.1}}}
 
+  fig3_J4_qs_fit_calm:  # and to 1 % of a weight (KE 4.8e-13 J), the settle's own criterion
+    base: fig3_J4_qs_fit
+    description: Fig. 3 J4, uncharged, wca, quasi-static to 2 %, relaxed to 1 % of a ring's weight
+    protocols: {compression: {quasistatic: {residual_force: 0.01, max_steps: 5000000}}}
+
+  # the charged twin of fig3_J4_qs_fit_tight, on fig3_J4_charged's settle and charge relax
+  fig3_J4_charged_qs_fit_tight:
+    base: fig3_J4_charged_qs_fit
+    description: Fig. 3 J4, 1 nC per point, wca, quasi-static to 2 %, relaxed to 10 % of a ring's weight
+    protocols: {compression: {quasistatic: {residual_force: 0.1}}}
+
   fig3_T6_wca:
     base: fig3_T6
     description: Fig. 3 T6, 195 rings x 95 points, uncharged, wca contacts, paper protocol
