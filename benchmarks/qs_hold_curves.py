@@ -1,0 +1,92 @@
+"""How a quasi-static hold's wall stress moves while the sample relaxes, for runs that differ
+only in their relax criterion.
+
+A quasi-static increment moves the wall and then holds it until the KE per ring stays below a
+threshold. Twins on the same settle with different thresholds follow one trajectory (LAMMPS
+is deterministic) until the looser twin stops, so the tighter twin's series shows what the
+looser one's "relaxed" stress would have become had it waited. Plots, per increment (loading
+leg), the wall stress and the KE per ring against the time since the hold began, each run's
+relaxed state marked; prints those states. Nothing is asserted; n = 1 per curve.
+
+    python benchmarks/qs_hold_curves.py --out docs/figures/fig3_J4_qs_hold_r5.png \
+        fig3_J4_qs_fit_r5 fig3_J4_qs_fit_tight_r5 fig3_J4_qs_fit_calm_r5
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+from paper_runs_table import relaxed_curve  # noqa: E402
+
+
+def holds(series: pd.DataFrame) -> pd.DataFrame:
+    """The loading rows at each increment's target strain (the wall held), with the time
+    since that hold began and the increment's number (1, 2, ...)."""
+    load = series[series["leg"] > 0]
+    strain = load["strain"].round(6)
+    targets = sorted(s for s in strain.unique() if s > 0 and (strain == s).sum() > 1)
+    parts = []
+    for k, target in enumerate(targets, start=1):
+        rows = load[strain == target]
+        parts.append(rows.assign(increment=k, hold_s=rows["time_s"] - rows["time_s"].iloc[0]))
+    return pd.concat(parts) if parts else load.iloc[:0].assign(increment=[], hold_s=[])
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--results", default="results")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--title", default="")
+    ap.add_argument("runs", nargs="+")
+    args = ap.parse_args()
+    curves = {run: relaxed_curve(args.results, run) for run in args.runs}
+    held = {run: holds(series) for run, (series, _) in curves.items()}
+    n_inc = max((int(h["increment"].max()) for h in held.values() if len(h)), default=0)
+    if n_inc == 0:
+        raise SystemExit("no run has reached a hold at its target strain yet")
+    fig, axes = plt.subplots(2, n_inc, figsize=(5.5 * n_inc, 6.4), squeeze=False, sharex="col")
+    for i, (run, h) in enumerate(held.items()):
+        colour = f"C{i}"
+        relaxed = curves[run][1]
+        relaxed = relaxed[(relaxed["branch"] == "loading") & (relaxed["strain"] > 0)]
+        for k in range(1, n_inc + 1):
+            rows = h[h["increment"] == k]
+            if rows.empty:
+                continue
+            top, bottom = axes[0, k - 1], axes[1, k - 1]
+            top.set_title(f"increment {k}: wall held at strain {rows['strain'].iloc[0]:.3g}")
+            top.plot(rows["hold_s"], rows["stress_Pa"] / 1e3, color=colour, lw=0.7, label=run)
+            bottom.semilogy(rows["hold_s"], rows["ke_per_ring_J"], color=colour, lw=0.7)
+            done = relaxed[relaxed["step"].isin(rows["step"])]
+            for _, r in done.iterrows():
+                t = float(rows.loc[rows["step"] == r["step"], "hold_s"].iloc[0])
+                top.plot(t, r["stress_Pa"] / 1e3, "o", color=colour, ms=6)
+                bottom.plot(t, r["ke_per_ring_J"], "o", color=colour, ms=6)
+                print(f"{run}: increment {k} (strain {r['strain']:.3g}) relaxed after "
+                      f"{t:.4g} s of hold, step {int(r['step'])}: stress {r['stress_Pa']:.4g} Pa, "
+                      f"KE per ring {r['ke_per_ring_J']:.3g} J")
+            if done.empty:
+                last = rows.iloc[-1]
+                print(f"{run}: increment {k} still relaxing after {last['hold_s']:.4g} s of "
+                      f"hold, step {int(last['step'])}: stress {last['stress_Pa']:.4g} Pa, "
+                      f"KE per ring {last['ke_per_ring_J']:.3g} J")
+    for k in range(1, n_inc + 1):
+        axes[0, k - 1].set_ylabel("wall stress (kPa)")
+        axes[1, k - 1].set_ylabel("KE per ring (J)")
+        axes[1, k - 1].set_xlabel("time since the hold began (s)")
+    axes[0, 0].legend(fontsize=8)
+    fig.suptitle(args.title or "quasi-static holds; dots: the state each run called relaxed")
+    fig.tight_layout()
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(args.out, dpi=130)
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()
