@@ -66,11 +66,16 @@ def snakemake_cmd(workdir: Path, *args: str, snakefile: Path = REPO / "workflow"
             "--cores", str(cores), *args]
 
 
+# A hang guard, not a speed check: on 2 cores shared with four other LAMMPS jobs (24 Dec) the
+# TINY run took longer than 900 s, and the CI regression beside it 3x its idle time
+SNAKEMAKE_TIMEOUT_S = 2700
+
+
 def snakemake(workdir: Path, *args: str,
               snakefile: Path = REPO / "workflow" / "Snakefile") -> subprocess.CompletedProcess:
     """Run snakemake (snakemake_cmd) on 2 cores and wait for it."""
     return subprocess.run(snakemake_cmd(workdir, *args, snakefile=snakefile),
-                          capture_output=True, text=True, timeout=900)
+                          capture_output=True, text=True, timeout=SNAKEMAKE_TIMEOUT_S)
 
 
 # workflow_run (tests/workflow/conftest.py): one run of TINY, shared with the report and
