@@ -26,6 +26,7 @@ import pandas as pd  # noqa: E402
 from pamflow.analysis.tables import paper_actuation_time  # noqa: E402
 from pamflow.config import load_config_file  # noqa: E402
 from pamflow.layout import stage_dir  # noqa: E402
+from pamflow.plots.figure import save_figure  # noqa: E402
 
 METRICS = {"rg_m": "radius of gyration", "com_z_m": "centre-of-mass height"}
 
@@ -72,8 +73,7 @@ def main() -> None:
         ax.legend(fontsize=7, loc="upper left")
     fig.suptitle(f"{args.title}\n(dashed: 90 % of each curve's final change; n = 1 each)",
                  fontsize=10)
-    fig.tight_layout()
-    fig.savefig(args.out, dpi=130)
+    save_figure(fig, args.out, dpi=130)
     print(f"wrote {args.out}")
 
 

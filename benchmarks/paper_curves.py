@@ -34,6 +34,7 @@ from paper_runs_table import (  # noqa: E402
 
 from pamflow.config import load_config_file  # noqa: E402
 from pamflow.layout import ProtocolFiles  # noqa: E402
+from pamflow.plots.figure import save_figure  # noqa: E402
 
 ZOOM_STRAIN = 0.025  # the middle panel: the modulus' fit range (2 %) and a little more
 
@@ -117,8 +118,7 @@ def main() -> None:
         axes[2].set_title("ring contacts in the trajectory frames")
         axes[2].grid(alpha=0.3)
         axes[2].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
+    save_figure(fig, args.out, dpi=110)
     print(f"wrote {args.out}")
 
 

@@ -10,12 +10,14 @@ relaxed state marked; prints those states. Nothing is asserted; n = 1 per curve.
 
     python benchmarks/qs_hold_curves.py --out docs/figures/fig3_J4_qs_hold_r5.png \
         fig3_J4_qs_fit_r5 fig3_J4_qs_fit_tight_r5 fig3_J4_qs_fit_calm_r5
+
+`--log-time` puts the hold time on a log axis (e.g. with a twin held at another drag time,
+`fig3_J4_qs_fit_calm_1ms_r5`, whose holds are shorter by the ratio of the drags).
 """
 
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 import matplotlib
 
@@ -23,6 +25,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 from paper_runs_table import relaxed_curve  # noqa: E402
+
+from pamflow.plots.figure import save_figure  # noqa: E402
 
 
 def holds(series: pd.DataFrame) -> pd.DataFrame:
@@ -43,6 +47,8 @@ def main() -> None:
     ap.add_argument("--results", default="results")
     ap.add_argument("--out", required=True)
     ap.add_argument("--title", default="")
+    ap.add_argument("--log-time", action="store_true",
+                    help="hold time on a log axis, for holds at drags that differ by decades")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
     curves = {run: relaxed_curve(args.results, run) for run in args.runs}
@@ -57,6 +63,8 @@ def main() -> None:
         relaxed = relaxed[(relaxed["branch"] == "loading") & (relaxed["strain"] > 0)]
         for k in range(1, n_inc + 1):
             rows = h[h["increment"] == k]
+            if args.log_time:
+                rows = rows[rows["hold_s"] > 0]
             if rows.empty:
                 continue
             top, bottom = axes[0, k - 1], axes[1, k - 1]
@@ -80,11 +88,11 @@ def main() -> None:
         axes[0, k - 1].set_ylabel("wall stress (kPa)")
         axes[1, k - 1].set_ylabel("KE per ring (J)")
         axes[1, k - 1].set_xlabel("time since the hold began (s)")
+        if args.log_time:  # the hold's first row (t = 0) has no place on it
+            axes[1, k - 1].set_xscale("log")
     axes[0, 0].legend(fontsize=8)
     fig.suptitle(args.title or "quasi-static holds; dots: the state each run called relaxed")
-    fig.tight_layout()
-    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(args.out, dpi=130)
+    save_figure(fig, args.out, dpi=130)
     print(f"wrote {args.out}")
 
 

@@ -30,6 +30,7 @@ import yaml  # noqa: E402
 
 from pamflow.analysis.study import points_mean_z  # noqa: E402
 from pamflow.config import load_scenes, validate  # noqa: E402
+from pamflow.plots.figure import save_figure  # noqa: E402
 from pamflow.stages.series import read_series  # noqa: E402
 
 TAU_REF = 100e-6  # s: rescaled times are those of a TDAMP 100 us run
@@ -108,9 +109,7 @@ def main() -> None:
         ax_f.axhline(threshold, color="k", ls=":", lw=1, label=f"residual_force {threshold:g}")
         ax_f.legend(loc="lower left", fontsize=8)
     ax_h.legend(fontsize=7)
-    fig.tight_layout()
-    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(args.out, dpi=130)
+    save_figure(fig, args.out, dpi=130)
     print(f"wrote {args.out}")
 
 

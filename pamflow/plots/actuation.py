@@ -16,6 +16,7 @@ from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
 from matplotlib.cm import ScalarMappable  # noqa: E402
 from matplotlib.colors import Normalize  # noqa: E402
 
+from pamflow.plots.figure import save_figure  # noqa: E402
 from pamflow.plots.rings3d import VIEW, bounds, displacement_colours, draw_rings  # noqa: E402
 from pamflow.plots.snapshots import frame_poses  # noqa: E402
 
@@ -92,9 +93,7 @@ def plot_metrics(metrics: pd.DataFrame, times: pd.DataFrame, path: Path, title: 
     for ax, letter in zip(axes, "abc", strict=True):
         ax.text(0.01, 0.97, f"({letter})", transform=ax.transAxes, va="top", fontsize=9)
     axes[0].set_title(title, fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def write_movie(frames: Sequence[np.ndarray], times_s: Sequence[float], points_per_ring: int,

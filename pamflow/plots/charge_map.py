@@ -15,6 +15,8 @@ import pandas as pd  # noqa: E402
 from matplotlib.colors import TwoSlopeNorm  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
+from pamflow.plots.figure import save_figure  # noqa: E402
+
 LOG2_SPAN = 3.0  # colour saturates at x8 and x1/8
 
 
@@ -117,5 +119,4 @@ def plot_charge_map(table: pd.DataFrame, path: Path) -> None:
              "modulus CI at or below 0: the table's note says which); grey: uncharged row "
              "(E₀, the modulus the ratios divide by) or no positive ratio", fontsize=7,
              color="0.3")
-    fig.savefig(path, bbox_inches="tight")
-    plt.close(fig)
+    save_figure(fig, path, tight=False, bbox_inches="tight")

@@ -12,6 +12,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from pamflow.plots.figure import save_figure  # noqa: E402
+
 COLOURS = {"J4": "tab:blue", "T6": "tab:red"}
 
 
@@ -70,6 +72,4 @@ def plot_convergence(table: pd.DataFrame, path: Path) -> None:
                 yscale="log", title="cost (LAMMPS stages, measured)")
     for ax in axes:
         ax.legend(fontsize=7, frameon=False)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save_figure(fig, path)

@@ -12,6 +12,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from pamflow.plots.figure import save_figure  # noqa: E402
+
 PROTOCOL_LABEL = {"compression": ("compressive strain", "compressive stress"),
                   "shear": ("shear strain", "shear stress")}
 
@@ -50,9 +52,7 @@ def plot_ensemble(runs: Sequence[pd.DataFrame], band: pd.DataFrame, protocol: st
     fig, ax = plt.subplots(figsize=(5.2, 4.0), dpi=120)
     draw_ensemble(ax, runs, band, protocol, "tab:blue", scale, fit)
     _finish(ax, protocol, unit, title)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def _finish(ax: plt.Axes, protocol: str, unit: str, title: str, loc: str = "best") -> None:
@@ -100,6 +100,4 @@ def plot_grid(panels: Sequence[Mapping], path: Path, suptitle: str, ncols: int =
     for ax in list(axes.flat)[len(panels):]:
         ax.set_visible(False)
     fig.suptitle(suptitle, fontsize=11)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save_figure(fig, path)

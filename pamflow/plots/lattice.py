@@ -12,6 +12,7 @@ import numpy as np  # noqa: E402
 
 from pamflow.geometry.linking import circle_polyline  # noqa: E402
 from pamflow.geometry.torus import centreline_radius  # noqa: E402
+from pamflow.plots.figure import save_figure  # noqa: E402
 
 
 def orientation_classes(normals: np.ndarray) -> tuple[np.ndarray, list[str]]:
@@ -59,6 +60,4 @@ def plot_lattice(
     ax.set_zlabel("z (mm)")
     ax.set_title(title, fontsize=10)
     ax.legend(loc="upper left", fontsize=7, frameon=False)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save_figure(fig, path)

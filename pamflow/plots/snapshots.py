@@ -15,6 +15,7 @@ from matplotlib.cm import ScalarMappable  # noqa: E402
 from matplotlib.colors import Normalize  # noqa: E402
 
 from pamflow.geometry.poses import ring_poses  # noqa: E402
+from pamflow.plots.figure import save_figure  # noqa: E402
 from pamflow.plots.rings3d import (  # noqa: E402
     MM,
     bounds,
@@ -69,5 +70,4 @@ def plot_snapshots(frames: Sequence[np.ndarray], titles: Sequence[str], points_p
         bar.set_label("displacement since the first frame (mm)", fontsize=7)
         bar.ax.tick_params(labelsize=7)
     fig.suptitle(suptitle, fontsize=10)
-    fig.savefig(path)
-    plt.close(fig)
+    save_figure(fig, path, tight=False)

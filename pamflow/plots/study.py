@@ -14,6 +14,7 @@ import pandas as pd  # noqa: E402
 from matplotlib.ticker import NullFormatter  # noqa: E402
 
 from pamflow.analysis.study import pareto_front, setting_rate  # noqa: E402
+from pamflow.plots.figure import save_figure  # noqa: E402
 from pamflow.study import PRESET_KNOB  # noqa: E402
 
 FLOOR = 1e-4  # errors below 0.01 % are drawn at 0.01 % (a log axis has no zero)
@@ -55,9 +56,7 @@ def plot_error_vs_time(table: pd.DataFrame, path: Path) -> None:
     axes.flat[0].legend(fontsize=7, loc="best")
     fig.suptitle("Accuracy vs cost per knob (dotted: 5 %; errors < 0.01 % drawn at 0.01 %)",
                  fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
 
 
 def plot_pareto(table: pd.DataFrame, path: Path) -> None:
@@ -90,9 +89,7 @@ def plot_pareto(table: pd.DataFrame, path: Path) -> None:
         ax.set_ylabel("largest error (%)")
         ax.set_title(ref, fontsize=10)
         ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
 
 
 def plot_drag(table: pd.DataFrame, drag: pd.DataFrame, path: Path) -> None:
@@ -126,6 +123,4 @@ def plot_drag(table: pd.DataFrame, drag: pd.DataFrame, path: Path) -> None:
             ax.legend(fontsize=7)
     fig.suptitle("Drag vs geometry: compression results vs loading rate (TDAMP 10 µs)",
                  fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
