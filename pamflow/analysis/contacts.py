@@ -3,10 +3,13 @@
 Two distinct rings are in contact when any point of one lies closer than the contact sigma to
 any point of the other (the range of both contact laws: Eq. 1 and WCA, cut and shifted at its
 minimum, vanish beyond sigma, the distance at which the paper's contact starts to push). <Z> is
-twice the number of such pairs over the number of rings; floor and walls do not count.
+twice the number of such pairs over the number of rings; floor and walls do not count here,
+they have their own count (`WallContacts`: the rings each wall pushes on).
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable
 
 import numpy as np
 import pandas as pd
@@ -51,4 +54,55 @@ class RingContacts(_RingAnalysis):
         cols = self._frame_columns()
         cols["contact_pairs"] = self.results.pairs
         cols["contacts_per_ring"] = self.results.z_mean
+        return pd.DataFrame(cols)
+
+
+def wall_ring_counts(points: np.ndarray, points_per_ring: int, reach: float,
+                     top_z: float | None) -> tuple[int, int]:
+    """Rings with a point within `reach` (m) of the floor (z = 0) and of a top wall at
+    `top_z` (None: no top wall, count 0): the rings the walls' forces act on."""
+    z = np.asarray(points, dtype=float)[:, 2].reshape(-1, int(points_per_ring))
+    floor = int((z.min(axis=1) < reach).sum())
+    top = 0 if top_z is None else int((z.max(axis=1) > top_z - reach).sum())
+    return floor, top
+
+
+WALL_REACH = 1.01  # a ring is at a wall with a point within this many wall sigmas of it
+
+
+class WallContacts(_RingAnalysis):
+    """Rings at the floor and at the top wall, per frame.
+
+    The walls push on a point closer than the wall sigma (both wall laws vanish beyond it).
+    At small strain a settled sample's rough top meets the wall at a few rings only, and the
+    stress is theirs; this counts them. A ring counts with a point within WALL_REACH sigma:
+    Eq. 1 pushes with a jump at sigma, so its points hover just outside (0.1-5 um, 0.6 % of
+    sigma, in the paper cube at 1 cm/s and TDAMP 10 us) and touch in impulses that a frame
+    rarely catches; wca's points at rest sit inside sigma. ``top_wall_z`` gives the wall's
+    height (m) at a LAMMPS step (None: no top wall). Results (n_frames,): ``floor``, ``top``
+    (int); plus ``frames``, ``steps``, ``times`` (s)."""
+
+    def __init__(self, universe, wall_sigma: float,  # type: ignore[no-untyped-def]
+                 top_wall_z: Callable[[int], float] | None = None, **kwargs) -> None:
+        super().__init__(universe, **kwargs)
+        self.wall_sigma = WALL_REACH * float(wall_sigma)
+        self.top_wall_z = top_wall_z
+
+    def _prepare(self) -> None:
+        super()._prepare()
+        self.results.floor = np.zeros(self.n_frames, dtype=int)
+        self.results.top = np.zeros(self.n_frames, dtype=int)
+
+    def _single_frame(self) -> None:
+        self._record_frame()
+        i = self._frame_index
+        step = int(self.results.steps[i])
+        top_z = None if self.top_wall_z is None else float(self.top_wall_z(step))
+        self.results.floor[i], self.results.top[i] = wall_ring_counts(
+            self.atoms.positions, self.points_per_ring, self.wall_sigma, top_z)
+
+    def to_frame(self) -> pd.DataFrame:
+        cols = self._frame_columns()
+        cols["floor_rings"] = self.results.floor
+        cols["top_wall_rings"] = self.results.top
         return pd.DataFrame(cols)

@@ -8,9 +8,11 @@ from __future__ import annotations
 
 import json
 import logging
+from collections.abc import Callable
 from dataclasses import asdict
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 from pamflow.analysis.curves import fit_modulus, stress_strain, summarize
@@ -21,9 +23,41 @@ from pamflow.scene import Scene
 log = logging.getLogger("pamflow")
 
 
+def top_wall_height(thermo: pd.DataFrame) -> Callable[[int], float] | None:
+    """The top wall's height (m) at a LAMMPS step, from the series (None if it has no top
+    wall). A row is the mean over the steps of its interval, so it stands at the interval's
+    middle; between rows the wall moves at most one interval's travel (1 um at 1 cm/s)."""
+    if "top_wall_z_m" not in thermo or len(thermo) == 0:
+        return None
+    steps = thermo["step"].to_numpy(dtype=float)
+    interval = float(np.median(np.diff(steps))) if len(steps) > 1 else 1.0
+    mid = steps - 0.5 * (interval - 1.0)
+    z = thermo["top_wall_z_m"].to_numpy(dtype=float)
+    return lambda step: float(np.interp(step, mid, z))
+
+
+def _log_wall_rings(scene: Scene, protocol: str, shape: pd.DataFrame, thermo: pd.DataFrame,
+                    strain_max: float, n_rings: int) -> None:
+    """Log how many rings carry the top wall's load in the modulus' fit window: a handful
+    means the modulus measures a rough top seating on the sample, not its bulk."""
+    if "strain" not in thermo or not shape["top_wall_rings"].any():
+        return
+    row = np.searchsorted(thermo["step"].to_numpy(), shape["step"].to_numpy())
+    row = np.minimum(row, len(thermo) - 1)  # the series row whose interval holds the frame
+    strain = thermo["strain"].to_numpy()[row]
+    loading = thermo["leg"].to_numpy()[row] == 1 if "leg" in thermo else True
+    window = shape[loading & (strain > 0) & (strain <= strain_max + 1e-12)]
+    if window.empty:
+        return
+    n = window["top_wall_rings"]
+    log.info("scene %s, %s: the top wall touches %d-%d of %d rings in the fit window "
+             "(strain <= %g; shape.csv top_wall_rings)", scene.name, protocol, int(n.min()),
+             int(n.max()), n_rings, strain_max)
+
+
 def analyse_protocol(scene: Scene, protocol: str, files: ProtocolFiles, strain_max: float = 0.02,
                      onset_fraction: float = 0.1, catenation_every: int = 1) -> dict[str, Any]:
-    from pamflow.analysis.contacts import RingContacts
+    from pamflow.analysis.contacts import RingContacts, WallContacts
     from pamflow.analysis.structure import SampleShape, catenation_summary, load_universe
 
     thermo = pd.read_csv(files.thermo)
@@ -42,7 +76,10 @@ def analyse_protocol(scene: Scene, protocol: str, files: ProtocolFiles, strain_m
     shape = SampleShape(universe).run().to_frame()
     contacts = RingContacts(universe, sigma=scene.contact.sigma).run().to_frame()
     shape = shape.merge(contacts[["frame", "contact_pairs", "contacts_per_ring"]], on="frame")
+    walls = WallContacts(universe, scene.contact.wall_sigma, top_wall_height(thermo)).run()
+    shape = shape.merge(walls.to_frame()[["frame", "floor_rings", "top_wall_rings"]], on="frame")
     shape.to_csv(files.shape, index=False)
+    _log_wall_rings(scene, protocol, shape, thermo, strain_max, len(universe.residues))
     row = moduli_row(scene, protocol, summary, run, catenation)
     row["contacts_per_ring"] = float(shape["contacts_per_ring"].iloc[0])  # at the start
     out = {"row": row, "fit": fit, "catenation": catenation, "summary": summary}

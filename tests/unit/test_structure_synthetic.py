@@ -212,3 +212,38 @@ def test_open_stage_gives_rings_trajectory_and_tables(run_dir, lattice):
         st["shape"]
     with pytest.raises(FileNotFoundError, match="not a finished stage folder"):
         pamflow.open_stage(run_dir / "lattice")
+
+
+def test_wall_contacts_count_the_rings_within_the_wall_sigma(universe, frames):
+    """Against a loop over rings: a ring touches a wall when any of its points is closer
+    than the wall sigma; the top wall moves with the step it is handed."""
+    from pamflow.analysis.contacts import WALL_REACH, WallContacts
+
+    points, _ = frames
+    wall_sigma = 0.9e-3
+    sigma = WALL_REACH * wall_sigma
+    lows = [p[:, 2].min() for p in points]
+    top_at = {k * EVERY: float(np.max(p[:, 2])) + 0.5 * sigma for k, p in enumerate(points)}
+    got = WallContacts(universe, wall_sigma, lambda step: top_at[step]).run().to_frame()
+    for k, p in enumerate(points):
+        rings = p.reshape(-1, NP, 3)
+        floor = sum(1 for r in rings if r[:, 2].min() < sigma)
+        top = sum(1 for r in rings if (top_at[k * EVERY] - r[:, 2]).min() < sigma)
+        assert (got["floor_rings"][k], got["top_wall_rings"][k]) == (floor, top)
+        assert top >= 1  # the highest ring is within half a sigma of the wall
+    assert lows[0] < sigma and got["floor_rings"][0] >= 1  # the lattice sits on the floor
+    assert got["top_wall_rings"][2] < len(points[2]) // NP  # not every ring: a real count
+    none = WallContacts(universe, wall_sigma).run().to_frame()
+    assert (none["top_wall_rings"] == 0).all()
+
+
+def test_the_top_wall_height_stands_at_each_series_interval_middle():
+    from pamflow.analysis.protocol import top_wall_height
+
+    # rows every 200 steps, each the mean of its steps: a wall moving 1 um per step
+    steps = np.arange(200, 2001, 200)
+    thermo = pd.DataFrame({"step": steps, "top_wall_z_m": 1e-2 - 1e-6 * (steps - 99.5)})
+    z = top_wall_height(thermo)
+    for s in (300, 1000, 1500):
+        assert z(s) == pytest.approx(1e-2 - 1e-6 * s, abs=1e-12)
+    assert top_wall_height(thermo.drop(columns="top_wall_z_m")) is None
