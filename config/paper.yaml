@@ -237,13 +237,14 @@ scenes:
   # The hold's drag sets how fast it comes to rest, not where (a numerics knob if the rest
   # state is a force balance): overdamped, a collective mode of stiffness k over the sample's
   # mass M relaxes in M / (k TDAMP), about 0.5 s at 100 us for the 1.6 kg cube on its ~3e4 N/m.
-  # This twin holds at TDAMP 1 ms, 10x less drag, to calm's KE threshold (4.8e-13 J per ring).
+  # This twin holds at TDAMP 1 ms, 10x less drag, to calm's residual force (1 % of a weight;
+  # at 1 ms that is KE 4.8e-11 J per ring: the same drift force moves a ring 10x faster).
   fig3_J4_qs_fit_calm_1ms:
     base: fig3_J4_qs_fit
-    description: Fig. 3 J4, uncharged, wca, quasi-static to 2 %, held at TDAMP 1 ms to KE 4.8e-13 J per ring
+    description: Fig. 3 J4, uncharged, wca, quasi-static to 2 %, held at TDAMP 1 ms to 1 % of a ring's weight
     protocols:
       compression:
-        quasistatic: {damping: 1 ms, ke_per_ring: 4.8e-13 J, max_steps: 5000000}
+        quasistatic: {damping: 1 ms, residual_force: 0.01, max_steps: 5000000}
 
   # the charged twin of fig3_J4_qs_fit_tight, on fig3_J4_charged's settle and charge relax
   fig3_J4_charged_qs_fit_tight:
