@@ -42,11 +42,31 @@ def holds(series: pd.DataFrame) -> pd.DataFrame:
     return pd.concat(parts) if parts else load.iloc[:0].assign(increment=[], hold_s=[])
 
 
+HOLD_TIMES_S = (0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0)
+
+
+def states_at(held: pd.DataFrame, times: tuple[float, ...] = HOLD_TIMES_S) -> pd.DataFrame:
+    """Each increment's series row nearest each hold time it reached (a row is the mean of
+    its output interval), plus its last row: the holds side by side at equal waiting."""
+    rows = []
+    for k, h in held.groupby("increment"):
+        h = h.reset_index(drop=True)
+        picks = [int((h["hold_s"] - t).abs().idxmin()) for t in times if t <= h["hold_s"].max()]
+        for i in dict.fromkeys([*picks, len(h) - 1]):
+            r = h.loc[i]
+            rows.append({"increment": int(k), "strain": r["strain"], "hold_s": r["hold_s"],
+                         "step": int(r["step"]), "stress_Pa": r["stress_Pa"],
+                         "force_N": r["force_N"], "floor_force_N": r["floor_force_N"],
+                         "ke_per_ring_J": r["ke_per_ring_J"], "last": i == len(h) - 1})
+    return pd.DataFrame(rows)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--results", default="results")
     ap.add_argument("--out", required=True)
     ap.add_argument("--title", default="")
+    ap.add_argument("--csv", help="also write each hold's state at log-spaced hold times")
     ap.add_argument("--log-time", action="store_true",
                     help="hold time on a log axis, for holds at drags that differ by decades")
     ap.add_argument("runs", nargs="+")
@@ -94,6 +114,10 @@ def main() -> None:
     fig.suptitle(args.title or "quasi-static holds; dots: the state each run called relaxed")
     save_figure(fig, args.out, dpi=130)
     print(f"wrote {args.out}")
+    if args.csv:
+        table = pd.concat([states_at(h).assign(run=run) for run, h in held.items() if len(h)])
+        table[["run", *[c for c in table if c != "run"]]].to_csv(args.csv, index=False)
+        print(f"wrote {args.csv}")
 
 
 if __name__ == "__main__":

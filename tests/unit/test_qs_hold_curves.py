@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
-from qs_hold_curves import holds  # noqa: E402
+from qs_hold_curves import holds, states_at  # noqa: E402
 
 
 def series(steps_per_move: int = 3, steps_per_hold: int = 4) -> pd.DataFrame:
@@ -43,3 +43,15 @@ def test_holds_are_the_loading_rows_at_each_target_strain():
 def test_a_run_still_moving_its_wall_has_no_hold():
     s = series().iloc[:3]  # start and the first two rows of the wall's move
     assert holds(s).empty
+
+
+def test_states_at_picks_the_row_nearest_each_hold_time_and_the_last():
+    s = series(steps_per_hold=6).assign(force_N=0.0, floor_force_N=0.0, ke_per_ring_J=1e-9)
+    h = holds(s)  # holds of 0, 0.1, ..., 0.5 s
+    got = states_at(h, times=(0.1, 0.22, 2.0))
+    first = got[got["increment"] == 1]
+    # 0.1 s, 0.2 s (nearest 0.22), no row for 2 s (never reached), then the last row (0.5 s)
+    assert first["hold_s"].to_numpy() == pytest.approx([0.1, 0.2, 0.5])
+    assert first["last"].tolist() == [False, False, True]
+    held = h[h["increment"] == 1].set_index("step")["stress_Pa"]
+    assert first["stress_Pa"].tolist() == held.loc[first["step"]].tolist()
