@@ -47,17 +47,21 @@ HOLD_TIMES_S = (0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 
 
 def states_at(held: pd.DataFrame, times: tuple[float, ...] = HOLD_TIMES_S) -> pd.DataFrame:
     """Each increment's series row nearest each hold time it reached (a row is the mean of
-    its output interval), plus its last row: the holds side by side at equal waiting."""
+    its output interval), plus its last row (`relaxed`: the row the run called relaxed; a
+    last row that is not relaxed is where a run stopped or stands now): the holds side by
+    side at equal waiting."""
     rows = []
     for k, h in held.groupby("increment"):
         h = h.reset_index(drop=True)
         picks = [int((h["hold_s"] - t).abs().idxmin()) for t in times if t <= h["hold_s"].max()]
         for i in dict.fromkeys([*picks, len(h) - 1]):
             r = h.loc[i]
-            rows.append({"increment": int(k), "strain": r["strain"], "hold_s": r["hold_s"],
-                         "step": int(r["step"]), "stress_Pa": r["stress_Pa"],
-                         "force_N": r["force_N"], "floor_force_N": r["floor_force_N"],
-                         "ke_per_ring_J": r["ke_per_ring_J"], "last": i == len(h) - 1})
+            rows.append({"increment": int(k), "strain": r["strain"],
+                         "hold_s": round(float(r["hold_s"]), 6), "step": int(r["step"]),
+                         "stress_Pa": r["stress_Pa"], "force_N": r["force_N"],
+                         "floor_force_N": r["floor_force_N"],
+                         "ke_per_ring_J": r["ke_per_ring_J"], "last": i == len(h) - 1,
+                         "relaxed": bool(r.get("relaxed", 0) == 1)})
     return pd.DataFrame(rows)
 
 

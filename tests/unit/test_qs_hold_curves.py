@@ -53,5 +53,6 @@ def test_states_at_picks_the_row_nearest_each_hold_time_and_the_last():
     # 0.1 s, 0.2 s (nearest 0.22), no row for 2 s (never reached), then the last row (0.5 s)
     assert first["hold_s"].to_numpy() == pytest.approx([0.1, 0.2, 0.5])
     assert first["last"].tolist() == [False, False, True]
+    assert not first["relaxed"].any()  # the synthetic series has no relaxed column
     held = h[h["increment"] == 1].set_index("step")["stress_Pa"]
     assert first["stress_Pa"].tolist() == held.loc[first["step"]].tolist()
