@@ -20,13 +20,13 @@ import warnings
 
 import numpy as np
 import pandas as pd
-from paper_runs_table import relaxed_curve
 
 from pamflow.analysis.contacts import WallContacts
 from pamflow.analysis.protocol import top_wall_height
 from pamflow.analysis.structure import load_universe
-from pamflow.layout import ProtocolFiles
-from pamflow.stages.resume import PART_TRAJ, RESUME_TRAJ
+from pamflow.layout import ProtocolFiles, stage_dir
+from pamflow.stages.resume import PART_TRAJ, RESUME_TRAJ, spliced_series
+from pamflow.stages.series import parse_series
 
 HALF_WIDTH = 0.0015  # frames within this strain of a target count for it
 
@@ -46,7 +46,7 @@ def wall_frames(results: str, run: str) -> pd.DataFrame:
     resumed run's frames replace the first part's from its first step on)."""
     files = ProtocolFiles.in_layout(results, run, "compression")
     out = files.traj.parent
-    series, _ = relaxed_curve(results, run)
+    series = parse_series(spliced_series(stage_dir(results, run, "compression"))[0])
     height = top_wall_height(series)
     sigma = wall_sigma(str(out / "walls.table"))
     trajs = [files.traj] if files.traj.exists() else [
