@@ -252,6 +252,14 @@ scenes:
     description: Fig. 3 J4, 1 nC per point, wca, quasi-static to 2 %, relaxed to 10 % of a ring's weight
     protocols: {compression: {quasistatic: {residual_force: 0.1}}}
 
+  # and of fig3_J4_qs_fit_calm_1ms: the charged cube at rest at the drag that gets there 10x sooner
+  fig3_J4_charged_qs_fit_calm_1ms:
+    base: fig3_J4_charged_qs_fit
+    description: Fig. 3 J4, 1 nC per point, wca, quasi-static to 2 %, held at TDAMP 1 ms to 1 % of a ring's weight
+    protocols:
+      compression:
+        quasistatic: {damping: 1 ms, residual_force: 0.01, max_steps: 5000000}
+
   fig3_T6_wca:
     base: fig3_T6
     description: Fig. 3 T6, 195 rings x 95 points, uncharged, wca contacts, paper protocol
