@@ -246,6 +246,15 @@ scenes:
       compression:
         quasistatic: {damping: 1 ms, residual_force: 0.01, max_steps: 5000000}
 
+  # The same drag to 5 % of a weight (KE 1.2e-9 J): at 1 ms the 1 % hold creeps on for > 0.6 s
+  # with rings drifting under 1-3 % of their weight while its stress moves by a few % only
+  fig3_J4_qs_fit_1ms:
+    base: fig3_J4_qs_fit
+    description: Fig. 3 J4, uncharged, wca, quasi-static to 2 %, held at TDAMP 1 ms to 5 % of a ring's weight
+    protocols:
+      compression:
+        quasistatic: {damping: 1 ms, residual_force: 0.05, max_steps: 5000000}
+
   # the charged twin of fig3_J4_qs_fit_tight, on fig3_J4_charged's settle and charge relax
   fig3_J4_charged_qs_fit_tight:
     base: fig3_J4_charged_qs_fit
