@@ -3,8 +3,8 @@
 A settled sample's top is rough: the highest ring of a Fig. 3 J4 cube stands ~0.2 mm above the
 next, so at 1-2 % strain (0.3-0.6 mm of wall travel) the wall meets a handful of the top layer's
 rings and the stress in the modulus' fit window is theirs. This counts them per trajectory frame
-(pamflow.analysis.contacts.WallContacts: a point within 1.01 wall sigma; the wall sigma from the
-run's walls.table) for finished or running compressions, continuous or quasi-static, and writes
+(pamflow.analysis.contacts.WallContacts: a point within 1.01 wall sigma, the sigma from the run's
+walls.table header) for finished or running compressions, continuous or quasi-static, and writes
 per run and strain the range over the loading frames within +-0.15 % of it. Nothing is
 asserted; n = 1 per row.
 
@@ -15,30 +15,19 @@ asserted; n = 1 per row.
 from __future__ import annotations
 
 import argparse
-import re
 import warnings
 
-import numpy as np
 import pandas as pd
 
 from pamflow.analysis.contacts import WallContacts
-from pamflow.analysis.protocol import top_wall_height
+from pamflow.analysis.protocol import series_rows, top_wall_height
 from pamflow.analysis.structure import load_universe
+from pamflow.lammps.tables import wall_table_sigma
 from pamflow.layout import ProtocolFiles, stage_dir
 from pamflow.stages.resume import PART_TRAJ, RESUME_TRAJ, spliced_series
 from pamflow.stages.series import parse_series
 
 HALF_WIDTH = 0.0015  # frames within this strain of a target count for it
-
-
-def wall_sigma(walls_table: str) -> float:
-    """The wall sigma (m) a compression ran with, from its table's header line."""
-    with open(walls_table) as f:
-        head = f.readline()
-    match = re.search(r"sigma=([0-9.eE+-]+) m", head)
-    if match is None:
-        raise SystemExit(f"{walls_table}: no 'sigma=... m' in its header: {head.strip()}")
-    return float(match.group(1))
 
 
 def wall_frames(results: str, run: str) -> pd.DataFrame:
@@ -48,7 +37,7 @@ def wall_frames(results: str, run: str) -> pd.DataFrame:
     out = files.traj.parent
     series = parse_series(spliced_series(stage_dir(results, run, "compression"))[0])
     height = top_wall_height(series)
-    sigma = wall_sigma(str(out / "walls.table"))
+    sigma = wall_table_sigma(out / "walls.table")
     trajs = [files.traj] if files.traj.exists() else [
         t for t in (out / PART_TRAJ, out / RESUME_TRAJ) if t.exists() and t.stat().st_size]
     with warnings.catch_warnings():
@@ -58,8 +47,7 @@ def wall_frames(results: str, run: str) -> pd.DataFrame:
     if len(parts) > 1:
         parts[0] = parts[0][parts[0]["step"] < parts[-1]["step"].min()]
     frames = pd.concat(parts).sort_values("step")
-    row = np.minimum(np.searchsorted(series["step"].to_numpy(), frames["step"].to_numpy()),
-                     len(series) - 1)
+    row = series_rows(series, frames["step"].to_numpy())
     return frames.assign(strain=series["strain"].to_numpy()[row],
                          leg=series["leg"].to_numpy()[row])
 

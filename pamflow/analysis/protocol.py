@@ -36,14 +36,20 @@ def top_wall_height(thermo: pd.DataFrame) -> Callable[[int], float] | None:
     return lambda step: float(np.interp(step, mid, z))
 
 
+def series_rows(series: pd.DataFrame, steps: np.ndarray) -> np.ndarray:
+    """The index of the series row whose output interval holds each frame step (a row is
+    written at its interval's last step; frames past the last row get the last)."""
+    row = np.searchsorted(series["step"].to_numpy(), np.asarray(steps))
+    return np.minimum(row, len(series) - 1)
+
+
 def _log_wall_rings(scene: Scene, protocol: str, shape: pd.DataFrame, thermo: pd.DataFrame,
                     strain_max: float, n_rings: int) -> None:
     """Log how many rings carry the top wall's load in the modulus' fit window: a handful
     means the modulus measures a rough top seating on the sample, not its bulk."""
     if "strain" not in thermo or not shape["top_wall_rings"].any():
         return
-    row = np.searchsorted(thermo["step"].to_numpy(), shape["step"].to_numpy())
-    row = np.minimum(row, len(thermo) - 1)  # the series row whose interval holds the frame
+    row = series_rows(thermo, shape["step"].to_numpy())
     strain = thermo["strain"].to_numpy()[row]
     loading = thermo["leg"].to_numpy()[row] == 1 if "leg" in thermo else True
     window = shape[loading & (strain > 0) & (strain <= strain_max + 1e-12)]

@@ -15,6 +15,18 @@ WALL_TABLE_POINTS = 2000
 WALL_TABLE_INNER = 0.3
 
 
+WALL_TABLE_HEADER = "# pamflow wall table:"
+
+
+def wall_table_sigma(path: Path) -> float:
+    """The wall sigma (m) a `fix wall/table` file was written for, from its header line."""
+    head = Path(path).read_text().split("\n", 1)[0]
+    fields = dict(f.split("=", 1) for f in head.removeprefix(WALL_TABLE_HEADER).split() if "=" in f)
+    if not head.startswith(WALL_TABLE_HEADER) or "sigma" not in fields:
+        raise ValueError(f"{path}: not a pamflow wall table header: {head!r}")
+    return float(fields["sigma"])
+
+
 def wall_law(
     law: str, epsilon: float, sigma: float, r: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -48,7 +60,7 @@ def write_wall_table(
     r = np.linspace(WALL_TABLE_INNER * sigma, sigma, n)
     energy, force = wall_law(law, epsilon, sigma, r)
     lines = [
-        f"# pamflow wall table: law={law} epsilon={num(epsilon)} J sigma={num(sigma)} m",
+        f"{WALL_TABLE_HEADER} law={law} epsilon={num(epsilon)} J sigma={num(sigma)} m",
         "",
         keyword,
         f"N {n}",

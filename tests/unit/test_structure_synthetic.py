@@ -247,3 +247,21 @@ def test_the_top_wall_height_stands_at_each_series_interval_middle():
     for s in (300, 1000, 1500):
         assert z(s) == pytest.approx(1e-2 - 1e-6 * s, abs=1e-12)
     assert top_wall_height(thermo.drop(columns="top_wall_z_m")) is None
+
+
+def test_a_frame_maps_to_the_series_row_whose_interval_holds_it():
+    from pamflow.analysis.protocol import series_rows
+
+    series = pd.DataFrame({"step": [200, 400, 600]})  # rows written at their interval's end
+    assert series_rows(series, np.array([0, 200, 201, 400, 599, 600, 900])).tolist() == \
+        [0, 0, 1, 1, 2, 2, 2]
+
+
+def test_the_wall_table_sigma_is_read_back_from_the_header_it_was_written_with(tmp_path):
+    from pamflow.lammps.tables import wall_table_sigma, write_wall_table
+
+    write_wall_table(tmp_path / "walls.table", "wca", 1.0, 0.89e-3)
+    assert wall_table_sigma(tmp_path / "walls.table") == pytest.approx(0.89e-3, rel=1e-12)
+    (tmp_path / "other.table").write_text("# some table\n\nWALL\n")
+    with pytest.raises(ValueError, match="not a pamflow wall table"):
+        wall_table_sigma(tmp_path / "other.table")
