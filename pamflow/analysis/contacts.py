@@ -1,10 +1,15 @@
 """Ring-ring contacts per frame: the coordination number <Z> of a ring packing.
 
-Two distinct rings are in contact when any point of one lies closer than the contact sigma to
-any point of the other (the range of both contact laws: Eq. 1 and WCA, cut and shifted at its
-minimum, vanish beyond sigma, the distance at which the paper's contact starts to push). <Z> is
-twice the number of such pairs over the number of rings; floor and walls do not count here,
-they have their own count (`WallContacts`: the rings each wall pushes on).
+Two distinct rings are in contact when any point of one lies within CONTACT_REACH contact
+sigmas of any point of the other. Both contact laws vanish beyond sigma, but a frame catches
+them differently: wca's force is continuous, so resting contacts sit just inside sigma; Eq. 1's
+force jumps at sigma, so its contacts bounce in impulses and a frame finds their points hovering
+just outside it (0.05-0.5 % of sigma in the paper's J4 and T6 cubes under load, where a
+strict count within sigma reports 0-2 contacts per ring for a packing that carries the load on
+6-7). The reach counts the hover and adds the few near-contacts within 1 % of touching (+0.2
+per ring in a settled wca packing). <Z> is twice the number of such pairs over the number of
+rings; floor and walls do not count here, they have their own count (`WallContacts`: the rings
+each wall pushes on).
 """
 
 from __future__ import annotations
@@ -17,15 +22,30 @@ from scipy.spatial import cKDTree
 
 from pamflow.analysis.structure import _RingAnalysis
 
+CONTACT_REACH = 1.01  # a point within this many sigmas of another ring or a wall touches it
+
+
+def ring_pair_gaps(points: np.ndarray, points_per_ring: int,
+                   cutoff: float) -> tuple[np.ndarray, np.ndarray]:
+    """Distinct ring pairs (n, 2; i < j, 0-based) with any two points closer than `cutoff` (m),
+    and the distance of each pair's closest two points (n,; m)."""
+    points = np.asarray(points, dtype=float)
+    pairs = cKDTree(points).query_pairs(cutoff, output_type="ndarray")
+    rings = pairs // int(points_per_ring)
+    keep = rings[:, 0] != rings[:, 1]
+    if not keep.any():
+        return np.empty((0, 2), dtype=int), np.empty(0)
+    pairs, rings = pairs[keep], np.sort(rings[keep], axis=1)
+    dist = np.linalg.norm(points[pairs[:, 0]] - points[pairs[:, 1]], axis=1)
+    order = np.lexsort((dist, rings[:, 1], rings[:, 0]))  # by pair, closest first
+    rings, dist = rings[order], dist[order]
+    first = np.r_[True, (rings[1:] != rings[:-1]).any(axis=1)]
+    return rings[first], dist[first]
+
 
 def ring_contact_pairs(points: np.ndarray, points_per_ring: int, cutoff: float) -> np.ndarray:
     """Distinct ring pairs (i < j, 0-based) with any two points closer than `cutoff` (m)."""
-    pairs = cKDTree(points).query_pairs(cutoff, output_type="ndarray")
-    if len(pairs) == 0:
-        return np.empty((0, 2), dtype=int)
-    rings = pairs // int(points_per_ring)
-    rings = rings[rings[:, 0] != rings[:, 1]]
-    return np.unique(np.sort(rings, axis=1), axis=0)
+    return ring_pair_gaps(points, points_per_ring, cutoff)[0]
 
 
 class RingContacts(_RingAnalysis):
@@ -37,6 +57,7 @@ class RingContacts(_RingAnalysis):
     def __init__(self, universe, sigma: float, **kwargs) -> None:  # type: ignore[no-untyped-def]
         super().__init__(universe, **kwargs)
         self.sigma = float(sigma)
+        self.cutoff = CONTACT_REACH * self.sigma
 
     def _prepare(self) -> None:
         super()._prepare()
@@ -45,8 +66,7 @@ class RingContacts(_RingAnalysis):
 
     def _single_frame(self) -> None:
         self._record_frame()
-        pairs = ring_contact_pairs(self.atoms.positions.astype(float), self.points_per_ring,
-                                   self.sigma)
+        pairs = ring_contact_pairs(self.atoms.positions, self.points_per_ring, self.cutoff)
         self.results.pairs[self._frame_index] = len(pairs)
         self.results.z_mean[self._frame_index] = 2.0 * len(pairs) / self.n_rings
 
@@ -67,25 +87,21 @@ def wall_ring_counts(points: np.ndarray, points_per_ring: int, reach: float,
     return floor, top
 
 
-WALL_REACH = 1.01  # a ring is at a wall with a point within this many wall sigmas of it
-
-
 class WallContacts(_RingAnalysis):
     """Rings at the floor and at the top wall, per frame.
 
     The walls push on a point closer than the wall sigma (both wall laws vanish beyond it).
     At small strain a settled sample's rough top meets the wall at a few rings only, and the
-    stress is theirs; this counts them. A ring counts with a point within WALL_REACH sigma:
-    Eq. 1 pushes with a jump at sigma, so its points hover just outside (0.1-5 um, 0.6 % of
-    sigma, in the paper cube at 1 cm/s and TDAMP 10 us) and touch in impulses that a frame
-    rarely catches; wca's points at rest sit inside sigma. ``top_wall_z`` gives the wall's
-    height (m) at a LAMMPS step (None: no top wall). Results (n_frames,): ``floor``, ``top``
-    (int); plus ``frames``, ``steps``, ``times`` (s)."""
+    stress is theirs; this counts them. A ring counts with a point within CONTACT_REACH wall
+    sigmas, as for ring pairs: under Eq. 1 the points hover just outside the wall sigma (0.1-5
+    um, up to 0.6 % of it, in the paper cube at 1 cm/s and TDAMP 10 us). ``top_wall_z``
+    gives the wall's height (m) at a LAMMPS step (None: no top wall). Results (n_frames,):
+    ``floor``, ``top`` (int); plus ``frames``, ``steps``, ``times`` (s)."""
 
     def __init__(self, universe, wall_sigma: float,  # type: ignore[no-untyped-def]
                  top_wall_z: Callable[[int], float] | None = None, **kwargs) -> None:
         super().__init__(universe, **kwargs)
-        self.wall_sigma = WALL_REACH * float(wall_sigma)
+        self.wall_sigma = CONTACT_REACH * float(wall_sigma)
         self.top_wall_z = top_wall_z
 
     def _prepare(self) -> None:

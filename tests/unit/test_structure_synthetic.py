@@ -217,11 +217,11 @@ def test_open_stage_gives_rings_trajectory_and_tables(run_dir, lattice):
 def test_wall_contacts_count_the_rings_within_the_wall_sigma(universe, frames):
     """Against a loop over rings: a ring touches a wall when any of its points is closer
     than the wall sigma; the top wall moves with the step it is handed."""
-    from pamflow.analysis.contacts import WALL_REACH, WallContacts
+    from pamflow.analysis.contacts import CONTACT_REACH, WallContacts
 
     points, _ = frames
     wall_sigma = 0.9e-3
-    sigma = WALL_REACH * wall_sigma
+    sigma = CONTACT_REACH * wall_sigma
     lows = [p[:, 2].min() for p in points]
     top_at = {k * EVERY: float(np.max(p[:, 2])) + 0.5 * sigma for k, p in enumerate(points)}
     got = WallContacts(universe, wall_sigma, lambda step: top_at[step]).run().to_frame()
