@@ -32,6 +32,7 @@ from paper_runs_table import (  # noqa: E402
     relaxed_curve,
 )
 
+from pamflow.analysis.contacts import CONTACT_REACH  # noqa: E402
 from pamflow.config import load_config_file  # noqa: E402
 from pamflow.layout import ProtocolFiles  # noqa: E402
 from pamflow.plots.figure import save_figure  # noqa: E402
@@ -114,7 +115,7 @@ def main() -> None:
     zoom.set_title("the modulus fit range (strain <= 0.02)")
     if args.contacts:
         axes[2].set_xlabel("strain (solid: loading, dotted: unloading)")
-        axes[2].set_ylabel("contacts per ring <Z> (points closer than sigma)")
+        axes[2].set_ylabel(f"contacts per ring <Z> (points within {CONTACT_REACH:g} sigma)")
         axes[2].set_title("ring contacts in the trajectory frames")
         axes[2].grid(alpha=0.3)
         axes[2].legend(fontsize=8)
