@@ -70,6 +70,7 @@ from pamflow.analysis.curves import (
 )
 from pamflow.analysis.ensemble import summary_table
 from pamflow.analysis.findings import figure3_peak_ratio, paper_value_row, to_markdown
+from pamflow.analysis.protocol import series_rows
 from pamflow.analysis.structure import load_universe
 from pamflow.config import load_config_file, load_config_files
 from pamflow.layout import STAGE_FILES, ProtocolFiles, stage_dir
@@ -191,9 +192,11 @@ def cycle_contacts(results: str, run: str, sigma: float) -> pd.DataFrame:
             parts[0] = parts[0][parts[0]["step"] < parts[-1]["step"].min()]
         frames = pd.concat(parts)[["step", "contacts_per_ring"]]
     series, _ = cycle_curve(results, run)
-    legs = series[["step", "strain", "leg"]]
-    frames = pd.merge_asof(frames.sort_values("step"), legs, on="step", direction="nearest")
-    return frames.assign(branch=np.where(frames["leg"] > 0, "loading", "unloading"))
+    frames = frames.sort_values("step")
+    row = series_rows(series, frames["step"].to_numpy())
+    leg = series["leg"].to_numpy()[row]
+    return frames.assign(strain=series["strain"].to_numpy()[row], leg=leg,
+                         branch=np.where(leg > 0, "loading", "unloading"))
 
 
 def contacts_at(frames: pd.DataFrame, strains: list[float]) -> list[tuple[float, float, float]]:
