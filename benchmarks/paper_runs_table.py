@@ -7,8 +7,11 @@ checkpoint, since pamflow.stages.wall_parts; a stage run before that records onl
 part, and its total is in the rule log). A quasi-static run
 still going (no summary yet) gets a row from the relaxed increments it has logged so far: the
 same fit (pamflow.analysis.curves.fit_modulus, to 2 %) on those states, marked partial; the
-loading states up to 2 % are the same in the whole cycle. So does a continuous cycle still
-going, once its loading rows pass 2 % strain. Writes a CSV and
+loading states up to 2 % are the same in the whole cycle. Once its loading leg is relaxed up to
+the cycle's amplitude, such a row's modulus and peak are final: it takes its scene's name and
+joins the ensemble for them (its catenation checked on the trajectory so far; hysteresis
+NaN). So does a continuous cycle still going, once its loading rows pass 2 % strain, as a row
+of its own. Writes a CSV and
 prints a markdown table beside the paper's value (pamflow/data/paper_values.yaml via the
 scene's `paper` figure). Nothing is asserted; n = 1 per row.
 
@@ -71,10 +74,10 @@ from pamflow.analysis.curves import (
 from pamflow.analysis.ensemble import summary_table
 from pamflow.analysis.findings import figure3_peak_ratio, paper_value_row, to_markdown
 from pamflow.analysis.protocol import series_rows
-from pamflow.analysis.structure import load_universe
+from pamflow.analysis.structure import catenation_summary, load_universe
 from pamflow.config import load_config_file, load_config_files
 from pamflow.layout import STAGE_FILES, ProtocolFiles, stage_dir
-from pamflow.scene import shared_settles
+from pamflow.scene import Scene, shared_settles
 from pamflow.stages.resume import PART_TRAJ, RESUME_TRAJ, spliced_series
 from pamflow.stages.series import parse_series
 
@@ -111,6 +114,35 @@ def relaxed_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
         relaxed = series.iloc[:0]
     return series, relaxed.assign(branch=["loading" if leg > 0 else "unloading"
                                           for leg in relaxed["leg"]])
+
+
+def loading_relaxed(curve: pd.DataFrame, amplitude: float) -> bool:
+    """Whether a quasi-static run's relaxed states include its loading leg's last state (the
+    cycle's amplitude): then its loading branch, hence its modulus and peak, are final."""
+    loading = curve[curve["branch"] == "loading"]
+    return bool(len(loading)) and float(loading["strain"].max()) >= amplitude * (1 - 1e-6)
+
+
+def trajectory_parts(out: Path, whole: Path) -> list[Path]:
+    """A stage's trajectory: the finished one, else the parts written so far."""
+    if whole.exists():
+        return [whole]
+    return [t for t in (out / PART_TRAJ, out / RESUME_TRAJ) if t.exists() and t.stat().st_size]
+
+
+def loading_row(scene: Scene, files: ProtocolFiles, row: dict, curve: pd.DataFrame) -> dict:
+    """A partial quasi-static row whose loading leg is relaxed, as a row of its scene: its
+    modulus and peak (the loading branch's highest relaxed stress) are final; its catenation
+    is checked on the trajectory so far."""
+    intact = all(catenation_summary(files.data, t, files.rings, scene.lattice.R,
+                                    scene.lattice.d)["intact"]
+                 for t in trajectory_parts(files.traj.parent, files.traj))
+    loading = curve[curve["branch"] == "loading"]
+    return row | {"scene": scene.ensemble_name, "replica": scene.replica or 1,
+                  "topology": scene.lattice.topology, "charged": scene.charged,
+                  "protocol": "compression", "catenation_intact": intact,
+                  "peak_stress_MPa": float(loading["stress_Pa"].max()) / 1e6,
+                  "max_strain": float(loading["strain"].max())}
 
 
 def partial_quasistatic(results: str, run: str) -> dict:
@@ -181,11 +213,8 @@ def cycle_contacts(results: str, run: str, sigma: float) -> pd.DataFrame:
     if files.shape.exists():
         frames = pd.read_csv(files.shape)[["step", "contacts_per_ring"]]
     else:
-        data, whole = files.data, files.traj  # whole: a finished stage not yet analysed
-        trajs = [whole] if whole.exists() else [t for t in (out / PART_TRAJ, out / RESUME_TRAJ)
-                                                if t.exists() and t.stat().st_size]
-        parts = [RingContacts(load_universe(data, t), sigma=sigma).run().to_frame()
-                 for t in trajs]
+        parts = [RingContacts(load_universe(files.data, t), sigma=sigma).run().to_frame()
+                 for t in trajectory_parts(out, files.traj)]  # a finished stage not analysed
         if not parts:  # no frame written yet
             return pd.DataFrame(columns=["step", "contacts_per_ring", "strain", "leg", "branch"])
         if len(parts) > 1:
@@ -287,6 +316,10 @@ def main() -> None:
         if not summary.exists() and spec.quasistatic is not None:
             row = partial_quasistatic(args.results, run)
             row["protocol_detail"] = f"quasi-static, partial: {row['partial']}"
+            curve = relaxed_curve(args.results, run)[1]
+            if loading_relaxed(curve, spec.strain):
+                row = loading_row(scene, files, row, curve)
+                row["protocol_detail"] += " (loading relaxed: in the ensemble)"
             rows.append(row)
             continue
         if not summary.exists():  # a continuous cycle still running
@@ -331,7 +364,8 @@ def main() -> None:
 
 
 def finished_rows(table: pd.DataFrame) -> pd.DataFrame:
-    """The rows of finished runs (a partial quasi-static row has no scene yet)."""
+    """The rows whose modulus is final: finished runs, and quasi-static runs whose loading
+    leg is relaxed (loading_row; a partial row before that has no scene)."""
     return table[table["scene"].notna()] if "scene" in table else table.iloc[0:0]
 
 
@@ -369,13 +403,14 @@ def geometric_interval(values: np.ndarray, confidence: float = 0.95
 
 
 def write_ensemble(table: pd.DataFrame, out: str) -> None:
-    """Replica statistics of every scene with finished runs (partial quasi-static rows are
-    left out), as CSV, and a markdown table of the modulus and peak stress."""
+    """Replica statistics of every scene with final moduli (finished_rows), as CSV, and a
+    markdown table of the modulus and peak stress (NaN values left out per quantity)."""
     done = finished_rows(table)
     summary = summary_table(done)
     for q in ("modulus_MPa", "peak_stress_MPa"):
-        values = [done.loc[done["scene"] == scene, q].to_numpy(dtype=float)
-                  for scene in summary["scene"]]
+        values = [v[np.isfinite(v)] for v in (
+            done.loc[done["scene"] == scene, q].to_numpy(dtype=float)
+            for scene in summary["scene"])]
         bounds = [t_interval(v) for v in values]
         summary[f"{q}_t_low"] = [b[0] for b in bounds]
         summary[f"{q}_t_high"] = [b[1] for b in bounds]

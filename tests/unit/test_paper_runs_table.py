@@ -12,7 +12,7 @@ import pytest
 from scipy import stats
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
-from paper_runs_table import geometric_interval, judge  # noqa: E402
+from paper_runs_table import finished_rows, geometric_interval, judge, loading_relaxed  # noqa: E402
 
 
 def test_the_geometric_interval_is_the_t_interval_of_the_logs():
@@ -39,3 +39,19 @@ def test_judge_reads_the_figure_pairs_and_the_papers_value():
                                       "t6: modulus_MPa as the paper's",
                                       "Fig. 3: uncharged T6 peak stress ≈ 5× J4"]
     assert set(table["verdict"]) == {"contradicted"}
+
+
+def test_a_quasistatic_run_joins_the_ensemble_once_its_loading_leg_is_relaxed():
+    def curve(states):
+        return pd.DataFrame({"strain": [e for e, _ in states],
+                             "branch": [b for _, b in states]})
+
+    half = [(0.0, "loading"), (0.01, "loading")]
+    assert not loading_relaxed(curve(half), 0.02)
+    assert loading_relaxed(curve(half + [(0.02, "loading")]), 0.02)
+    assert loading_relaxed(curve(half + [(0.0199999999, "loading")]), 0.02)  # float drift
+    # an unloading state at the amplitude's strain does not finish the loading leg
+    assert not loading_relaxed(curve(half + [(0.02, "unloading")]), 0.02)
+    assert not loading_relaxed(curve([]), 0.02)
+    rows = pd.DataFrame({"scene": ["a", None, "a"], "modulus_MPa": [1.0, 2.0, 3.0]})
+    assert finished_rows(rows)["modulus_MPa"].tolist() == [1.0, 3.0]
