@@ -48,6 +48,12 @@ J4 peak stress ratio (the paper: about 5), a bootstrap CI of the ratio of the tw
 
 With --with-rows CSV ..., rows an earlier --out wrote join the table and the ensemble: runs made
 on a machine that is gone pool with new replicas (a run named again replaces its old row).
+
+With --paired NUM DEN (repeatable), two scenes run on the same settles are compared replica by
+replica: each replica's modulus and peak in NUM over the same replica's in DEN (final rows
+only), their geometric mean and the Student-t interval of the log ratios, mapped back; the
+ratio is resolved when that interval excludes 1. Pairing removes the sample-to-sample spread
+that both scenes share.
 """
 
 from __future__ import annotations
@@ -276,6 +282,9 @@ def main() -> None:
                     help="judge the finished rows against the paper (pamflow.analysis."
                          "findings): each scene's modulus against the paper's, and Fig. 3's "
                          "uncharged T6 / J4 peak ratio")
+    ap.add_argument("--paired", nargs=2, action="append", default=[], metavar=("NUM", "DEN"),
+                    help="print scene NUM's modulus and peak over scene DEN's, replica by "
+                         "replica, with the t interval of the log ratios (repeatable)")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
     scenes = load_config_file(*map(Path, args.config))
@@ -359,6 +368,8 @@ def main() -> None:
               .replace("nan", "—"))
     if args.ensemble:
         write_ensemble(table, args.ensemble)
+    for numerator, denominator in args.paired:
+        print_paired(table, numerator, denominator)
     if args.findings:
         print("\n" + to_markdown(judge(table, load_config_files(*map(Path, args.config)))))
 
@@ -400,6 +411,38 @@ def geometric_interval(values: np.ndarray, confidence: float = 0.95
         return float("nan"), float("nan"), float("nan")
     low, high = t_interval(np.log(values), confidence)
     return float(np.exp(np.log(values).mean())), float(np.exp(low)), float(np.exp(high))
+
+
+def paired_ratios(table: pd.DataFrame, numerator: str, denominator: str,
+                  quantity: str) -> pd.DataFrame:
+    """Per replica that both scenes have (final rows), `quantity` in `numerator` over the same
+    replica's in `denominator`: columns replica, numerator, denominator, ratio."""
+    done = finished_rows(table)
+    sides = []
+    for scene in (numerator, denominator):
+        rows = done[done["scene"] == scene]
+        if rows["replica"].duplicated().any():
+            raise ValueError(f"scene {scene!r} has two rows for one replica: "
+                             f"{sorted(rows.loc[rows['replica'].duplicated(), 'replica'])}")
+        sides.append(rows.set_index("replica")[quantity].astype(float))
+    both = sides[0].index.intersection(sides[1].index).sort_values()
+    num, den = sides[0][both].to_numpy(), sides[1][both].to_numpy()
+    return pd.DataFrame({"replica": both, "numerator": num, "denominator": den,
+                         "ratio": num / den})
+
+
+def print_paired(table: pd.DataFrame, numerator: str, denominator: str) -> None:
+    """The paired ratios of modulus and peak, with the t interval of their logs."""
+    for q in ("modulus_MPa", "peak_stress_MPa"):
+        pairs = paired_ratios(table, numerator, denominator, q)
+        mean, low, high = geometric_interval(pairs["ratio"].to_numpy())
+        verdict = ("resolved" if low > 1 or high < 1 else "not resolved") if low == low else \
+            "no interval (n < 2)"
+        print(f"paired {numerator} / {denominator}, {q}: n = {len(pairs)}, ratios "
+              + ", ".join(f"r{int(r)} {v:.3g}" for r, v in zip(pairs["replica"], pairs["ratio"],
+                                                               strict=True))
+              + f"; geometric mean {mean:.3g}, 95 % t CI of the logs {low:.3g}-{high:.3g} "
+              f"({verdict})")
 
 
 def write_ensemble(table: pd.DataFrame, out: str) -> None:

@@ -12,7 +12,13 @@ import pytest
 from scipy import stats
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
-from paper_runs_table import finished_rows, geometric_interval, judge, loading_relaxed  # noqa: E402
+from paper_runs_table import (  # noqa: E402
+    finished_rows,
+    geometric_interval,
+    judge,
+    loading_relaxed,
+    paired_ratios,
+)
 
 
 def test_the_geometric_interval_is_the_t_interval_of_the_logs():
@@ -55,3 +61,20 @@ def test_a_quasistatic_run_joins_the_ensemble_once_its_loading_leg_is_relaxed():
     assert not loading_relaxed(curve([]), 0.02)
     rows = pd.DataFrame({"scene": ["a", None, "a"], "modulus_MPa": [1.0, 2.0, 3.0]})
     assert finished_rows(rows)["modulus_MPa"].tolist() == [1.0, 3.0]
+
+
+def test_paired_ratios_match_replica_by_replica():
+    rows = pd.DataFrame({
+        "scene": ["fast", "fast", "fast", "rest", "rest", "rest", None],
+        "replica": [5, 6, 7, 7, 5, 2, 6],  # rest's replica 6 is partial (no scene): left out
+        "modulus_MPa": [140.0, 124.0, 142.0, 0.86, 1.1, 1.2, 0.47]})
+    got = paired_ratios(rows, "fast", "rest", "modulus_MPa")
+    assert got["replica"].tolist() == [5, 7]
+    assert got["ratio"].tolist() == pytest.approx([140.0 / 1.1, 142.0 / 0.86])
+    logs = np.log(got["ratio"].to_numpy())
+    low, high = stats.t.interval(0.95, len(logs) - 1, loc=logs.mean(), scale=stats.sem(logs))
+    assert geometric_interval(got["ratio"].to_numpy())[1:] == pytest.approx(
+        (np.exp(low), np.exp(high)))
+    twice = pd.concat([rows, rows.iloc[[0]]])
+    with pytest.raises(ValueError, match="'fast' has two rows for one replica: \\[5\\]"):
+        paired_ratios(twice, "fast", "rest", "modulus_MPa")
