@@ -298,6 +298,14 @@ scenes:
     description: Fig. 3 T6, uncharged, wca, quasi-static to the fit range (2 %), relaxed to 1 % of a ring's weight
     protocols: {compression: {strain: 0.02, quasistatic: {increments: 2}}}
 
+  # The same held at TDAMP 1 ms, to 1 % of a ring's weight as fig3_J4_qs_fit_calm_1ms: the
+  # hold's drag sets how fast a hold comes to rest (~1/TDAMP, measured on the J4), and the
+  # 100 us relax of fig3_T6_qs_calm_fit took 3.66 s for its first increment
+  fig3_T6_qs_calm_fit_1ms:
+    base: fig3_T6_qs_calm_fit
+    description: Fig. 3 T6, uncharged, wca, quasi-static to 2 %, held at TDAMP 1 ms to 1 % of a ring's weight
+    protocols: {compression: {quasistatic: {damping: 1 ms}}}
+
   # Electrostatic actuation (the paper's supplementary videos). The paper does not say whether
   # its charge is per ring or per structure; these files use per ring, the reading that gives
   # the paper's actuation times: with TDAMP = 10 us a ring drifts at a * TDAMP, i.e. ~1-4 m/s
