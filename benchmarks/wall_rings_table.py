@@ -3,9 +3,10 @@
 A settled sample's top is rough: the highest ring of a Fig. 3 J4 cube stands ~0.2 mm above the
 next, so at 1-2 % strain (0.3-0.6 mm of wall travel) the wall meets a handful of the top layer's
 rings and the stress in the modulus' fit window is theirs. This counts them per trajectory frame
-(pamflow.analysis.contacts.WallContacts: a point within 1.01 wall sigma, the sigma from the run's
-walls.table header) for finished or running compressions, continuous or quasi-static, and writes
-per run and strain the range over the loading frames within +-0.15 % of it. Nothing is
+(pamflow.analysis.contacts.WallContacts: a point within CONTACT_REACH = 1.01 wall sigma, the
+sigma from the run's walls.table header) for finished or running compressions, continuous or
+quasi-static, and writes per run and strain the range over the loading frames within +-0.15 %
+of it. Nothing is
 asserted; n = 1 per row.
 
     python benchmarks/wall_rings_table.py --out docs/tables/fig3_J4_wall_rings.csv \
@@ -18,13 +19,14 @@ import argparse
 import warnings
 
 import pandas as pd
+from paper_runs_table import trajectory_parts
 
 from pamflow.analysis.contacts import WallContacts
 from pamflow.analysis.protocol import series_rows, top_wall_height
 from pamflow.analysis.structure import load_universe
 from pamflow.lammps.tables import wall_table_sigma
 from pamflow.layout import ProtocolFiles, stage_dir
-from pamflow.stages.resume import PART_TRAJ, RESUME_TRAJ, spliced_series
+from pamflow.stages.resume import spliced_series
 from pamflow.stages.series import parse_series
 
 HALF_WIDTH = 0.0015  # frames within this strain of a target count for it
@@ -38,12 +40,10 @@ def wall_frames(results: str, run: str) -> pd.DataFrame:
     series = parse_series(spliced_series(stage_dir(results, run, "compression"))[0])
     height = top_wall_height(series)
     sigma = wall_table_sigma(out / "walls.table")
-    trajs = [files.traj] if files.traj.exists() else [
-        t for t in (out / PART_TRAJ, out / RESUME_TRAJ) if t.exists() and t.stat().st_size]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)  # MDAnalysis' DCD timestep copies
         parts = [WallContacts(load_universe(files.data, t), sigma, height).run().to_frame()
-                 for t in trajs]
+                 for t in trajectory_parts(out, files.traj)]
     if len(parts) > 1:
         parts[0] = parts[0][parts[0]["step"] < parts[-1]["step"].min()]
     frames = pd.concat(parts).sort_values("step")
