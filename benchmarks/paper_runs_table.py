@@ -104,6 +104,7 @@ def stage_costs(results: str, run: str, stages: list[str]) -> dict[str, float]:
     return out
 
 
+@functools.cache  # read once per call of main (the table, the balance and the partial row)
 def relaxed_curve(results: str, run: str) -> tuple[pd.DataFrame, pd.DataFrame]:
     """A running quasi-static stage's series and its start and relaxed states so far, as a
     curve (the rows the analysis keeps: pamflow.analysis.curves)."""
