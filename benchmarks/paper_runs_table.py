@@ -84,7 +84,7 @@ from pamflow.analysis.structure import catenation_summary, load_universe
 from pamflow.config import load_config_file, load_config_files
 from pamflow.layout import STAGE_FILES, ProtocolFiles, stage_dir
 from pamflow.scene import Scene, shared_settles
-from pamflow.stages.resume import PART_TRAJ, RESUME_TRAJ, spliced_series
+from pamflow.stages.resume import spliced_series, trajectory_parts
 from pamflow.stages.series import parse_series
 
 
@@ -130,20 +130,13 @@ def loading_relaxed(curve: pd.DataFrame, amplitude: float) -> bool:
     return bool(len(loading)) and float(loading["strain"].max()) >= amplitude * (1 - 1e-6)
 
 
-def trajectory_parts(out: Path, whole: Path) -> list[Path]:
-    """A stage's trajectory: the finished one, else the parts written so far."""
-    if whole.exists():
-        return [whole]
-    return [t for t in (out / PART_TRAJ, out / RESUME_TRAJ) if t.exists() and t.stat().st_size]
-
-
 def loading_row(scene: Scene, files: ProtocolFiles, row: dict, curve: pd.DataFrame) -> dict:
     """A partial quasi-static row whose loading leg is relaxed, as a row of its scene: its
     modulus and peak (the loading branch's highest relaxed stress) are final; its catenation
     is checked on the trajectory so far."""
     intact = all(catenation_summary(files.data, t, files.rings, scene.lattice.R,
                                     scene.lattice.d)["intact"]
-                 for t in trajectory_parts(files.traj.parent, files.traj))
+                 for t in trajectory_parts(files.traj.parent))
     loading = curve[curve["branch"] == "loading"]
     return row | {"scene": scene.ensemble_name, "replica": scene.replica or 1,
                   "topology": scene.lattice.topology, "charged": scene.charged,
@@ -221,7 +214,7 @@ def cycle_contacts(results: str, run: str, sigma: float) -> pd.DataFrame:
         frames = pd.read_csv(files.shape)[["step", "contacts_per_ring"]]
     else:
         parts = [RingContacts(load_universe(files.data, t), sigma=sigma).run().to_frame()
-                 for t in trajectory_parts(out, files.traj)]  # a finished stage not analysed
+                 for t in trajectory_parts(out)]  # a finished stage not analysed
         if not parts:  # no frame written yet
             return pd.DataFrame(columns=["step", "contacts_per_ring", "strain", "leg", "branch"])
         if len(parts) > 1:

@@ -13,14 +13,13 @@ first step. Nothing is asserted; n = 1 (one run).
 from __future__ import annotations
 
 import argparse
-from contextlib import nullcontext
 from pathlib import Path
 
 from MDAnalysis.lib.formats.libdcd import DCDFile
 
 from pamflow.config import load_config_file
 from pamflow.layout import stage_dir
-from pamflow.stages.resume import spliced_series
+from pamflow.stages.resume import spliced_series, trajectory_parts
 from pamflow.stages.series import parse_series
 
 
@@ -34,18 +33,19 @@ def main() -> None:
     scene = load_config_file(Path(args.config))[args.run]
     out = stage_dir(args.results, args.run, "compression")
     sigma, points = scene.contact.wall_sigma, scene.lattice.points
-    traj = out / "traj.dcd" if (out / "traj.dcd").exists() else out / "traj.part.dcd"
     rings = None
-    with DCDFile(str(traj)) if traj.exists() else nullcontext([]) as dcd:
-        every = dcd.header["nsavc"]
-        for i, frame in enumerate(dcd):
-            if i > args.frames:
-                break
-            z = frame.xyz[:, 2].astype(float).reshape(-1, points)
-            rings = z.shape[0]
-            print(f"step {i * every:8d}: lowest point {z.min() * 1e3:.5f} mm, highest "
-                  f"{z.max() * 1e3:.4f} mm, rings with a point inside the floor's sigma "
-                  f"({sigma * 1e3:g} mm): {int((z.min(axis=1) < sigma).sum())}")
+    parts = trajectory_parts(out)
+    if parts:  # the first part holds the first frames
+        with DCDFile(str(parts[0])) as dcd:
+            every = dcd.header["nsavc"]
+            for i, frame in enumerate(dcd):
+                if i > args.frames:
+                    break
+                z = frame.xyz[:, 2].astype(float).reshape(-1, points)
+                rings = z.shape[0]
+                print(f"step {i * every:8d}: lowest point {z.min() * 1e3:.5f} mm, highest "
+                      f"{z.max() * 1e3:.4f} mm, rings with a point inside the floor's sigma "
+                      f"({sigma * 1e3:g} mm): {int((z.min(axis=1) < sigma).sum())}")
     series = parse_series(spliced_series(out)[0])
     for label, column in (("top wall", "force_N"), ("floor", "floor_force_N")):
         loaded = series[series[column].abs() > 0]

@@ -19,14 +19,13 @@ import argparse
 import warnings
 
 import pandas as pd
-from paper_runs_table import trajectory_parts
 
 from pamflow.analysis.contacts import WallContacts
 from pamflow.analysis.protocol import series_rows, top_wall_height
 from pamflow.analysis.structure import load_universe
 from pamflow.lammps.tables import wall_table_sigma
 from pamflow.layout import ProtocolFiles, stage_dir
-from pamflow.stages.resume import spliced_series
+from pamflow.stages.resume import spliced_series, trajectory_parts
 from pamflow.stages.series import parse_series
 
 HALF_WIDTH = 0.0015  # frames within this strain of a target count for it
@@ -43,7 +42,7 @@ def wall_frames(results: str, run: str) -> pd.DataFrame:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)  # MDAnalysis' DCD timestep copies
         parts = [WallContacts(load_universe(files.data, t), sigma, height).run().to_frame()
-                 for t in trajectory_parts(out, files.traj)]
+                 for t in trajectory_parts(out)]
     if len(parts) > 1:
         parts[0] = parts[0][parts[0]["step"] < parts[-1]["step"].min()]
     frames = pd.concat(parts).sort_values("step")

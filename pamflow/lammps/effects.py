@@ -249,7 +249,7 @@ def timestep_block(deck: Deck, dt: float, resume: bool = False) -> None:
         deck.add("Integration", f"timestep        {num(dt)}", "reset_timestep  0")
 
 
-def trajectory_block(deck: Deck, every: int, filename: str = "traj.part.dcd") -> None:
+def trajectory_block(deck: Deck, every: int, filename: str) -> None:
     deck.add(
         "Trajectory: DCD with unwrapped coordinates; topology is the lattice data file\n"
         "(pamflow renames traj.part.dcd to traj.dcd when the stage completes)",

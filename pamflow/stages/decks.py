@@ -14,8 +14,12 @@ from pamflow.lammps.deck import Deck, count, num
 from pamflow.lammps.run import FAIL_MARK  # the mark the runner reads the failure by
 from pamflow.scene import ActuationSpec, CompressionSpec, QuasistaticSpec, Scene, ShearSpec
 from pamflow.stages.resume import (
+    PART_TRAJ,
     QS_LEGS,
     QS_PARTIAL,
+    RESUME_SERIES,
+    RESUME_TRAJ,
+    SERIES,
     SOFT_FLOOR_PARTIAL,
     SOFT_FLOOR_RESTART,
     ResumeFrom,
@@ -57,8 +61,8 @@ def _outputs(inp: StageInputs) -> tuple[str, str]:
     if inp.probe:
         return "series.probe.txt", "traj.probe.dcd"
     if inp.resume is None:
-        return "series.txt", "traj.part.dcd"
-    return "series.resume.txt", "traj.resume.dcd"
+        return SERIES, PART_TRAJ
+    return RESUME_SERIES, RESUME_TRAJ
 
 
 def _header(scene: Scene, stage: str, purpose: str) -> list[str]:

@@ -169,6 +169,16 @@ def older_checkpoint(out: Path, tried: str) -> str | None:
     return other[0] if other else None
 
 
+def trajectory_parts(out: Path) -> list[Path]:
+    """A stage's trajectory: the finished `traj.dcd`, else the parts written so far (the
+    first attempt's and a resumed attempt's not yet spliced on), so that a running or killed
+    stage can be analysed."""
+    whole = out / STAGE_FILES["traj"]
+    if whole.exists():
+        return [whole]
+    return [t for t in (out / PART_TRAJ, out / RESUME_TRAJ) if t.exists() and t.stat().st_size]
+
+
 def _leftover_restarts(out: Path) -> list[Path]:
     """Restart files of an attempt that are no result: checkpoints, relaxed increments, a
     soft-floor state."""

@@ -12,6 +12,7 @@ from pamflow.stages.resume import (
     SERIES,
     splice,
     spliced_series,
+    trajectory_parts,
 )
 
 
@@ -71,3 +72,14 @@ def test_the_series_of_a_running_resumed_stage_can_be_read_without_splicing_it(t
     assert [ln.split()[0] for ln in text.splitlines()] == ["#", "100", "200", "300", "400", "500"]
     assert (tmp_path / RESUME_SERIES).exists()  # nothing written or removed
     assert len((tmp_path / SERIES).read_text().splitlines()) == 5
+
+
+def test_trajectory_parts_are_the_finished_file_else_the_written_parts_in_order(tmp_path):
+    assert trajectory_parts(tmp_path) == []  # nothing written yet
+    write_dcd(tmp_path / PART_TRAJ, [0, 100])
+    (tmp_path / RESUME_TRAJ).write_bytes(b"")  # a resumed attempt before its first frame
+    assert trajectory_parts(tmp_path) == [tmp_path / PART_TRAJ]
+    write_dcd(tmp_path / RESUME_TRAJ, [100, 200])
+    assert trajectory_parts(tmp_path) == [tmp_path / PART_TRAJ, tmp_path / RESUME_TRAJ]
+    write_dcd(tmp_path / "traj.dcd", [0, 100, 200])  # the stage finished: the whole, alone
+    assert trajectory_parts(tmp_path) == [tmp_path / "traj.dcd"]
