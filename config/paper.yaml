@@ -306,6 +306,19 @@ scenes:
     description: Fig. 3 T6, uncharged, wca, quasi-static to 2 %, held at TDAMP 1 ms to 1 % of a ring's weight
     protocols: {compression: {quasistatic: {damping: 1 ms}}}
 
+  # The charged T6 at rest, as fig3_J4_charged_qs_fit_calm_1ms: its settle and charge relax are
+  # fig3_T6_charged's (shared), its compression fig3_T6_qs_calm_fit_1ms's (wca, 2 increments
+  # to 2 %, each held at TDAMP 1 ms to 1 % of a ring's weight)
+  fig3_T6_charged_qs_fit_calm_1ms:
+    base: fig3_T6_charged
+    description: Fig. 3 T6, 1 nC per point, wca, quasi-static to 2 %, held at TDAMP 1 ms to 1 % of a ring's weight
+    effects: {contact: {law: wca}}
+    protocols:
+      compression:
+        strain: 0.02
+        quasistatic: {increments: 2, residual_force: 0.01, check_every: 1000,
+                      max_steps: 5000000, damping: 1 ms}
+
   # Electrostatic actuation (the paper's supplementary videos). The paper does not say whether
   # its charge is per ring or per structure; these files use per ring, the reading that gives
   # the paper's actuation times: with TDAMP = 10 us a ring drifts at a * TDAMP, i.e. ~1-4 m/s

@@ -92,6 +92,22 @@ def test_timestep_twins_differ_from_fig3_j4_only_in_the_compression_timestep(sce
         assert (a.contact, a.dynamics, a.lattice) == (b.contact, b.dynamics, b.lattice)
 
 
+@pytest.mark.parametrize("at_rest,paper,uncharged", [
+    ("fig3_J4_charged_qs_fit_calm_1ms", "fig3_J4_charged", "fig3_J4_qs_fit_calm_1ms"),
+    ("fig3_T6_charged_qs_fit_calm_1ms", "fig3_T6_charged", "fig3_T6_qs_calm_fit_1ms")])
+def test_charged_at_rest_shares_the_charge_relax_and_holds_like_its_uncharged_twin(
+        scenes, at_rest, paper, uncharged):
+    """A charged scene at rest compresses the charged paper scene's charge relax (shared, not
+    repeated) with its uncharged twin's quasi-static protocol, so the two compare paired."""
+    for k in (1, 2, 3):
+        a, b, u = (scenes[f"{n}_r{k}"] for n in (at_rest, paper, uncharged))
+        for stage in ("equilibrate", "charge"):
+            assert stage_key(a, stage) == stage_key(b, stage), (k, stage)
+        assert stage_key(a, "equilibrate") == stage_key(u, "equilibrate"), k
+        assert a.protocols["compression"] == u.protocols["compression"], k
+        assert a.contact == u.contact and a.contact.law == "wca"
+
+
 def test_more_replicas_overlay_keeps_replicas_1_to_3(scenes):
     """config/fig3_more_replicas.yaml adds replicas of fig3_J4 (to 8) and fig3_T6 (to 5); 1-3
     stay the runs of config/paper.yaml (same lattice realisation, same settle and compression
