@@ -81,6 +81,7 @@ from pamflow.analysis.ensemble import summary_table
 from pamflow.analysis.findings import figure3_peak_ratio, paper_value_row, to_markdown
 from pamflow.analysis.protocol import series_rows
 from pamflow.analysis.structure import catenation_summary, load_universe
+from pamflow.analysis.tables import paper_modulus
 from pamflow.config import load_config_file, load_config_files
 from pamflow.layout import STAGE_FILES, ProtocolFiles, stage_dir
 from pamflow.scene import Scene, shared_settles
@@ -141,6 +142,7 @@ def loading_row(scene: Scene, files: ProtocolFiles, row: dict, curve: pd.DataFra
     return row | {"scene": scene.ensemble_name, "replica": scene.replica or 1,
                   "topology": scene.lattice.topology, "charged": scene.charged,
                   "protocol": "compression", "catenation_intact": intact,
+                  "paper_modulus_MPa": paper_modulus(scene, "compression") / 1e6,
                   "peak_stress_MPa": float(loading["stress_Pa"].max()) / 1e6,
                   "max_strain": float(loading["strain"].max())}
 
