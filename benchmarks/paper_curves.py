@@ -33,6 +33,7 @@ from paper_runs_table import (  # noqa: E402
 )
 
 from pamflow.analysis.contacts import CONTACT_REACH  # noqa: E402
+from pamflow.analysis.tables import paper_modulus  # noqa: E402
 from pamflow.config import load_config_file  # noqa: E402
 from pamflow.layout import ProtocolFiles  # noqa: E402
 from pamflow.plots.figure import save_figure  # noqa: E402
@@ -55,21 +56,26 @@ def main() -> None:
     ap.add_argument("--out", required=True)
     ap.add_argument("--contacts", action="store_true",
                     help="add a panel of each continuous cycle's contacts per ring")
+    ap.add_argument("--log-stress", action="store_true",
+                    help="stress on a log axis (charged and uncharged states at rest differ "
+                         "by x10-1000; states with no wall force drop out)")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
     scenes = load_config_file(*map(Path, args.config))
     fig, axes = plt.subplots(1, 3 if args.contacts else 2,
                              figsize=(16.5 if args.contacts else 11, 4.4))
     ax, zoom = axes[:2]
-    paper = None
+    papers: dict[float, str] = {}  # the paper's modulus (MPa) of each kind of run drawn
     zoom_top = 0.0  # the largest stress (MPa) any curve reaches in the zoomed strain range
     for i, run in enumerate(args.runs):
         files = ProtocolFiles.in_layout(args.results, run, "compression")
         qs = scenes[run].protocols["compression"].quasistatic is not None
+        paper = paper_modulus(scenes[run], "compression") / 1e6
+        if np.isfinite(paper):
+            papers[paper] = "charged" if scenes[run].charged else "uncharged"
         if files.summary.exists():
             curve = pd.read_csv(files.curve)
             row = json.loads(files.summary.read_text())["row"]
-            paper = row["paper_modulus_MPa"]
             label = (f"{run}: {'quasi-static' if qs else 'paper protocol'}, "
                      f"E = {row['modulus_MPa']:.3g} MPa{fit_quality(row)}")
         elif qs:  # a quasi-static stage still running: its relaxed states so far
@@ -86,6 +92,8 @@ def main() -> None:
         zoom_top = max(zoom_top, float(in_zoom.max()) / 1e6 if len(in_zoom) else 0.0)
         for branch, style in (("loading", "-"), ("unloading", ":")):
             part = curve[curve["branch"] == branch]
+            if args.log_stress:  # a log axis has no 0: the unloaded start and any slack state
+                part = part[(part["strain"] > 0) & (part["stress_Pa"] > 0)]
             for a in (ax, zoom):
                 a.plot(part["strain"], part["stress_Pa"] / 1e6, ("o" if qs else "") + style,
                        color=f"C{i}", ms=4, lw=1,
@@ -96,10 +104,12 @@ def main() -> None:
                 part = frames[frames["branch"] == branch]
                 axes[2].plot(part["strain"], part["contacts_per_ring"], "." + style,
                              color=f"C{i}", lw=1, label=run if branch == "loading" else None)
-    if paper is not None and np.isfinite(paper):
-        e = np.linspace(0, 0.1, 2)
+    e = np.linspace(0.001 if args.log_stress else 0, 0.1, 100)
+    for k, (paper, kind) in enumerate(sorted(papers.items())):
+        label = f"slope of the paper's E = {paper:g} MPa" + (f" ({kind})" if len(papers) > 1
+                                                             else "")
         for a in (ax, zoom):
-            a.plot(e, paper * e, "k--", lw=1, label=f"slope of the paper's E = {paper:g} MPa")
+            a.plot(e, paper * e, "k", ls=("--", "-.")[k % 2], lw=1, label=label)
     for a in (ax, zoom):
         a.set_xlabel("strain (solid: loading, dotted: unloading)")
         a.set_ylabel("stress on the top wall (MPa)")
@@ -111,7 +121,11 @@ def main() -> None:
         ax.set_title(title)
     ax.legend(fontsize=8)
     zoom.set_xlim(0, ZOOM_STRAIN)
-    zoom.set_ylim(-0.05 * zoom_top, 1.05 * zoom_top if zoom_top > 0 else 1.0)
+    if args.log_stress:
+        for a in (ax, zoom):
+            a.set_yscale("log")
+    else:
+        zoom.set_ylim(-0.05 * zoom_top, 1.05 * zoom_top if zoom_top > 0 else 1.0)
     zoom.set_title("the modulus fit range (strain <= 0.02)")
     if args.contacts:
         axes[2].set_xlabel("strain (solid: loading, dotted: unloading)")
