@@ -14,9 +14,10 @@ of the stage's series file (`fix ave/time ... file`, flushed every row) every
   failure is two runs, the probe's one leg, then the cycle's two legs at the amplitude the
   probe found: each reports its own fraction and ETA;
 - an actuation: simulated time against the duration, ETA from the step rate;
-- a settle (equilibrate, charge): KE per ring against its threshold and steps against
-  max_steps. A settle has no reliable ETA: it ends when KE stays below the threshold, so
-  the line gives an *estimate* from the recent log-rate of KE decrease, or none.
+- a settle (equilibrate, charge): KE per ring against its threshold, steps against
+  max_steps and the wall time per step. A settle has no reliable ETA: it ends when KE stays
+  below the threshold, so the line gives an *estimate* from the recent log-rate of KE
+  decrease or, when KE is not falling steadily, only the bound: the time to max_steps.
 
 ETAs count the steps left at the wall time per step of the last `RATE_WINDOW` seconds, not
 of the whole run: on a shared machine the step rate of one run changed tenfold within an hour
@@ -177,8 +178,14 @@ def progress_line(label: str, sample: Sample | None, target: Target, elapsed: fl
                 basis = "KE below the threshold: the calm checks and minimum steps left"
             else:
                 left = settle_estimate(history, thr)
+        if per_step is not None:
+            parts.append(f"{per_step * 1e3:.3g} ms/step")
         if left is None or per_step is None:
             parts.append("no ETA (KE not decreasing steadily)")
+            if per_step is not None and target.max_steps and sample.step < target.max_steps:
+                # what a user can plan with: the longest it may take before it stops
+                parts.append(f"at most {duration_text((target.max_steps - sample.step) * per_step)}"
+                             " to max_steps")
         else:
             left = max(left + calm_left, target.min_steps - sample.step)
             if target.max_steps:

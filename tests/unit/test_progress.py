@@ -129,6 +129,11 @@ def test_a_settle_whose_ke_does_not_decrease_has_no_eta():
     history = [(s, 1e-6) for s in range(1000, 5001, 500)]
     line = progress_line("x", Sample(step=5000, ke=1e-6), t, 50.0, history=history)
     assert "no ETA" in line and "1e+03 x threshold" in line
+    # but the step rate and the bound it gives: 95000 steps to max_steps at 10 ms
+    assert "10 ms/step" in line and f"at most {duration_text(95000 * 0.01)} to max_steps" in line
+    line = progress_line("x", Sample(step=5000, ke=1e-6), t, 50.0, history=history,
+                         recent=(20.0, 1000))  # the recent rate, 20 ms a step
+    assert "20 ms/step" in line and f"at most {duration_text(95000 * 0.02)}" in line
 
 
 def test_before_the_first_row_the_line_says_lammps_is_starting():
