@@ -42,7 +42,7 @@ def test_velocity_verlet_and_point_masses_fall_at_g_t(tmp_path):
         pytest.approx(-G_T, rel=1e-9)
 
 
-@pytest.mark.parametrize("integrator", ["rigid/small", "rigid"])
+@pytest.mark.parametrize("integrator", ["rigid/small", "rigid", "rigid/nve/small", "rigid/nve"])
 @pytest.mark.parametrize("k", [1, 4, 10])
 @pytest.mark.parametrize("glevel,sign", [(1, -1), (2, +1)])
 def test_rigid_bodies_under_respa_gain_the_wrong_half_kick(tmp_path, integrator, k, glevel,
