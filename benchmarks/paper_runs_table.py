@@ -79,7 +79,7 @@ from pamflow.analysis.curves import (
 )
 from pamflow.analysis.ensemble import summary_table
 from pamflow.analysis.findings import figure3_peak_ratio, paper_value_row, to_markdown
-from pamflow.analysis.protocol import series_rows
+from pamflow.analysis.protocol import series_rows, spliced_frames
 from pamflow.analysis.structure import catenation_summary, load_universe
 from pamflow.analysis.tables import paper_modulus
 from pamflow.config import load_config_file, load_config_files
@@ -219,9 +219,7 @@ def cycle_contacts(results: str, run: str, sigma: float) -> pd.DataFrame:
                  for t in trajectory_parts(out)]  # a finished stage not analysed
         if not parts:  # no frame written yet
             return pd.DataFrame(columns=["step", "contacts_per_ring", "strain", "leg", "branch"])
-        if len(parts) > 1:
-            parts[0] = parts[0][parts[0]["step"] < parts[-1]["step"].min()]
-        frames = pd.concat(parts)[["step", "contacts_per_ring"]]
+        frames = spliced_frames(parts)[["step", "contacts_per_ring"]]
     series, _ = cycle_curve(results, run)
     frames = frames.sort_values("step")
     row = series_rows(series, frames["step"].to_numpy())

@@ -21,7 +21,7 @@ import warnings
 import pandas as pd
 
 from pamflow.analysis.contacts import WallContacts
-from pamflow.analysis.protocol import series_rows, top_wall_height
+from pamflow.analysis.protocol import series_rows, spliced_frames, top_wall_height
 from pamflow.analysis.structure import load_universe
 from pamflow.lammps.tables import wall_table_sigma
 from pamflow.layout import ProtocolFiles, stage_dir
@@ -43,9 +43,7 @@ def wall_frames(results: str, run: str) -> pd.DataFrame:
         warnings.simplefilter("ignore", DeprecationWarning)  # MDAnalysis' DCD timestep copies
         parts = [WallContacts(load_universe(files.data, t), sigma, height).run().to_frame()
                  for t in trajectory_parts(out)]
-    if len(parts) > 1:
-        parts[0] = parts[0][parts[0]["step"] < parts[-1]["step"].min()]
-    frames = pd.concat(parts).sort_values("step")
+    frames = spliced_frames(parts)
     row = series_rows(series, frames["step"].to_numpy())
     return frames.assign(strain=series["strain"].to_numpy()[row],
                          leg=series["leg"].to_numpy()[row])

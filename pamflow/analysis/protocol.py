@@ -43,6 +43,15 @@ def series_rows(series: pd.DataFrame, steps: np.ndarray) -> np.ndarray:
     return np.minimum(row, len(series) - 1)
 
 
+def spliced_frames(parts: list[pd.DataFrame]) -> pd.DataFrame:
+    """Per-frame tables of a stage's trajectory parts (`resume.trajectory_parts` order) as one,
+    sorted by step: the resumed part's frames replace the first part's from its first step on
+    (the steps between its checkpoint and the kill were computed twice)."""
+    if len(parts) > 1:
+        parts = [parts[0][parts[0]["step"] < parts[-1]["step"].min()], *parts[1:]]
+    return pd.concat(parts).sort_values("step")
+
+
 def _log_wall_rings(scene: Scene, protocol: str, shape: pd.DataFrame, thermo: pd.DataFrame,
                     strain_max: float, n_rings: int) -> None:
     """Log how many rings carry the top wall's load in the modulus' fit window: a handful

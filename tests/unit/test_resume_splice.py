@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 from MDAnalysis.lib.formats.libdcd import DCDFile
 
+from pamflow.analysis.protocol import spliced_frames
 from pamflow.stages.resume import (
     PART_TRAJ,
     RESUME_SERIES,
@@ -83,3 +85,13 @@ def test_trajectory_parts_are_the_finished_file_else_the_written_parts_in_order(
     assert trajectory_parts(tmp_path) == [tmp_path / PART_TRAJ, tmp_path / RESUME_TRAJ]
     write_dcd(tmp_path / "traj.dcd", [0, 100, 200])  # the stage finished: the whole, alone
     assert trajectory_parts(tmp_path) == [tmp_path / "traj.dcd"]
+
+
+def test_spliced_frames_take_the_resumed_parts_frames_from_its_first_step_on():
+    # interrupted at 500 with frames 0..400, resumed from the checkpoint at 300
+    first = pd.DataFrame({"step": [0, 100, 200, 300, 400], "z": [0, 1, 2, 3, 4]})
+    resumed = pd.DataFrame({"step": [300, 400, 500], "z": [30, 40, 50]})
+    out = spliced_frames([first, resumed])
+    assert out["step"].tolist() == [0, 100, 200, 300, 400, 500]
+    assert out["z"].tolist() == [0, 1, 2, 30, 40, 50]  # the recomputed frames are the resumed
+    assert spliced_frames([first])["z"].tolist() == [0, 1, 2, 3, 4]
