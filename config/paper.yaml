@@ -319,6 +319,21 @@ scenes:
         quasistatic: {increments: 2, residual_force: 0.01, check_every: 1000,
                       max_steps: 5000000, damping: 1 ms}
 
+  # The charge relax at a lighter drag: charging.damping 1 ms instead of the settle's 100 us,
+  # to the same 1 % of a ring's weight at that damping. The relax is a Coulomb-driven swelling
+  # held back by drag (the charged T6 replica 4 at 100 us: ~3 N of drag per ring, 35 ring
+  # weights, at step 4e4), so a 10x lighter drag may reach rest ~10x sooner. A model choice
+  # like settle.damping: whether it lands on the 100 us relax's rest state is measured on the
+  # J4 replicas whose 100 us relax finished (README "Charge relax at a lighter drag").
+  fig3_J4_charged_relax1ms:
+    base: fig3_J4_charged
+    description: Fig. 3 J4, 1 nC per point, its charge relax at TDAMP 1 ms (fig3_J4_charged 100 us)
+    charging: {damping: 1 ms}
+  fig3_T6_charged_relax1ms:
+    base: fig3_T6_charged
+    description: Fig. 3 T6, 1 nC per point, its charge relax at TDAMP 1 ms (fig3_T6_charged 100 us)
+    charging: {damping: 1 ms}
+
   # Electrostatic actuation (the paper's supplementary videos). The paper does not say whether
   # its charge is per ring or per structure; these files use per ring, the reading that gives
   # the paper's actuation times: with TDAMP = 10 us a ring drifts at a * TDAMP, i.e. ~1-4 m/s

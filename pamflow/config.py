@@ -319,13 +319,22 @@ def _rest_threshold(s: Mapping[str, Any], sp: str, mass: float, gravity: Gravity
 
 def _charging(c: Mapping[str, Any], cp: str, mass: float, gravity: GravitySpec | None,
               settle: SettleSpec) -> ChargingSpec:
-    """The charge stage's step limits and, if given, its own rest threshold (same rules as
-    the settle's, at the settle damping the charge stage runs with)."""
-    own = "residual_force" in c or "ke_per_ring" in c
-    return ChargingSpec(
-        steps=c["steps"], max_steps=c["max_steps"],
-        ke_per_ring=_rest_threshold(c, cp, mass, gravity, settle.damping) if own else None,
-        residual_force=float(c["residual_force"]) if "residual_force" in c else None)
+    """The charge stage's step limits, its own drag time if given, and its own rest threshold:
+    given (same rules as the settle's, at the relax's damping), or, with its own damping and
+    a settle criterion in residual force, that fraction of the weight at this damping (a KE
+    threshold means another residual force at another damping)."""
+    damping = _qpos(c, "damping", "time", cp) if "damping" in c else None
+    tdamp = damping if damping is not None else settle.damping
+    if "residual_force" in c or "ke_per_ring" in c:
+        ke = _rest_threshold(c, cp, mass, gravity, tdamp)
+        residual = float(c["residual_force"]) if "residual_force" in c else None
+    elif damping is not None and settle.residual_force is not None:
+        residual = settle.residual_force
+        ke = _rest_threshold({"residual_force": residual}, cp, mass, gravity, tdamp)
+    else:
+        ke, residual = None, None
+    return ChargingSpec(steps=c["steps"], max_steps=c["max_steps"], ke_per_ring=ke,
+                        residual_force=residual, damping=damping)
 
 
 def _contact(effects: Mapping[str, Any], p: str) -> ContactSpec:
@@ -547,7 +556,9 @@ def _check_timesteps(scene: Scene, p: str) -> None:
     for stage in scene.stages:
         own = stage not in PREPARATION_STAGES and \
             getattr(scene.protocols[stage], "damping", None) is not None
-        damping_key = (f"{p}.settle.damping" if stage in PREPARATION_STAGES else
+        damping_key = (f"{p}.charging.damping" if stage == "charge" and scene.charging
+                       is not None and scene.charging.damping is not None else
+                       f"{p}.settle.damping" if stage in PREPARATION_STAGES else
                        f"{p}.protocols.actuation.damping" if stage == "actuation" and own else
                        f"{p}.protocols.compression.quasistatic.damping" if stage == "compression"
                        and own else f"{p}.dynamics.damping")

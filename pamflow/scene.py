@@ -106,6 +106,9 @@ class ChargingSpec:
     # fraction of the weight it was derived from
     ke_per_ring: float | None = None
     residual_force: float | None = None
+    # the charged relax's own drag time TDAMP, s (None: settle.damping); with it the rest
+    # threshold is the settle's residual force at this damping unless the relax sets its own
+    damping: float | None = None
 
 
 @dataclass(frozen=True)
@@ -232,11 +235,22 @@ class Scene:
 
     def damping(self, stage: str) -> float:
         """Langevin TDAMP of a stage (s)."""
+        if stage == "charge" and self.charging is not None and self.charging.damping is not None:
+            return self.charging.damping
         if stage in PREPARATION_STAGES:
             return self.settle.damping
         spec = self.protocols.get(stage)
         tdamp = getattr(spec, "damping", None) if spec is not None else None
         return tdamp if tdamp is not None else self.dynamics.damping
+
+    def rest_threshold(self, stage: str) -> tuple[str, float, float | None]:
+        """The rest criterion of a settle stage (equilibrate, charge): the config section it
+        comes from, the KE per ring (J) and the residual force it was derived from (None: a KE
+        was given). The charge relax has its own when `charging` sets one or its own damping."""
+        c = self.charging
+        if stage == "charge" and c is not None and c.ke_per_ring is not None:
+            return "charging", c.ke_per_ring, c.residual_force
+        return "settle", self.settle.ke_per_ring, self.settle.residual_force
 
     def _preparation_dynamics(self) -> Dynamics:
         """dynamics as a settle or charge relax reads it: seed and skin, not the loading's

@@ -120,7 +120,7 @@ def _settle_loop(
     `continuing` (default: resumed) also makes a second loop of one run, e.g. after a soft
     floor, go on at the step the first one ended; `label` keeps the two loops' labels apart."""
     s = scene.settle
-    key, ke, residual = threshold or ("settle", s.ke_per_ring, s.residual_force)
+    key, ke, residual = threshold or scene.rest_threshold("equilibrate")
     n_chunks = max(1, -(-max_steps // s.check_every))
     chunks = count(n_chunks)
     every, calm = count(s.check_every), count(s.calm_checks)
@@ -190,7 +190,7 @@ def _settle_dynamics(deck: Deck, scene: Scene, inp: StageInputs, stage: str) -> 
     fx.gravity_block(deck, scene)
     soft = scene.settle.soft_floor if _soft_first(scene, inp, stage) else None
     wall = fx.floor_block(deck, scene, soft_epsilon=soft.wall_epsilon if soft else None)
-    fx.rigid_block(deck, scene, scene.settle.damping,
+    fx.rigid_block(deck, scene, scene.damping(stage),
                    masses=fx.type_masses(scene, inp.site_type, inp.site_mass))
     _ke_variable(deck, inp.n_rings)
     fx.timestep_block(deck, _settle_timestep(scene, inp, stage), resume=inp.resume is not None)
@@ -313,8 +313,7 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
     names = ["v_t", "v_ke_ring", "v_zmin", "v_zmax", "v_pe"] + ([f"f_{wall}[1]"] if wall else [])
     _settle_outputs(deck, scene, inp, "charge", names)
     c = scene.charging
-    own = ("charging", c.ke_per_ring, c.residual_force) if c.ke_per_ring is not None else None
-    _settle_loop(deck, scene, inp, c.steps, c.max_steps, "Relax", own,
+    _settle_loop(deck, scene, inp, c.steps, c.max_steps, "Relax", scene.rest_threshold("charge"),
                  cap="charging.max_steps")
     fx.finish_block(deck)
     return deck

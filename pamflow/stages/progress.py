@@ -377,7 +377,8 @@ def target_for(scene: Scene, stage: str, probe: bool = False) -> Target:
         s = scene.settle
         lo, hi = ((s.min_steps, s.max_steps) if stage == "equilibrate" else
                   (scene.charging.steps, scene.charging.max_steps))
-        return Target("settle", ke_threshold=s.ke_per_ring, max_steps=hi, min_steps=lo,
+        return Target("settle", ke_threshold=scene.rest_threshold(stage)[1], max_steps=hi,
+                      min_steps=lo,
                       calm_steps=s.calm_checks * s.check_every)
     if stage == "actuation":
         steps = actuation_steps(scene)

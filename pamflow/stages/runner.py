@@ -426,8 +426,7 @@ def _run_info(scene: Scene, stage: str, inputs: StageInputs, out: Path, series: 
         "final_ke_per_ring_J": float(series["ke_per_ring_J"].iloc[-1]),
     }
     if stage in ("equilibrate", "charge"):
-        own = stage == "charge" and scene.charging.ke_per_ring is not None
-        info["ke_threshold_J"] = scene.charging.ke_per_ring if own else scene.settle.ke_per_ring
+        info["ke_threshold_J"] = scene.rest_threshold(stage)[1]
         # the settle loop's own verdict (its KE check is instantaneous; the series row is
         # the mean over the last output interval and may sit above the threshold)
         text = _log_text(out)

@@ -185,6 +185,50 @@ def test_the_charged_relax_may_have_its_own_rest_threshold():
     assert scene_params(own.stage_view("charge")) != scene_params(same.stage_view("charge"))
 
 
+def test_the_charged_relax_may_have_its_own_damping():
+    """charging.damping: the relax's drag and, with a settle criterion in residual force,
+    that force at the relax's damping; the settle and its deck stay as they were."""
+    from pamflow.config import ConfigError
+    from pamflow.stages.progress import target_for
+
+    base = {"effects.charge": {"amount": "1 nC", "model": "sites"},
+            "settle.ke_per_ring": None, "settle.residual_force": 0.01}
+    same, own = tiny(**base), tiny(**base, **{"charging.damping": "1 ms"})
+    m, g = 0.01, 9.81
+    assert same.settle.damping != 1e-3
+    assert own.damping("charge") == pytest.approx(1e-3)
+    assert own.damping("equilibrate") == same.damping("equilibrate") == same.settle.damping
+    assert own.rest_threshold("charge") == pytest.approx(
+        ("charging", 0.5 * m * (0.01 * g * 1e-3) ** 2, 0.01))
+    assert same.rest_threshold("charge") == ("settle", same.settle.ke_per_ring, 0.01)
+    for scene, tdamp in ((same, same.settle.damping), (own, 1e-3)):
+        relax = DECK_BUILDERS["charge"](scene, inputs(scene, "charge")).commands()
+        drag = next(c.split() for c in relax if c.startswith("fix") and " viscous " in c)
+        assert m / scene.lattice.points / float(drag[4]) == pytest.approx(tdamp)
+        # the progress line reads the relax's own threshold, as its deck does
+        assert target_for(scene, "charge").ke_threshold == scene.rest_threshold("charge")[1]
+    settle = [DECK_BUILDERS["equilibrate"](s, inputs(s, "equilibrate")).render()
+              for s in (same, own)]
+    assert settle[0] == settle[1]
+    assert scene_params(own.stage_view("equilibrate")) == \
+        scene_params(same.stage_view("equilibrate"))
+    assert "damping" not in scene_params(same.stage_view("charge"))["charging"]
+    assert scene_params(own.stage_view("charge")) != scene_params(same.stage_view("charge"))
+    with pytest.raises(ConfigError, match=r"scenes\.tiny\.charging\.damping"):
+        tiny(**base, **{"charging.damping": "20 us"})  # < 5 x the 5 us settle timestep
+
+
+def test_the_progress_line_of_a_charge_relax_uses_its_own_threshold():
+    from pamflow.stages.progress import target_for
+
+    own = tiny(**{"effects.charge": {"amount": "1 nC", "model": "sites"},
+                  "settle.ke_per_ring": None, "settle.residual_force": 0.01,
+                  "charging.residual_force": 0.05})
+    assert own.charging.ke_per_ring != own.settle.ke_per_ring
+    assert target_for(own, "charge").ke_threshold == own.charging.ke_per_ring
+    assert target_for(own, "equilibrate").ke_threshold == own.settle.ke_per_ring
+
+
 def test_a_charge_relax_is_shared_only_by_scenes_whose_charge_and_settle_are_the_same():
     from pamflow.scene import shared_stages, stage_runs
 

@@ -258,6 +258,11 @@ $defs:
     properties:
       steps: {type: integer, minimum: 0, default: 5000, description: minimum relaxation steps}
       max_steps: {type: integer, minimum: 1, default: 200000}
+      damping:
+        $ref: "#/$defs/quantity"
+        description: >
+          the charged relax's own Langevin TDAMP (default settle.damping); a settle criterion
+          given as residual_force then holds at this damping
       ke_per_ring:
         $ref: "#/$defs/quantity"
         description: the charged relax's own KE-per-ring threshold (default the settle's)
