@@ -21,14 +21,14 @@ import pandas as pd
 from pamflow import __version__
 from pamflow.errors import FailureKind, StageError
 from pamflow.geometry.torus import centreline_radius
-from pamflow.lammps.data_file import read_data_atoms
+from pamflow.lammps.data_file import read_data_atoms, surface_point_positions
 from pamflow.lammps.deck import Deck
 from pamflow.lammps.effects import SOFT_WALL_TABLE, WALL_TABLE, eq1_hint
 from pamflow.lammps.run import SCREEN_FILE, RunResult, lammps_version, run_deck, tripped
 from pamflow.lammps.sites import SITES_DATA, site_mass, site_type, write_sites_data
 from pamflow.lammps.tables import write_wall_table
 from pamflow.layout import STAGE_FILES, StagePaths, stage_dir, stage_input_files
-from pamflow.scene import Scene, ShearSpec
+from pamflow.scene import PREPARATION_STAGES, Scene, ShearSpec
 from pamflow.stages import charge_model_check, health, progress, resume, wall_parts
 from pamflow.stages.decks import DECK_BUILDERS, StageInputs
 from pamflow.stages.series import read_series
@@ -319,6 +319,13 @@ def _run(scene: Scene, stage: str, files: StagePaths, inputs: StageInputs,
     record["status"] = "ok"
     health.write_health(out, record)
     info = _run_info(scene, stage, inputs, out, series, result, started, threads, ranks)
+    if stage in PREPARATION_STAGES:
+        # the height the stage started from: of the surface points in its starting state (the
+        # built lattice, or the stage before's final state), not the series' first row, which
+        # is the mean over the first output interval (a charged sample swells within it)
+        start = surface_point_positions(files.state or files.data, files.lattice_dir,
+                                        scene.lattice.points)
+        info["initial_height_m"] = float(np.ptp(start[:, 2]))
     if len(parts) > 1:  # run in parts: the stage's wall is their sum (pamflow.stages.wall_parts)
         info["wall_time_s"] = round(sum(end - start for start, end in parts), 3)
         info["wall_time_parts_s"] = [round(end - start, 3) for start, end in parts]
@@ -435,7 +442,6 @@ def _run_info(scene: Scene, stage: str, inputs: StageInputs, out: Path, series: 
         if soft:  # settle.soft_floor: the step its soft-floor part ended
             info["soft_floor_steps"] = int(soft.group(1))
         info["height_m"] = float(series["zmax_m"].iloc[-1] - series["zmin_m"].iloc[-1])
-        info["initial_height_m"] = float(series["zmax_m"].iloc[0] - series["zmin_m"].iloc[0])
     if (out / "protocol.json").exists():
         info["protocol"] = json.loads((out / "protocol.json").read_text())
     if inputs.sites_file:  # measured by write_stage_files on this run's starting state

@@ -47,6 +47,11 @@ def test_equilibrium_sits_on_the_floor_below_the_ke_threshold(uncharged):
     tail = thermo["floor_force_N"].iloc[-20:].mean()
     assert -tail == pytest.approx(weight, rel=0.3)
     assert info["height_m"] < info["initial_height_m"]  # it settled, not floated
+    # the initial height is the built lattice's (an independent read of lattice.data)
+    from pamflow.lammps.data_file import read_data_atoms
+
+    z = read_data_atoms(results / "tiny" / "lattice" / "lattice.data")[3][:, 2]
+    assert info["initial_height_m"] == pytest.approx(z.max() - z.min(), rel=1e-12)
 
 
 def test_protocol_decks_start_from_the_previous_restart(uncharged):
@@ -122,6 +127,10 @@ def test_charged_chain_inserts_charges_and_expands(tmp_path):
     assert q == pytest.approx(np.full(len(q), 0.3e-9))
     # like charges repel: the charged equilibrium stands taller
     assert infos["charge"]["height_m"] > infos["equilibrate"]["height_m"]
+    # the charge relax starts from the settled state: its initial height is the settle's
+    # final state's, not the mean over its own first output interval (already swelling)
+    z = read_data_atoms(tmp_path / "tiny" / "equilibrate" / "final.data")[3][:, 2]
+    assert infos["charge"]["initial_height_m"] == pytest.approx(z.max() - z.min(), rel=1e-12)
     assert "coul/cut" in (tmp_path / "tiny" / "compression" / "deck.lmp").read_text()
 
 
