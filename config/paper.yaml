@@ -329,10 +329,12 @@ scenes:
     base: fig3_J4_charged
     description: Fig. 3 J4, 1 nC per point, its charge relax at TDAMP 1 ms (fig3_J4_charged 100 us)
     charging: {damping: 1 ms}
+  # checked every 5 000 steps, not the settle's 25 000: its 3 calm checks are then 15 000 steps
+  # (~35 min of a charged T6 core) past its first calm one, not 75 000 (~3 h)
   fig3_T6_charged_relax1ms:
     base: fig3_T6_charged
     description: Fig. 3 T6, 1 nC per point, its charge relax at TDAMP 1 ms (fig3_T6_charged 100 us)
-    charging: {damping: 1 ms}
+    charging: {damping: 1 ms, check_every: 5000}
 
   # Electrostatic actuation (the paper's supplementary videos). The paper does not say whether
   # its charge is per ring or per structure; these files use per ring, the reading that gives

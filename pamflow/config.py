@@ -334,7 +334,8 @@ def _charging(c: Mapping[str, Any], cp: str, mass: float, gravity: GravitySpec |
     else:
         ke, residual = None, None
     return ChargingSpec(steps=c["steps"], max_steps=c["max_steps"], ke_per_ring=ke,
-                        residual_force=residual, damping=damping)
+                        residual_force=residual, damping=damping,
+                        check_every=c.get("check_every"))
 
 
 def _contact(effects: Mapping[str, Any], p: str) -> ContactSpec:

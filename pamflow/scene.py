@@ -109,6 +109,9 @@ class ChargingSpec:
     # the charged relax's own drag time TDAMP, s (None: settle.damping); with it the rest
     # threshold is the settle's residual force at this damping unless the relax sets its own
     damping: float | None = None
+    # steps between the relax's KE checks (None: settle.check_every); its series and health
+    # checks run every tenth of them
+    check_every: int | None = None
 
 
 @dataclass(frozen=True)
@@ -242,6 +245,13 @@ class Scene:
         spec = self.protocols.get(stage)
         tdamp = getattr(spec, "damping", None) if spec is not None else None
         return tdamp if tdamp is not None else self.dynamics.damping
+
+    def check_every(self, stage: str) -> int:
+        """Steps between the KE checks of a settle stage (equilibrate, charge)."""
+        c = self.charging
+        if stage == "charge" and c is not None and c.check_every is not None:
+            return c.check_every
+        return self.settle.check_every
 
     def rest_threshold(self, stage: str) -> tuple[str, float, float | None]:
         """The rest criterion of a settle stage (equilibrate, charge): the config section it

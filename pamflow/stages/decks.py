@@ -107,6 +107,7 @@ def _settle_loop(
     deck: Deck, scene: Scene, inp: StageInputs, min_steps: int, max_steps: int, what: str,
     threshold: tuple[str, float, float | None] | None = None, label: str = "settle",
     continuing: bool | None = None, cap: str = "settle.max_steps",
+    stage: str = "equilibrate",
 ) -> None:
     """Run in chunks until the kinetic energy per ring stays below the threshold.
 
@@ -120,10 +121,11 @@ def _settle_loop(
     `continuing` (default: resumed) also makes a second loop of one run, e.g. after a soft
     floor, go on at the step the first one ended; `label` keeps the two loops' labels apart."""
     s = scene.settle
-    key, ke, residual = threshold or scene.rest_threshold("equilibrate")
-    n_chunks = max(1, -(-max_steps // s.check_every))
+    key, ke, residual = threshold or scene.rest_threshold(stage)
+    check_every = scene.check_every(stage)
+    n_chunks = max(1, -(-max_steps // check_every))
     chunks = count(n_chunks)
-    every, calm = count(s.check_every), count(s.calm_checks)
+    every, calm = count(check_every), count(s.calm_checks)
     min_steps, max_steps = count(min_steps), count(max_steps)
     run = f"  run           {every} post no"
     if continuing is None:
@@ -201,8 +203,8 @@ def _settle_outputs(deck: Deck, scene: Scene, inp: StageInputs, stage: str,
                     names: list[str]) -> None:
     """A settle's series (ten rows per check), health checks and trajectory."""
     series, traj = _outputs(inp)
-    fx.series_block(deck, scene.settle.check_every // 10 or 1, names, series)
-    fx.health_block(deck, scene, scene.settle.check_every // 10 or 1,
+    fx.series_block(deck, scene.check_every(stage) // 10 or 1, names, series)
+    fx.health_block(deck, scene, scene.check_every(stage) // 10 or 1,
                     _settle_timestep(scene, inp, stage))
     fx.trajectory_block(deck, scene.settle.dump_every, traj)
 
@@ -314,7 +316,7 @@ def charge_deck(scene: Scene, inp: StageInputs) -> Deck:
     _settle_outputs(deck, scene, inp, "charge", names)
     c = scene.charging
     _settle_loop(deck, scene, inp, c.steps, c.max_steps, "Relax", scene.rest_threshold("charge"),
-                 cap="charging.max_steps")
+                 cap="charging.max_steps", stage="charge")
     fx.finish_block(deck)
     return deck
 

@@ -379,7 +379,7 @@ def target_for(scene: Scene, stage: str, probe: bool = False) -> Target:
                   (scene.charging.steps, scene.charging.max_steps))
         return Target("settle", ke_threshold=scene.rest_threshold(stage)[1], max_steps=hi,
                       min_steps=lo,
-                      calm_steps=s.calm_checks * s.check_every)
+                      calm_steps=s.calm_checks * scene.check_every(stage))
     if stage == "actuation":
         steps = actuation_steps(scene)
         return Target("duration", total_steps=steps,

@@ -218,6 +218,24 @@ def test_the_charged_relax_may_have_its_own_damping():
         tiny(**base, **{"charging.damping": "20 us"})  # < 5 x the 5 us settle timestep
 
 
+def test_the_charged_relax_may_check_its_rest_more_often():
+    """charging.check_every: the relax's chunks, series and health checks; the settle's stay."""
+    base = {"effects.charge": {"amount": "1 nC", "model": "sites"}}
+    same, own = tiny(**base), tiny(**base, **{"charging.check_every": 200})
+    assert same.check_every("charge") == same.settle.check_every == 1000
+    assert own.check_every("charge") == 200 and own.check_every("equilibrate") == 1000
+    relax = DECK_BUILDERS["charge"](own, inputs(own, "charge")).commands()
+    assert "run           200 post no" in relax
+    series = next(c.split() for c in relax if c.startswith("fix") and " ave/time " in c)
+    assert series[4:7] == ["1", "20", "20"]
+    assert DECK_BUILDERS["equilibrate"](own, inputs(own, "equilibrate")).render() == \
+        DECK_BUILDERS["equilibrate"](same, inputs(same, "equilibrate")).render()
+    assert "check_every" not in scene_params(same.stage_view("charge"))["charging"]
+    from pamflow.stages.progress import target_for
+
+    assert target_for(own, "charge").calm_steps == own.settle.calm_checks * 200
+
+
 def test_the_progress_line_of_a_charge_relax_uses_its_own_threshold():
     from pamflow.stages.progress import target_for
 

@@ -263,6 +263,12 @@ $defs:
         description: >
           the charged relax's own Langevin TDAMP (default settle.damping); a settle criterion
           given as residual_force then holds at this damping
+      check_every:
+        type: integer
+        minimum: 1
+        description: >
+          steps between the charged relax's KE checks (default settle.check_every); its series
+          and health checks run every tenth of them
       ke_per_ring:
         $ref: "#/$defs/quantity"
         description: the charged relax's own KE-per-ring threshold (default the settle's)
