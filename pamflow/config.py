@@ -39,6 +39,7 @@ from pamflow.scene import (
     SettleSpec,
     ShearSpec,
     SoftFloorSpec,
+    drift_ke,
 )
 from pamflow.units import to_si
 
@@ -313,29 +314,22 @@ def _rest_threshold(s: Mapping[str, Any], sp: str, mass: float, gravity: Gravity
     if gravity is None:
         raise ConfigError(f"{sp}.residual_force", "is a fraction of the ring's weight and the "
                                                   "scene has no gravity; give ke_per_ring")
-    f = float(s["residual_force"])
-    return 0.5 * mass * (f * gravity.g * damping) ** 2
+    return drift_ke(mass, float(s["residual_force"]), gravity.g, damping)
 
 
 def _charging(c: Mapping[str, Any], cp: str, mass: float, gravity: GravitySpec | None,
               settle: SettleSpec) -> ChargingSpec:
-    """The charge stage's step limits, its own drag time if given, and its own rest threshold:
-    given (same rules as the settle's, at the relax's damping), or, with its own damping and
-    a settle criterion in residual force, that fraction of the weight at this damping (a KE
-    threshold means another residual force at another damping)."""
+    """The charge stage's step limits, its own drag time and check interval if given, and its
+    own rest threshold if given (same rules as the settle's, at the relax's damping; without
+    one, Scene.rest_threshold holds the settle's criterion at that damping)."""
     damping = _qpos(c, "damping", "time", cp) if "damping" in c else None
+    own = "residual_force" in c or "ke_per_ring" in c
     tdamp = damping if damping is not None else settle.damping
-    if "residual_force" in c or "ke_per_ring" in c:
-        ke = _rest_threshold(c, cp, mass, gravity, tdamp)
-        residual = float(c["residual_force"]) if "residual_force" in c else None
-    elif damping is not None and settle.residual_force is not None:
-        residual = settle.residual_force
-        ke = _rest_threshold({"residual_force": residual}, cp, mass, gravity, tdamp)
-    else:
-        ke, residual = None, None
-    return ChargingSpec(steps=c["steps"], max_steps=c["max_steps"], ke_per_ring=ke,
-                        residual_force=residual, damping=damping,
-                        check_every=c.get("check_every"))
+    return ChargingSpec(
+        steps=c["steps"], max_steps=c["max_steps"],
+        ke_per_ring=_rest_threshold(c, cp, mass, gravity, tdamp) if own else None,
+        residual_force=float(c["residual_force"]) if "residual_force" in c else None,
+        damping=damping, check_every=c.get("check_every"))
 
 
 def _contact(effects: Mapping[str, Any], p: str) -> ContactSpec:

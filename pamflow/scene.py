@@ -98,6 +98,12 @@ class SettleSpec:
     soft_floor: SoftFloorSpec | None = None  # equilibrate: settle on a soft floor first
 
 
+def drift_ke(mass: float, residual_force: float, g: float, damping: float) -> float:
+    """KE (J) of a ring of `mass` that Langevin drag of time `damping` holds at the drift
+    speed f g TDAMP, i.e. pushed by the fraction f = `residual_force` of its weight."""
+    return 0.5 * mass * (residual_force * g * damping) ** 2
+
+
 @dataclass(frozen=True)
 class ChargingSpec:
     steps: int
@@ -108,6 +114,7 @@ class ChargingSpec:
     residual_force: float | None = None
     # the charged relax's own drag time TDAMP, s (None: settle.damping); with it the rest
     # threshold is the settle's residual force at this damping unless the relax sets its own
+    # (Scene.rest_threshold)
     damping: float | None = None
     # steps between the relax's KE checks (None: settle.check_every); its series and health
     # checks run every tenth of them
@@ -257,10 +264,15 @@ class Scene:
         """The rest criterion of a settle stage (equilibrate, charge): the config section it
         comes from, the KE per ring (J) and the residual force it was derived from (None: a KE
         was given). The charge relax has its own when `charging` sets one or its own damping."""
-        c = self.charging
+        c, s = self.charging, self.settle
         if stage == "charge" and c is not None and c.ke_per_ring is not None:
             return "charging", c.ke_per_ring, c.residual_force
-        return "settle", self.settle.ke_per_ring, self.settle.residual_force
+        if stage == "charge" and c is not None and c.damping is not None and \
+                s.residual_force is not None and self.gravity is not None:
+            # the settle's residual force, held at the relax's own damping
+            return "settle", drift_ke(self.lattice.mass, s.residual_force, self.gravity.g,
+                                      c.damping), s.residual_force
+        return "settle", s.ke_per_ring, s.residual_force
 
     def _preparation_dynamics(self) -> Dynamics:
         """dynamics as a settle or charge relax reads it: seed and skin, not the loading's

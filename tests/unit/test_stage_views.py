@@ -196,10 +196,14 @@ def test_the_charged_relax_may_have_its_own_damping():
     same, own = tiny(**base), tiny(**base, **{"charging.damping": "1 ms"})
     m, g = 0.01, 9.81
     assert same.settle.damping != 1e-3
+    relax = DECK_BUILDERS["charge"](own, inputs(own, "charge")).render()
+    assert "settle.residual_force 0.01" in relax
     assert own.damping("charge") == pytest.approx(1e-3)
     assert own.damping("equilibrate") == same.damping("equilibrate") == same.settle.damping
-    assert own.rest_threshold("charge") == pytest.approx(
-        ("charging", 0.5 * m * (0.01 * g * 1e-3) ** 2, 0.01))
+    key, ke, residual = own.rest_threshold("charge")
+    assert (key, residual) == ("settle", 0.01)  # the settle's criterion, at 1 ms
+    assert ke == pytest.approx(0.5 * m * (0.01 * g * 1e-3) ** 2)
+    assert own.charging.ke_per_ring is None
     assert same.rest_threshold("charge") == ("settle", same.settle.ke_per_ring, 0.01)
     for scene, tdamp in ((same, same.settle.damping), (own, 1e-3)):
         relax = DECK_BUILDERS["charge"](scene, inputs(scene, "charge")).commands()
