@@ -329,6 +329,14 @@ scenes:
     base: fig3_J4_charged
     description: Fig. 3 J4, 1 nC per point, its charge relax at TDAMP 1 ms (fig3_J4_charged 100 us)
     charging: {damping: 1 ms}
+  # The same 1 ms relax with the charge 1 ppm larger: how far apart two runs of one relax land
+  # when only a ppm perturbation tells them apart (the sample is chaotic), the yardstick for the
+  # 1 ms vs 100 us difference
+  fig3_J4_charged_relax1ms_q1ppm:
+    base: fig3_J4_charged_relax1ms
+    description: Fig. 3 J4, 1.000001 nC per point, its charge relax at TDAMP 1 ms (a 1 ppm twin)
+    effects:
+      charge: {model: sites, amount: 1.000001 nC, per: point, cutoff: 20 cm, n_sites: 14}
   # checked every 5 000 steps, not the settle's 25 000: its 3 calm checks are then 15 000 steps
   # (~35 min of a charged T6 core) past its first calm one, not 75 000 (~3 h)
   fig3_T6_charged_relax1ms:
