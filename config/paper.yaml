@@ -322,9 +322,9 @@ scenes:
   # The charge relax at a lighter drag: charging.damping 1 ms instead of the settle's 100 us,
   # to the same 1 % of a ring's weight at that damping. The relax is a Coulomb-driven swelling
   # held back by drag (the charged T6 replica 4 at 100 us: ~3 N of drag per ring, 35 ring
-  # weights, at step 4e4), so a 10x lighter drag may reach rest ~10x sooner. A model choice
-  # like settle.damping: whether it lands on the 100 us relax's rest state is measured on the
-  # J4 replicas whose 100 us relax finished (README "Charge relax at a lighter drag").
+  # weights, at step 4e4), so a lighter drag reaches rest sooner: on the J4 replica 5 in 6x
+  # fewer steps, at a rest state 0.17 mm RMS from the 100 us one (a 1 ppm change of the charge
+  # moves it 3 nm): a model choice like settle.damping (README "Charge relax at a lighter drag").
   fig3_J4_charged_relax1ms:
     base: fig3_J4_charged
     description: Fig. 3 J4, 1 nC per point, its charge relax at TDAMP 1 ms (fig3_J4_charged 100 us)
