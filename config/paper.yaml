@@ -343,6 +343,13 @@ scenes:
     base: fig3_T6_charged
     description: Fig. 3 T6, 1 nC per point, its charge relax at TDAMP 1 ms (fig3_T6_charged 100 us)
     charging: {damping: 1 ms, check_every: 5000}
+  # The charged J4 at rest on the 1 ms relax's state: fig3_J4_charged_qs_fit_calm_1ms's holds
+  # after fig3_J4_charged_relax1ms's relax (shared). Paired with it on one settle, it measures
+  # what the relax's drag, a model choice, does to the stress at rest
+  fig3_J4_charged_relax1ms_qs_fit_calm_1ms:
+    base: fig3_J4_charged_qs_fit_calm_1ms
+    description: Fig. 3 J4, 1 nC per point, charge relax at TDAMP 1 ms, wca, quasi-static to 2 %, held at TDAMP 1 ms to 1 % of a ring's weight
+    charging: {damping: 1 ms}
 
   # Electrostatic actuation (the paper's supplementary videos). The paper does not say whether
   # its charge is per ring or per structure; these files use per ring, the reading that gives

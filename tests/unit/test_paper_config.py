@@ -94,7 +94,9 @@ def test_timestep_twins_differ_from_fig3_j4_only_in_the_compression_timestep(sce
 
 @pytest.mark.parametrize("at_rest,paper,uncharged", [
     ("fig3_J4_charged_qs_fit_calm_1ms", "fig3_J4_charged", "fig3_J4_qs_fit_calm_1ms"),
-    ("fig3_T6_charged_qs_fit_calm_1ms", "fig3_T6_charged", "fig3_T6_qs_calm_fit_1ms")])
+    ("fig3_T6_charged_qs_fit_calm_1ms", "fig3_T6_charged", "fig3_T6_qs_calm_fit_1ms"),
+    ("fig3_J4_charged_relax1ms_qs_fit_calm_1ms", "fig3_J4_charged_relax1ms",
+     "fig3_J4_qs_fit_calm_1ms")])
 def test_charged_at_rest_shares_the_charge_relax_and_holds_like_its_uncharged_twin(
         scenes, at_rest, paper, uncharged):
     """A charged scene at rest compresses the charged paper scene's charge relax (shared, not
@@ -125,3 +127,15 @@ def test_more_replicas_overlay_keeps_replicas_1_to_3(scenes):
                 assert stage_key(a, stage) == stage_key(b, stage), (name, k, stage)
         seeds = {more[f"{name}_r{k}"].lattice.replica_seed for k in range(1, n + 1)}
         assert len(seeds) == n and f"{name}_r{n + 1}" not in more
+
+
+def test_at_rest_on_two_relax_drags_differs_only_in_the_relax(scenes):
+    """The charged J4 at rest after the 1 ms relax pairs with the one after the 100 us relax:
+    the same settle and holds, a different charge relax (its drag, nothing else)."""
+    for k in (1, 2, 3):
+        a = scenes[f"fig3_J4_charged_relax1ms_qs_fit_calm_1ms_r{k}"]
+        b = scenes[f"fig3_J4_charged_qs_fit_calm_1ms_r{k}"]
+        assert stage_key(a, "equilibrate") == stage_key(b, "equilibrate"), k
+        assert stage_key(a, "charge") != stage_key(b, "charge"), k
+        assert a.protocols == b.protocols and a.contact == b.contact, k
+        assert dataclasses.replace(a.charging, damping=None) == b.charging, k
