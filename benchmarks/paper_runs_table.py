@@ -281,6 +281,9 @@ def main() -> None:
                          "replica, with the t interval of the log ratios (repeatable)")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
+    for folder in (args.relaxed, args.contacts):  # written per run, after long reads
+        if folder:
+            Path(folder).mkdir(parents=True, exist_ok=True)
     scenes = load_config_file(*map(Path, args.config))
     rows = []
     for run in args.runs:
